@@ -1,0 +1,28 @@
+# Conda environment for conda users (conda-forge). The same packages and versions as
+# pyproject.toml and requirements.lock (tests/test_environment.py checks that they agree).
+# Without conda, 'make all' / 'make test' build .venv from requirements.lock instead.
+name: pedthrow
+channels:
+  - conda-forge
+dependencies:
+  - python=3.11
+  - pip
+  - numpy=2.4.6
+  - scipy=1.17.1
+  - pandas=3.1.2
+  - tqdm=4.70.1
+  - jupyterlab=4.6.7
+  - matplotlib=3.11.2
+  - seaborn=0.13.2
+  - papermill=2.7.0
+  - nbval=0.11.0
+  - jupytext=1.19.7
+  - ipykernel=7.4.0
+  - ipywidgets=8.1.9
+  - nbconvert=7.18.0
+  - sympy=1.14.0
+  - pytest=9.2.0
+  - hypothesis=6.173.2
+  - ruff=0.17.7
+  - pip:
+      - -e .

@@ -1,0 +1,150 @@
+"""Build helpers behind ``make all``, ``make run`` and ``make sync`` (not physics).
+
+``python -m pedthrow.build execute notebooks/01_single_suv_case``
+    Convert the jupytext ``.py`` to a notebook, execute it headless with papermill
+    (explicit kernel and timeout), strip volatile metadata (timestamps, durations)
+    and write it back as the committed ``.ipynb``.
+``python -m pedthrow.build run 01 -- -p speed_kmh 30``
+    Execute a notebook with other parameters into ``build/run/``; committed files
+    are not touched (figures go to ``build/run/figures``).
+``python -m pedthrow.build check-sync notebooks/01_single_suv_case ...``
+    Exit 1 if a ``.py``/``.ipynb`` pair holds different cells.
+"""
+
+from __future__ import annotations
+
+import argparse
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+from .paths import BUILD, NOTEBOOKS, ROOT
+
+__all__ = ["check_sync", "clean", "execute", "pair_differences"]
+
+# Notebook-level metadata kept; everything else papermill or nbclient adds per run is dropped.
+_KEEP_NB_METADATA = ("kernelspec", "language_info", "jupytext")
+
+
+def _read_py(py: Path):
+    import jupytext
+
+    return jupytext.read(py, fmt="py:percent")
+
+
+def _to_ipynb(py: Path, kernel: str):
+    nb = _read_py(py)
+    nb.metadata["kernelspec"] = {"name": kernel, "display_name": "pedthrow (Python 3.11)",
+                                 "language": "python"}
+    nb.metadata.setdefault("jupytext", {})["formats"] = "ipynb,py:percent"
+    return nb
+
+
+def clean(nb):
+    """Drop per-run metadata (timestamps, durations, papermill bookkeeping) in place."""
+    nb.metadata = {k: v for k, v in nb.metadata.items() if k in _KEEP_NB_METADATA}
+    nb.metadata.get("jupytext", {}).pop("text_representation", None)
+    for cell in nb.cells:
+        for key in ("papermill", "execution", "ExecuteTime", "collapsed", "scrolled"):
+            cell.metadata.pop(key, None)
+    return nb
+
+
+def execute(stem: Path, kernel: str, timeout: int) -> Path:
+    """Execute ``stem.py`` with papermill and write the cleaned ``stem.ipynb``."""
+    import nbformat
+    import papermill
+
+    py, out = stem.with_suffix(".py"), stem.with_suffix(".ipynb")
+    nb = _to_ipynb(py, kernel)
+    with tempfile.TemporaryDirectory() as tmp:
+        src, dst = Path(tmp) / "in.ipynb", Path(tmp) / "out.ipynb"
+        nbformat.write(nb, src)
+        papermill.execute_notebook(
+            str(src), str(dst), kernel_name=kernel, execution_timeout=timeout,
+            cwd=str(py.parent), progress_bar=False, request_save_on_cell_execute=False,
+        )
+        done = clean(nbformat.read(dst, as_version=4))
+    nbformat.write(done, out)
+    print(f"executed {out.relative_to(ROOT) if out.is_relative_to(ROOT) else out}")
+    return out
+
+
+def pair_differences(stem: Path) -> list[str]:
+    """Differences between the cells of ``stem.py`` and ``stem.ipynb`` (empty if in sync)."""
+    import nbformat
+
+    py_nb = _read_py(stem.with_suffix(".py"))
+    ipynb = stem.with_suffix(".ipynb")
+    if not ipynb.exists():
+        return [f"{ipynb.name} is missing"]
+    ip_nb = nbformat.read(ipynb, as_version=4)
+    a = [(c.cell_type, c.source.strip(), tuple(c.metadata.get("tags", ()))) for c in py_nb.cells]
+    b = [(c.cell_type, c.source.strip(), tuple(c.metadata.get("tags", ()))) for c in ip_nb.cells]
+    if len(a) != len(b):
+        return [f"{stem.name}: {len(a)} cells in .py, {len(b)} in .ipynb"]
+    return [f"{stem.name}: cell {i} differs" for i, (x, y) in enumerate(zip(a, b)) if x != y]
+
+
+def check_sync(stems: list[Path]) -> int:
+    problems = [p for s in stems for p in pair_differences(s)]
+    for p in problems:
+        print(p, file=sys.stderr)
+    if problems:
+        print("out of sync: run 'make all' (the .py files are the source)", file=sys.stderr)
+        return 1
+    print(f"{len(stems)} notebook pairs in sync")
+    return 0
+
+
+def run(number: str, kernel: str, timeout: int, params: list[str]) -> int:
+    """Run notebook ``number`` with papermill parameters into ``build/run/``."""
+    import nbformat
+
+    matches = sorted(NOTEBOOKS.glob(f"{number}_*.py"))
+    if not matches:
+        print(f"no notebook notebooks/{number}_*.py", file=sys.stderr)
+        return 2
+    py = matches[0]
+    out_dir = BUILD / "run"
+    fig_dir = out_dir / "figures"
+    fig_dir.mkdir(parents=True, exist_ok=True)
+    src = out_dir / f"{py.stem}.input.ipynb"
+    nbformat.write(_to_ipynb(py, kernel), src)
+    cmd = [sys.executable, "-m", "papermill", str(src), str(out_dir / f"{py.stem}.ipynb"),
+           "-k", kernel, "--execution-timeout", str(timeout), "--cwd", str(py.parent),
+           "--no-progress-bar", "-p", "figures_dir", str(fig_dir), *params]
+    code = subprocess.call(cmd)
+    src.unlink()
+    if code == 0:
+        print(f"wrote {out_dir / (py.stem + '.ipynb')} and figures in {fig_dir}")
+    return code
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m pedthrow.build", description=__doc__.splitlines()[0])
+    sub = p.add_subparsers(dest="cmd", required=True)
+    e = sub.add_parser("execute")
+    e.add_argument("stems", nargs="+", type=Path)
+    r = sub.add_parser("run")
+    r.add_argument("number")
+    for q in (e, r):
+        q.add_argument("--kernel", default="pedthrow")
+        q.add_argument("--timeout", type=int, default=600)
+    r.add_argument("params", nargs=argparse.REMAINDER)
+    c = sub.add_parser("check-sync")
+    c.add_argument("stems", nargs="*", type=Path)
+    a = p.parse_args(argv)
+    if a.cmd == "execute":
+        for s in a.stems:
+            execute(s.with_suffix(""), a.kernel, a.timeout)
+        return 0
+    if a.cmd == "run":
+        params = a.params[1:] if a.params[:1] == ["--"] else a.params
+        return run(a.number, a.kernel, a.timeout, params)
+    return check_sync([s.with_suffix("") for s in a.stems])
+
+
+if __name__ == "__main__":
+    sys.exit(main())

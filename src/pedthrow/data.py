@@ -1,0 +1,114 @@
+"""Readers for the project's data files (``data/``): presets and published values.
+
+The files are never written by code. Empty cells are values the paper does not
+print; they are returned as ``None``, never filled in.
+"""
+
+from __future__ import annotations
+
+import csv
+from dataclasses import dataclass
+from decimal import ROUND_HALF_UP, Decimal
+from functools import cache
+from pathlib import Path
+
+from .paths import DATA, PUBLISHED
+
+__all__ = [
+    "PresetError",
+    "decimals_of",
+    "pedestrian",
+    "pedestrians",
+    "read_csv",
+    "round_printed",
+    "sheet",
+    "vehicle",
+    "vehicles",
+]
+
+
+class PresetError(ValueError):
+    """An unknown preset name, or a preset value the paper does not print."""
+
+
+def read_csv(path: Path) -> list[dict[str, str]]:
+    """Rows of a data CSV as dicts of strings; ``#`` lines at the top are its provenance."""
+    with open(path, newline="", encoding="utf-8") as fh:
+        lines = [line for line in fh if not line.startswith("#")]
+    return list(csv.DictReader(lines))
+
+
+def _number(text: str) -> float | None:
+    text = text.strip()
+    return float(text) if text else None
+
+
+@dataclass(frozen=True)
+class Preset:
+    """One row of ``data/vehicles.csv`` or ``data/pedestrians.csv``; ``None`` = not printed."""
+
+    name: str
+    description: str
+    values: dict[str, float | None]
+    source: str
+
+    def get(self, key: str) -> float | None:
+        return self.values[key]
+
+
+@cache
+def _presets(filename: str) -> dict[str, Preset]:
+    out = {}
+    for row in read_csv(DATA / filename):
+        name, desc, source = row.pop("name"), row.pop("description"), row.pop("source")
+        out[name] = Preset(name, desc, {k: _number(v) for k, v in row.items()}, source)
+    return out
+
+
+def vehicles() -> dict[str, Preset]:
+    """All vehicle presets, by name."""
+    return _presets("vehicles.csv")
+
+
+def pedestrians() -> dict[str, Preset]:
+    """All pedestrian presets, by name."""
+    return _presets("pedestrians.csv")
+
+
+def _lookup(kind: str, table: dict[str, Preset], name: str) -> Preset:
+    if name not in table:
+        raise PresetError(f"unknown {kind} {name!r}; choose one of: {', '.join(table)}")
+    return table[name]
+
+
+def vehicle(name: str) -> Preset:
+    """The vehicle preset ``name`` (see ``data/vehicles.csv``)."""
+    return _lookup("vehicle", vehicles(), name)
+
+
+def pedestrian(name: str) -> Preset:
+    """The pedestrian preset ``name`` (see ``data/pedestrians.csv``)."""
+    return _lookup("pedestrian", pedestrians(), name)
+
+
+def sheet(name: str) -> list[dict[str, str]]:
+    """Rows of a published spreadsheet, ``"appendix_a"`` or ``"appendix_b"``."""
+    return read_csv(PUBLISHED / f"{name}.csv")
+
+
+def decimals_of(printed: str) -> int:
+    """Number of decimals in a printed value (``"12.40"`` → 2)."""
+    printed = printed.strip()
+    return len(printed.split(".")[1]) if "." in printed else 0
+
+
+def round_printed(value: float, decimals: int) -> str:
+    """Round half away from zero, as a spreadsheet prints, to ``decimals`` places.
+
+    Negative zero prints as ``0.00``.
+    """
+    q = Decimal(1).scaleb(-decimals)
+    text = str(Decimal(repr(float(value))).quantize(q, rounding=ROUND_HALF_UP))
+    if text.startswith("-") and Decimal(text) == 0:
+        text = text[1:]
+    return text
