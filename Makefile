@@ -70,8 +70,8 @@ run: $(STAMP) ## run one notebook with other parameters into build/: make run NB
 
 lock: ## regenerate requirements.lock from a fresh venv of pyproject.toml's pins (then update environment.yml)
 	rm -rf build/lockenv && $(PYTHON) -m venv build/lockenv
-	build/lockenv/bin/pip install --quiet -e '.[notebooks,dev]'
-	{ sed -n '1,3p' requirements.lock; build/lockenv/bin/pip freeze --exclude-editable | grep -v '^pedthrow'; } > requirements.lock.new
+	build/lockenv/bin/pip install --quiet setuptools wheel -e '.[notebooks,dev]'
+	{ sed -n '1,3p' requirements.lock; build/lockenv/bin/pip freeze --all --exclude-editable | grep -v '^pedthrow'; } > requirements.lock.new
 	mv requirements.lock.new requirements.lock
 
 clean: ## remove build/ and .venv

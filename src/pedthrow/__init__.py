@@ -14,7 +14,7 @@ sheet      the Appendix sheet layout
 
 __version__ = "0.1.0"
 
-from .impact import ImpactResult, impact  # noqa: E402
-from .throw import ThrowResult, throw  # noqa: E402
+from .impact import ImpactResult, impact
+from .throw import ThrowResult, throw
 
 __all__ = ["ImpactResult", "ThrowResult", "__version__", "impact", "throw"]

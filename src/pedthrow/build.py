@@ -35,8 +35,11 @@ def _read_py(py: Path):
 
 def _to_ipynb(py: Path, kernel: str):
     nb = _read_py(py)
-    nb.metadata["kernelspec"] = {"name": kernel, "display_name": "pedthrow (Python 3.11)",
-                                 "language": "python"}
+    nb.metadata["kernelspec"] = {
+        "name": kernel,
+        "display_name": "pedthrow (Python 3.11)",
+        "language": "python",
+    }
     nb.metadata.setdefault("jupytext", {})["formats"] = "ipynb,py:percent"
     return nb
 
@@ -62,8 +65,13 @@ def execute(stem: Path, kernel: str, timeout: int) -> Path:
         src, dst = Path(tmp) / "in.ipynb", Path(tmp) / "out.ipynb"
         nbformat.write(nb, src)
         papermill.execute_notebook(
-            str(src), str(dst), kernel_name=kernel, execution_timeout=timeout,
-            cwd=str(py.parent), progress_bar=False, request_save_on_cell_execute=False,
+            str(src),
+            str(dst),
+            kernel_name=kernel,
+            execution_timeout=timeout,
+            cwd=str(py.parent),
+            progress_bar=False,
+            request_save_on_cell_execute=False,
         )
         done = clean(nbformat.read(dst, as_version=4))
     nbformat.write(done, out)
@@ -84,7 +92,11 @@ def pair_differences(stem: Path) -> list[str]:
     b = [(c.cell_type, c.source.strip(), tuple(c.metadata.get("tags", ()))) for c in ip_nb.cells]
     if len(a) != len(b):
         return [f"{stem.name}: {len(a)} cells in .py, {len(b)} in .ipynb"]
-    return [f"{stem.name}: cell {i} differs" for i, (x, y) in enumerate(zip(a, b)) if x != y]
+    return [
+        f"{stem.name}: cell {i} differs"
+        for i, (x, y) in enumerate(zip(a, b, strict=True))
+        if x != y
+    ]
 
 
 def check_sync(stems: list[Path]) -> int:
@@ -112,9 +124,24 @@ def run(number: str, kernel: str, timeout: int, params: list[str]) -> int:
     fig_dir.mkdir(parents=True, exist_ok=True)
     src = out_dir / f"{py.stem}.input.ipynb"
     nbformat.write(_to_ipynb(py, kernel), src)
-    cmd = [sys.executable, "-m", "papermill", str(src), str(out_dir / f"{py.stem}.ipynb"),
-           "-k", kernel, "--execution-timeout", str(timeout), "--cwd", str(py.parent),
-           "--no-progress-bar", "-p", "figures_dir", str(fig_dir), *params]
+    cmd = [
+        sys.executable,
+        "-m",
+        "papermill",
+        str(src),
+        str(out_dir / f"{py.stem}.ipynb"),
+        "-k",
+        kernel,
+        "--execution-timeout",
+        str(timeout),
+        "--cwd",
+        str(py.parent),
+        "--no-progress-bar",
+        "-p",
+        "figures_dir",
+        str(fig_dir),
+        *params,
+    ]
     code = subprocess.call(cmd)
     src.unlink()
     if code == 0:
@@ -123,7 +150,9 @@ def run(number: str, kernel: str, timeout: int, params: list[str]) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="python -m pedthrow.build", description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(
+        prog="python -m pedthrow.build", description=__doc__.splitlines()[0]
+    )
     sub = p.add_subparsers(dest="cmd", required=True)
     e = sub.add_parser("execute")
     e.add_argument("stems", nargs="+", type=Path)

@@ -46,19 +46,49 @@ CASE_OPTIONS = (
     ("speed_kmh", "--speed-kmh", None, None, "km/h", "vehicle speed at first contact"),
     ("vehicle_mass", "--vehicle-mass", "vehicle", "mass_kg", "kg", "vehicle mass m_c"),
     ("pedestrian_mass", "--pedestrian-mass", "pedestrian", "mass_kg", "kg", "pedestrian mass m_p"),
-    ("bonnet_angle", "--bonnet-angle", "vehicle", "impact_angle_deg", "deg",
-     "launch-surface angle γ from the vertical (0 = vertical front)"),
-    ("launch_height", "--launch-height", "pedestrian", "cg_height_m", "m",
-     "launch height h (pedestrian cg)"),
+    (
+        "bonnet_angle",
+        "--bonnet-angle",
+        "vehicle",
+        "impact_angle_deg",
+        "deg",
+        "launch-surface angle γ from the vertical (0 = vertical front)",
+    ),
+    (
+        "launch_height",
+        "--launch-height",
+        "pedestrian",
+        "cg_height_m",
+        "m",
+        "launch height h (pedestrian cg)",
+    ),
     ("restitution", "--restitution", None, None, "-", "coefficient of restitution e"),
     ("impulse_ratio", "--impulse-ratio", None, None, "-", "impulse ratio μ = f_pc"),
     ("ground_drag", "--ground-drag", None, None, "-", "pedestrian-ground drag coefficient f_p"),
-    ("vehicle_decel", "--vehicle-decel", "vehicle", "decel_g", "g",
-     "vehicle deceleration a_2 (also f_c during contact)"),
-    ("contact_distance", "--contact-distance", "vehicle", "contact_distance_m", "m",
-     "vehicle travel during contact x_L"),
-    ("uniform_distance", "--uniform-distance", "vehicle", "uniform_distance_m", "m",
-     "vehicle travel at uniform speed s_1"),
+    (
+        "vehicle_decel",
+        "--vehicle-decel",
+        "vehicle",
+        "decel_g",
+        "g",
+        "vehicle deceleration a_2 (also f_c during contact)",
+    ),
+    (
+        "contact_distance",
+        "--contact-distance",
+        "vehicle",
+        "contact_distance_m",
+        "m",
+        "vehicle travel during contact x_L",
+    ),
+    (
+        "uniform_distance",
+        "--uniform-distance",
+        "vehicle",
+        "uniform_distance_m",
+        "m",
+        "vehicle travel at uniform speed s_1",
+    ),
 )
 
 SHEETS = {"A": "appendix_a", "B": "appendix_b"}
@@ -76,13 +106,22 @@ class _Parser(argparse.ArgumentParser):
 def _add_case_options(p: argparse.ArgumentParser, *, skip: Sequence[str] = ()) -> None:
     g = p.add_argument_group("case (presets from data/; explicit options override them)")
     g.add_argument("--vehicle", metavar="NAME", help="vehicle preset from data/vehicles.csv")
-    g.add_argument("--pedestrian", metavar="NAME", help="pedestrian preset from data/pedestrians.csv")
-    g.add_argument("--sheet", choices=sorted(SHEETS), help="all inputs of the paper's Appendix A or B")
+    g.add_argument(
+        "--pedestrian", metavar="NAME", help="pedestrian preset from data/pedestrians.csv"
+    )
+    g.add_argument(
+        "--sheet", choices=sorted(SHEETS), help="all inputs of the paper's Appendix A or B"
+    )
     for dest, opt, _, _, unit, desc in CASE_OPTIONS:
         if dest not in skip:
             g.add_argument(opt, dest=dest, type=float, metavar="X", help=f"{desc} [{unit}]")
-    g.add_argument("--gravity", type=float, default=None, metavar="G",
-                   help="gravitational acceleration [m/s²] (default 9.81)")
+    g.add_argument(
+        "--gravity",
+        type=float,
+        default=None,
+        metavar="G",
+        help="gravitational acceleration [m/s²] (default 9.81)",
+    )
     p.add_argument("--json", action="store_true", help="print one JSON object (SI units)")
 
 
@@ -173,7 +212,9 @@ def _print_sheet(kw: dict[str, float], result) -> None:
     from .data import round_printed
 
     shown = _input_values(kw)
-    print("Analysis of Pedestrian Throw Distance from Initial Conditions (enhanced Han-Brach model)")
+    print(
+        "Analysis of Pedestrian Throw Distance from Initial Conditions (enhanced Han-Brach model)"
+    )
     print("INPUT INFORMATION (KNOWNS):")
     for key, sym, unit, desc, dec in INPUT_ROWS:
         print(f"  {sym:<9}{round_printed(shown[key], dec):>10}  {unit:<5} {desc}")
@@ -207,7 +248,9 @@ def _cmd_toor(args) -> int:
     else:
         print("Toor-Araszewski forward projection (Brach 2016 Eq 8): v_c = 2.29 s_p^0.6147")
         print(f"  throw distance s_p  {out['throw_distance']:10.2f} m")
-        print(f"  vehicle speed  v_c  {out['vehicle_speed']:10.2f} m/s  ({out['speed_kmh']:.1f} km/h)")
+        print(
+            f"  vehicle speed  v_c  {out['vehicle_speed']:10.2f} m/s  ({out['speed_kmh']:.1f} km/h)"
+        )
     return 0
 
 
@@ -241,7 +284,9 @@ def _one_line(exc: Exception) -> str:
         name = OPTION_OF.get(exc.parameter, exc.parameter)
         text = f"{name}={exc.value:g} is outside the allowed range {exc.allowed}"
         if exc.parameter == "impact_angle":
-            text = f"{name}={math.degrees(exc.value):g} deg is outside the allowed range [0, 90) deg"
+            text = (
+                f"{name}={math.degrees(exc.value):g} deg is outside the allowed range [0, 90) deg"
+            )
         if exc.reason:
             text += f" ({exc.reason})"
         return text

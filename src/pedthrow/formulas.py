@@ -10,8 +10,6 @@ are in ``data/published/toor_araszewski.csv``).
 
 from __future__ import annotations
 
-import numpy as np
-
 from ._validate import check
 
 __all__ = ["TOOR_A", "TOOR_B", "toor_araszewski_distance", "toor_araszewski_speed"]

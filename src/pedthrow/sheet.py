@@ -33,8 +33,12 @@ OUTPUT_ROWS = (
     Row("time_to_ground", "tp1", "s", "time from impact to pedestrian initial contact with ground"),
     Row("slide_distance", "s", "m", "pedestrian ground contact distance, impact to rest"),
     Row("throw_distance", "sp", "m", "throw distance, initial contact to pedestrian rest"),
-    Row("pedestrian_time", "tp", "s", "total time of travel of pedestrian, initial contact to rest"),
-    Row("vehicle_contact_time", "tc1", "s", "time of vehicle travel from initial contact to s0 + s1"),
+    Row(
+        "pedestrian_time", "tp", "s", "total time of travel of pedestrian, initial contact to rest"
+    ),
+    Row(
+        "vehicle_contact_time", "tc1", "s", "time of vehicle travel from initial contact to s0 + s1"
+    ),
     Row("contact_distance", "s0", "m", "distance of travel of vehicle with pedestrian contact"),
     Row("vehicle_braking_distance", "s2", "m", "distance of vehicle travel at deceleration a2"),
     Row("vehicle_travel", "sveh", "m", "total distance of travel of vehicle, s0 + s1 + s2"),
@@ -47,7 +51,13 @@ OUTPUT_ROWS = (
 EXTRA_ROWS = (
     Row("ke_loss", "KE_loss", "J", "kinetic energy lost in the contact (Eq 5)", 1),
     Row("ke_loss_percent", "KE_loss%", "%", "Eq 5 as a percentage of the vehicle's initial KE", 3),
-    Row("critical_impulse_ratio", "μc", "-", "critical impulse ratio (sliding ends at separation)", 3),
+    Row(
+        "critical_impulse_ratio",
+        "μc",
+        "-",
+        "critical impulse ratio (sliding ends at separation)",
+        3,
+    ),
 )
 
 

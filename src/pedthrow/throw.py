@@ -35,7 +35,14 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 from ._validate import ParameterError, check
-from .impact import GRAVITY, ImpactResult, _at_first, _impact, check_impact_inputs, check_representable
+from .impact import (
+    GRAVITY,
+    ImpactResult,
+    _at_first,
+    _impact,
+    check_impact_inputs,
+    check_representable,
+)
 
 __all__ = ["ThrowResult", "throw", "trajectory", "vehicle_path"]
 
@@ -160,7 +167,12 @@ def _throw(v_c, m_c, m_p, gamma, e, mu, f_p, h, a_2, x_l, s_1, g, f_c) -> ThrowR
 
 
 def check_throw_inputs(
-    ground_drag, launch_height, vehicle_decel, contact_distance, uniform_distance, gravity,
+    ground_drag,
+    launch_height,
+    vehicle_decel,
+    contact_distance,
+    uniform_distance,
+    gravity,
     contact_decel,
 ):
     """Range-check the throw-phase inputs; return them as float arrays."""
@@ -189,7 +201,7 @@ def throw(
     gravity=GRAVITY,
     contact_decel=None,
 ) -> ThrowResult:
-    """Run the enhanced Han-Brach throw model: contact, flight, ground impact, slide, vehicle to rest.
+    """Run the enhanced Han-Brach throw model: contact, flight, ground impact, slide, vehicle path.
 
     All arguments broadcast against each other, so a sweep is one call.
 
@@ -236,19 +248,24 @@ def throw(
         vehicle_speed, vehicle_mass, pedestrian_mass, impact_angle, restitution, impulse_ratio
     )
     f_p, h, a_2, x_l, s_1, g, f_c = check_throw_inputs(
-        ground_drag, launch_height, vehicle_decel, contact_distance, uniform_distance, gravity,
+        ground_drag,
+        launch_height,
+        vehicle_decel,
+        contact_distance,
+        uniform_distance,
+        gravity,
         contact_decel,
     )
     res = _throw(v_c, m_c, m_p, gamma, e, mu, f_p, h, a_2, x_l, s_1, g, f_c)
-    check_representable(res.impact, gamma, e, mu)
-    stopped = res.vehicle_speed_after <= 0
+    stopped = (res.impact.normal_impulse <= 0) | (res.vehicle_speed_after <= 0)
     if np.any(stopped):
         raise ParameterError(
             "contact_distance",
             _at_first(x_l, stopped),
-            "a distance the vehicle can cover before it stops",
-            "the vehicle's speed after contact would be zero or negative",
+            "[0, the distance the vehicle covers before braking during contact stops it)",
+            "with this speed and contact_decel the vehicle would stop during contact",
         )
+    check_representable(res.impact, gamma, e, mu)
     return res
 
 
