@@ -44,7 +44,13 @@ from .impact import (
     check_representable,
 )
 
-__all__ = ["ThrowResult", "throw", "trajectory", "vehicle_path"]
+__all__ = [
+    "ThrowResult",
+    "contact_distance_from_braking_impulse",
+    "throw",
+    "trajectory",
+    "vehicle_path",
+]
 
 
 @dataclass(frozen=True)
@@ -332,3 +338,19 @@ def vehicle_path(result: ThrowResult, n: int = 200) -> dict[str, np.ndarray]:
     tb = tau * t_b
     t3, x3 = t_0 + t_u + tb, x_l + s_1 + v * tb - 0.5 * a * tb**2
     return {"t": np.concatenate([t1, t2, t3]), "x": np.concatenate([x1, x2, x3])}
+
+
+def contact_distance_from_braking_impulse(
+    braking_impulse, vehicle_speed, vehicle_mass, contact_decel, gravity=GRAVITY
+):
+    """Contact distance implied by a braking impulse: ``x_L = -P_B v_c / (f_c m_c g)``.
+
+    The inverse of ``P_B = -f_c m_c g t_0`` with ``t_0 = x_L / v_c`` (Eq 7), for reading
+    a sheet whose printed ``x_L`` is rounded more coarsely than its ``P_B``.
+    """
+    p_b = check("braking_impulse", braking_impulse, upper=0, unit="N·s")
+    v_c = check("vehicle_speed", vehicle_speed, 0, lower_closed=False, unit="m/s")
+    m_c = check("vehicle_mass", vehicle_mass, 0, lower_closed=False, unit="kg")
+    f_c = check("contact_decel", contact_decel, 0, lower_closed=False, unit="g")
+    g = check("gravity", gravity, 0, lower_closed=False, unit="m/s²")
+    return -p_b * v_c / (f_c * m_c * g)

@@ -1,0 +1,172 @@
+"""Checks against the paper: printed value, reproduced value, status and why.
+
+Every notebook ends with such a table. A check states what it expects ("reproduced",
+"differs" with the reason, or "no data" with what is missing); :func:`assert_expected`
+fails on any check whose outcome is not the expected one, so a difference that appears,
+disappears or changes is caught. The tables are saved as CSV and collected into the
+README's reproduction status (``python -m pedthrow.build status``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import pandas as pd
+
+from .data import decimals_of, round_printed
+
+__all__ = [
+    "Check",
+    "assert_expected",
+    "check",
+    "check_within",
+    "claim",
+    "no_data",
+    "save_checks",
+    "summary",
+    "table",
+]
+
+COLUMNS = ["quantity", "unit", "printed", "reproduced", "status", "why"]
+
+
+@dataclass(frozen=True)
+class Check:
+    quantity: str
+    unit: str
+    printed: str
+    reproduced: str
+    outcome: str  # "reproduced", "differs" or "no data"
+    expected: str
+    why: str
+
+    @property
+    def status(self) -> str:
+        return self.outcome if not self.why else f"{self.outcome}: {self.why}"
+
+
+def check(
+    quantity: str,
+    printed: str,
+    value: float,
+    *,
+    unit: str = "",
+    expect: str = "reproduced",
+    why: str = "",
+    pinned: str | None = None,
+) -> Check:
+    """Compare ``value`` with the ``printed`` string at the printed precision.
+
+    ``expect="differs"`` needs ``why`` and ``pinned``: the reproduced value, at the
+    printed precision, that the difference is documented with. The outcome is then
+    "differs" only if the value still rounds to ``pinned``.
+    """
+    printed = str(printed).strip()
+    shown = round_printed(float(value), decimals_of(printed))
+    if shown == printed:
+        outcome = "reproduced"
+    elif expect == "differs" and pinned is not None and shown != pinned:
+        outcome = "changed"
+    else:
+        outcome = "differs"
+    if expect == "differs" and not (why and pinned):
+        raise ValueError(f"{quantity}: an expected difference needs why= and pinned=")
+    return Check(
+        quantity, unit, printed, shown, outcome, expect, why if outcome != "reproduced" else ""
+    )
+
+
+def check_within(quantity: str, low: str, high: str, value: float, *, unit: str = "") -> Check:
+    """A value that the paper gives as a range ``[low, high]``."""
+    dec = max(decimals_of(low), decimals_of(high))
+    shown = round_printed(float(value), dec)
+    inside = float(low) <= float(shown) <= float(high)
+    return Check(
+        quantity,
+        unit,
+        f"{low} to {high}",
+        shown,
+        "reproduced" if inside else "differs",
+        "reproduced",
+        "" if inside else "outside the printed range",
+    )
+
+
+def no_data(quantity: str, printed: str, why: str, *, unit: str = "") -> Check:
+    """A check that waits for data the project does not have."""
+    return Check(quantity, unit, str(printed), "", "no data", "no data", why)
+
+
+def claim(quantity: str, holds: bool | None, why_if_no_data: str) -> Check:
+    """A qualitative claim of the paper ('e rises with speed'); ``None`` when there is no data."""
+    if holds is None:
+        return no_data(quantity, "stated", why_if_no_data)
+    return Check(
+        quantity,
+        "",
+        "stated",
+        "holds" if holds else "does not hold",
+        "reproduced" if holds else "differs",
+        "reproduced",
+        "" if holds else "see notebook",
+    )
+
+
+def table(checks: list[Check]) -> pd.DataFrame:
+    """The checks as a DataFrame with the columns of the notebooks' final table."""
+    rows = [
+        {
+            "quantity": c.quantity,
+            "unit": c.unit,
+            "printed": c.printed,
+            "reproduced": c.reproduced,
+            "status": c.outcome,
+            "why": c.why,
+            "expected": c.expected,
+        }
+        for c in checks
+    ]
+    return pd.DataFrame(rows, columns=[*COLUMNS, "expected"])
+
+
+def assert_expected(df: pd.DataFrame) -> None:
+    """Raise AssertionError naming every check whose outcome is not the expected one."""
+    bad = df[df["status"] != df["expected"]]
+    if len(bad):
+        lines = [
+            f"{r.quantity}: expected {r.expected}, got {r.status} ({r.reproduced} vs printed "
+            f"{r.printed})"
+            for r in bad.itertuples()
+        ]
+        raise AssertionError("unexpected result against the paper:\n" + "\n".join(lines))
+
+
+def save_checks(df: pd.DataFrame, notebook: str, directory: str | Path) -> Path:
+    """Write the checks of ``notebook`` to ``directory/checks/<notebook>.csv``."""
+    out = Path(directory) / "checks"
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / f"{notebook}.csv"
+    df.to_csv(path, index=False, lineterminator="\n")
+    return path
+
+
+def summary(frames: dict[str, pd.DataFrame]) -> pd.DataFrame:
+    """Counts per notebook: reproduced / differs / no data, and in all."""
+    rows = []
+    for name, df in frames.items():
+        counts = df["status"].value_counts()
+        rows.append(
+            {
+                "notebook": name,
+                "checks": len(df),
+                "reproduced": int(counts.get("reproduced", 0)),
+                "differs": int(counts.get("differs", 0)),
+                "no data": int(counts.get("no data", 0)),
+            }
+        )
+    out = pd.DataFrame(rows)
+    if len(out):
+        total = out.drop(columns="notebook").sum()
+        out.loc[len(out)] = {"notebook": "all", **{k: int(v) for k, v in total.items()}}
+    return out

@@ -1,0 +1,73 @@
+"""Figure helpers: one style, applied explicitly, and one saver for PNG + PDF + data CSV.
+
+Nothing here changes matplotlib's state on import. ``save_figure`` writes fixed
+metadata (no dates, no software versions) so that rebuilt figures are byte-identical.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib as mpl
+import pandas as pd
+
+from .paths import FIGURES
+
+__all__ = ["STYLE", "figures_dir", "save_figure", "style"]
+
+STYLE = {
+    "figure.figsize": (7.0, 4.2),
+    "figure.dpi": 100,
+    "savefig.dpi": 150,
+    "savefig.bbox": "tight",
+    "font.size": 10,
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+    "axes.spines.top": False,
+    "axes.spines.right": False,
+    "legend.frameon": False,
+    "lines.linewidth": 1.6,
+    "lines.markersize": 5,
+    "pdf.fonttype": 42,
+    "svg.hashsalt": "pedthrow",
+}
+
+_PNG_META = {"Software": None}
+_PDF_META = {"Creator": None, "Producer": None, "CreationDate": None, "ModDate": None}
+
+
+def style():
+    """Context manager applying the project's plot style (``with style(): ...``)."""
+    return mpl.rc_context(STYLE)
+
+
+def figures_dir(directory: str | Path | None = None) -> Path:
+    """Where figures go: ``directory`` if given and not empty, else ``figures/``."""
+    out = Path(directory) if directory else FIGURES
+    out.mkdir(parents=True, exist_ok=True)
+    return out
+
+
+def save_figure(fig, name: str, data: pd.DataFrame, directory: str | Path | None = None) -> Path:
+    """Save ``fig`` as ``name.png`` and ``name.pdf`` with ``data`` as ``name.csv`` beside them.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+    name : str
+        ``figN_<slug>`` after the paper's figure number.
+    data : pandas.DataFrame
+        The plotted values, written with 6 significant digits.
+    directory : path, optional
+        Defaults to the project's ``figures/``.
+
+    Returns
+    -------
+    Path of the PNG.
+    """
+    out = figures_dir(directory)
+    png = out / f"{name}.png"
+    fig.savefig(png, metadata=_PNG_META)
+    fig.savefig(out / f"{name}.pdf", metadata=_PDF_META)
+    data.to_csv(out / f"{name}.csv", index=False, float_format="%.6g", lineterminator="\n")
+    return png
