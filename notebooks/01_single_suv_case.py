@@ -1,0 +1,307 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: ipynb,py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: pedthrow (Python 3.11)
+#     language: python
+#     name: pedthrow
+# ---
+
+# %% [markdown]
+# # 01 · Single case: SUV, 50th-percentile male, 40 km/h (Table 1, Appendix A)
+#
+# **Paper section.** Brach (EVU 2016), *Comparison of Pedestrian Throw Model with Multibody
+# Results*: the sample match of one MADYMO run (Table 1) and its full spreadsheet (Appendix A).
+#
+# **Question.** Which coefficient of restitution $e$, impulse ratio $\mu = f_{pc}$ and
+# pedestrian–ground drag $f_p$ make the enhanced Han–Brach model give the MADYMO launch speed,
+# launch angle and throw distance? Run with them, does the model reproduce every row of
+# Appendix A?
+#
+# **Model.** Point-mass impact on the bonnet ($\gamma = 76.6°$ from the vertical) with the
+# braking impulse $P_B = -f_c m_c g\,t_0$ during contact ($t_0 = x_L / v_c$); ballistic flight
+# from the cg height; ground impact that removes $f_p$ times the vertical landing speed; slide
+# to rest at $f_p g$; the vehicle to rest at $a_2 g$. The fit is bounded least squares
+# ($0 \le e \le 1$, $\mu \ge 0$, $f_p > 0$) on residuals in m/s, degrees and metres, as in the
+# paper (`pedthrow.fit.fit_throw`).
+#
+# **Produces.** Table 1 reproduced; Appendix A row by row, three ways; the trajectory figure
+# `figures/fig1_suv_trajectory.{png,pdf,csv}` (the quantities of the paper's Figure 1); the
+# checks table `figures/checks/01_single_suv_case.csv`. Runs in a few seconds.
+
+# %% tags=["parameters"]
+vehicle: str = "SUV"  # vehicle preset from data/vehicles.csv
+pedestrian: str = "male50"  # pedestrian preset from data/pedestrians.csv (cg 0.959 m, Appendix A)
+speed_kmh: float = 40.0  # vehicle speed at first contact, km/h
+figures_dir: str = ""  # output folder for figures and checks; empty = the project's figures/
+
+# %%
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+from IPython.display import Markdown, display
+
+from pedthrow import checks, data, paths, plotting
+from pedthrow.fit import fit_throw
+from pedthrow.sheet import OUTPUT_ROWS, inputs_from_sheet, sheet_values
+from pedthrow.throw import contact_distance_from_braking_impulse, throw, trajectory, vehicle_path
+
+veh, ped = data.vehicle(vehicle), data.pedestrian(pedestrian)
+vehicle_speed = speed_kmh / 3.6  # m/s
+out_dir = plotting.figures_dir(figures_dir)
+paper_case = (vehicle, pedestrian, speed_kmh) == ("SUV", "male50", 40.0)
+madymo = pd.read_csv(paths.DATA / "madymo_hamacher2012.csv", comment="#")
+row = madymo[
+    (madymo.vehicle == vehicle) & (madymo.pedestrian == pedestrian) & (madymo.speed_kmh == speed_kmh)
+]
+have_madymo = len(row) == 1 and row.iloc[0][["launch_speed_m_per_s"]].notna().all()
+fixed = dict(
+    vehicle_speed=vehicle_speed,
+    vehicle_mass=veh.get("mass_kg"),
+    pedestrian_mass=ped.get("mass_kg"),
+    impact_angle=np.radians(veh.get("impact_angle_deg")),
+    launch_height=ped.get("cg_height_m"),
+    vehicle_decel=veh.get("decel_g"),
+    contact_distance=veh.get("contact_distance_m"),
+    uniform_distance=veh.get("uniform_distance_m"),
+)
+pd.Series({k: v for k, v in fixed.items()}, name="fixed inputs (SI)").to_frame()
+
+# %% [markdown]
+# ## Table 1: the least-squares match
+#
+# The MADYMO triple is the one row of `data/madymo_hamacher2012.csv` that has values (quoted in
+# Brach's Table 1). The fit starts from the analytic match and from a grid of points and keeps
+# the best (`FitResult.starts`).
+
+# %%
+if have_madymo:
+    target = row.iloc[0]
+    fit = fit_throw(
+        target.launch_speed_m_per_s,
+        target.launch_angle_deg,
+        target.throw_distance_m,
+        **fixed,
+    )
+    table1 = pd.DataFrame(
+        {
+            "launch speed, m/s": [target.launch_speed_m_per_s, fit.launch_speed],
+            "launch angle, deg": [target.launch_angle_deg, fit.launch_angle_deg],
+            "throw distance, m": [target.throw_distance_m, fit.throw_distance],
+        },
+        index=["MADYMO (Hamacher et al. 2012)", "impact model (pedthrow fit)"],
+    ).round(2)
+    display(table1)
+    display(
+        Markdown(
+            f"Fitted: **e = {fit.restitution:.3f}**, **f_pc = μ = {fit.impulse_ratio:.4f}**, "
+            f"**f_p = {fit.ground_drag:.4f}**; residual sum of squares {fit.residual_ssq:.4f}; "
+            f"active bounds: {', '.join(fit.active_bounds) or 'none'}; critical impulse ratio "
+            f"μ_c = {fit.critical_impulse_ratio:.3f} "
+            f"({'μ ≤ μ_c' if fit.below_critical else 'μ > μ_c'}); {fit.starts} starting points."
+        )
+    )
+else:
+    fit = None
+    display(Markdown(f"**No MADYMO values for {vehicle} / {pedestrian} / {speed_kmh:g} km/h** in "
+                     "`data/madymo_hamacher2012.csv`: nothing to fit."))
+
+# %% [markdown]
+# $e$ ends on its upper bound 1: no $e \le 1$ gives the MADYMO launch speed of 9.4 m/s, so the
+# fit trades launch speed against launch angle (both move with $\mu$, since
+# $\theta = \gamma - \arctan\mu$ in this model) and matches the throw distance exactly with $f_p$.
+# That is why the paper's Table 1 prints 9.3 m/s for the model against MADYMO's 9.4 m/s, and why
+# Appendix A prints θ = 17.47° rather than 17.50°.
+#
+# ## Appendix A, row by row
+#
+# Three runs of the same model:
+#
+# * **printed inputs**: the sheet's inputs as printed (μ = 1.67, f_p = 0.49, x_L = 1.11 m);
+# * **refit**: the fit above (the unrounded μ and f_p the sheet was computed with);
+# * **refit, x_L from P_B**: the sheet's printed P_B = −1333.70 N·s implies
+#   $x_L = -P_B v_c / (a_2 m_c g)$, slightly more than the printed 1.11 m; the fit repeated with it.
+
+# %%
+sheet_a = data.sheet("appendix_a")
+printed_inputs = inputs_from_sheet(sheet_a)
+runs = {"printed inputs": sheet_values(throw(**printed_inputs))}
+printed_pb = next(float(r["printed"]) for r in sheet_a if r["key"] == "braking_impulse")
+x_l_from_pb = float(
+    contact_distance_from_braking_impulse(
+        printed_pb, printed_inputs["vehicle_speed"], printed_inputs["vehicle_mass"],
+        printed_inputs["vehicle_decel"], printed_inputs["gravity"],
+    )
+)
+if paper_case and fit is not None:
+    runs["refit"] = sheet_values(fit.result)
+    fit_pb = fit_throw(
+        target.launch_speed_m_per_s, target.launch_angle_deg, target.throw_distance_m,
+        **{**fixed, "contact_distance": x_l_from_pb},
+    )
+    runs["refit, x_L from P_B"] = sheet_values(fit_pb.result)
+compare = pd.DataFrame(
+    [
+        {
+            "row": r["symbol"],
+            "description": r["description"],
+            "printed": r["printed"],
+            **{name: data.round_printed(v[r["key"]], data.decimals_of(r["printed"]))
+               for name, v in runs.items()},
+            "documented difference (printed inputs)": r["reason"],
+        }
+        for r in sheet_a
+        if r["section"] == "output"
+    ]
+)
+display(Markdown(f"x_L implied by the printed P_B: **{x_l_from_pb:.4f} m** (printed 1.11 m)."))
+compare
+
+# %% [markdown]
+# **Reading the table.** With the refit and the contact distance implied by the printed
+# $P_B$, every pedestrian row and $P_B$ match the sheet. The four rows that still differ,
+# $v'_{c0}$, $s_2$, $s_{veh}$ and $d$, all follow from the vehicle's speed after contact:
+# impulse-momentum gives 9.93 m/s, the sheet prints 9.95 m/s (with 9.95 m/s the sheet's own
+# $s_2 = v'^2/(2 a_2 g) = 6.31$ m follows). The $x$-momentum balance
+# $m_c v'_c = m_c v_c + P_B - m_p V_{px}$ with the sheet's own $P_B$ and launch velocity gives
+# 9.93 m/s, so the sheet's 9.95 m/s cannot come from these equations; the sheet's formula for
+# that row is not printed. Appendix B, which has no braking, reproduces its $v'_{c0}$.
+
+# %%
+m_c, m_p = printed_inputs["vehicle_mass"], printed_inputs["pedestrian_mass"]
+v_p = float(next(r["printed"] for r in sheet_a if r["key"] == "launch_speed"))
+theta = np.radians(float(next(r["printed"] for r in sheet_a if r["key"] == "launch_angle_deg")))
+momentum_vehicle_speed = (m_c * printed_inputs["vehicle_speed"] + printed_pb
+                          - m_p * v_p * np.cos(theta)) / m_c
+display(Markdown(f"Vehicle speed after contact from the x-momentum balance with the sheet's own "
+                 f"P_B and launch: **{momentum_vehicle_speed:.3f} m/s** (sheet: 9.95 m/s)."))
+
+# %% [markdown]
+# ## The trajectory (the quantities of the paper's Figure 1)
+#
+# The pedestrian's path from first contact to rest and the vehicle's front, from the fitted case
+# (`pedthrow.throw.trajectory`, `pedthrow.throw.vehicle_path`). The contact phase is drawn as
+# the pedestrian carried at launch height over $x_L$: the point-mass model does not resolve it.
+
+# %%
+case = fit.result if fit is not None else throw(**printed_inputs)
+ped_path, veh_path = trajectory(case), vehicle_path(case)
+with plotting.style():
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7.0, 6.0), constrained_layout=True)
+    for phase, colour in (("contact", "0.5"), ("flight", "C0"), ("slide", "C1")):
+        sel = ped_path["phase"] == phase
+        ax1.plot(ped_path["x"][sel], ped_path["y"][sel], color=colour, label=f"pedestrian: {phase}")
+    ax1.plot([float(case.vehicle_travel)], [0.0], "s", color="C3", label="vehicle at rest")
+    ax1.set(xlabel="x, m (from first contact)", ylabel="height of pedestrian cg, m",
+            title=f"{vehicle}, {pedestrian}, {speed_kmh:g} km/h: "
+                  f"$s_p$ = {float(case.throw_distance):.2f} m, d = {float(case.rest_gap):.2f} m")
+    ax1.legend(loc="upper right")
+    ax2.plot(ped_path["t"], ped_path["x"], color="C0", label="pedestrian")
+    ax2.plot(veh_path["t"], veh_path["x"], color="C3", label="vehicle front")
+    ax2.set(xlabel="time from first contact, s", ylabel="x, m")
+    ax2.legend(loc="lower right")
+    fig_data = pd.concat([
+        pd.DataFrame({"body": "pedestrian", "phase": ped_path["phase"], "t_s": ped_path["t"],
+                      "x_m": ped_path["x"], "y_m": ped_path["y"]}),
+        pd.DataFrame({"body": "vehicle", "phase": "", "t_s": veh_path["t"], "x_m": veh_path["x"],
+                      "y_m": 0.0}),
+    ])
+    plotting.save_figure(fig, "fig1_suv_trajectory", fig_data, out_dir)
+    plt.show()
+ahead = veh_path["x"] > np.interp(veh_path["t"], ped_path["t"], ped_path["x"]) + 1e-9
+if ahead.any():
+    display(Markdown(
+        f"The pedestrian leaves with a horizontal speed of "
+        f"{float(case.impact.pedestrian_vx):.2f} m/s, less than the vehicle's "
+        f"{float(case.vehicle_speed_after):.2f} m/s: the vehicle's front passes under the airborne "
+        f"pedestrian from t = {veh_path['t'][ahead].min():.2f} s to "
+        f"{veh_path['t'][ahead].max():.2f} s. The model, like the paper, assumes no further "
+        "contact after launch."
+    ))
+
+# %% [markdown]
+# ## Checks against the paper
+#
+# Each printed number is compared at its printed precision. "differs" rows state why and are
+# pinned to the reproduced value (`pedthrow.checks`): the assertion below fails if a check's
+# outcome changes. For any other case than the paper's, there is nothing to check.
+
+# %%
+rows = []
+if paper_case and fit is not None:
+    t1 = pd.read_csv(paths.PUBLISHED / "table1.csv", comment="#").set_index("model")
+    model = t1.loc["Impact model"]
+    rows += [
+        checks.check("Table 1: e", "1.00", fit.restitution),
+        checks.check("Table 1: f_pc", "1.67", fit.impulse_ratio),
+        checks.check("Table 1: f_p", "0.49", fit.ground_drag),
+        checks.check("Table 1: model launch speed", f"{model.launch_speed_m_per_s}",
+                     fit.launch_speed, unit="m/s"),
+        checks.check("Table 1: model launch angle", f"{model.launch_angle_deg}",
+                     fit.launch_angle_deg, unit="deg"),
+        checks.check("Table 1: model throw distance", f"{model.throw_distance_m}",
+                     fit.throw_distance, unit="m"),
+        checks.claim("fitted μ at or below the critical impulse ratio", fit.below_critical, ""),
+    ]
+    for r in sheet_a:
+        if r["section"] != "output":
+            continue
+        value = runs["printed inputs"][r["key"]]
+        if r["status"] == "differs":
+            rows.append(checks.check(f"Appendix A {r['symbol']} (printed inputs)", r["printed"],
+                                     value, unit=r["unit"], expect="differs", why=r["reason"],
+                                     pinned=r["reproduced"]))
+        else:
+            rows.append(checks.check(f"Appendix A {r['symbol']} (printed inputs)", r["printed"],
+                                     value, unit=r["unit"]))
+    vehicle_rows = {
+        "vehicle_speed_after": "9.93", "vehicle_braking_distance": "6.29",
+        "vehicle_travel": "7.40", "rest_gap": "-5.00",
+    }
+    for r in sheet_a:
+        if r["section"] != "output" or r["key"] == "braking_impulse":
+            continue  # P_B matches by construction once x_L comes from it
+        value = runs["refit, x_L from P_B"][r["key"]]
+        if r["key"] in vehicle_rows:
+            rows.append(checks.check(
+                f"Appendix A {r['symbol']} (refit, x_L from P_B)", r["printed"], value,
+                unit=r["unit"], expect="differs", pinned=vehicle_rows[r["key"]],
+                why="the vehicle's speed after contact: 9.93 m/s from momentum balance, 9.95 printed"))
+        else:
+            rows.append(checks.check(f"Appendix A {r['symbol']} (refit, x_L from P_B)",
+                                     r["printed"], value, unit=r["unit"]))
+    text = {r["quantity"]: r for r in data.read_csv(paths.PUBLISHED / "text_values.csv")
+            if r["case"] == "SUV + 50th male"}
+    rows += [
+        checks.check("text: range R", text["range"]["printed"], fit_pb.result.range, unit="m"),
+        checks.check("text: slide distance s", text["slide_distance"]["printed"],
+                     fit_pb.result.slide_distance, unit="m", expect="differs", pinned="4.1",
+                     why="the text's 4.2 m disagrees with the sheet's own 4.13 m, which rounds to 4.1"),
+        checks.check("text: rest gap d", text["rest_gap"]["printed"], fit_pb.result.rest_gap,
+                     unit="m", expect="differs", pinned="-5.00",
+                     why="follows from the vehicle's speed after contact (see v'c0)"),
+    ]
+else:
+    rows.append(checks.no_data("checks against the paper", "-", "not the paper's case"))
+check_table = checks.table(rows)
+checks.save_checks(check_table, "01_single_suv_case", out_dir)
+summary = check_table["status"].value_counts().to_dict()
+display(Markdown(f"**{len(check_table)} checks**: " + ", ".join(f"{v} {k}" for k, v in summary.items())))
+check_table.drop(columns="expected")
+
+# %%
+checks.assert_expected(check_table)
+
+# %% [markdown]
+# ## Try it
+#
+# * Set `speed_kmh = 30.0` (e.g. `make run NB=01 PARAMS='-p speed_kmh 30'`): there is no MADYMO
+#   value for 30 km/h, so the notebook has nothing to fit or check, and says so.
+# * Set `pedestrian = "male50-text"` (the text's cg height 0.8438 m instead of Appendix A's
+#   0.959 m): no MADYMO row matches, which shows which height the paper's fit used.
+# * In `pedthrow case --sheet A --impulse-ratio 2.1`, push μ past the critical ratio μ_c = 2.02
+#   and watch the launch angle fall below 16°.
