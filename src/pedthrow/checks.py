@@ -22,6 +22,7 @@ __all__ = [
     "check",
     "check_within",
     "claim",
+    "madymo_claims",
     "no_data",
     "save_checks",
     "summary",
@@ -169,4 +170,46 @@ def summary(frames: dict[str, pd.DataFrame]) -> pd.DataFrame:
     if len(out):
         total = out.drop(columns="notebook").sum()
         out.loc[len(out)] = {"notebook": "all", **{k: int(v) for k, v in total.items()}}
+    return out
+
+
+def _monotonic(results: pd.DataFrame, column: str, sign: int) -> bool | None:
+    fitted = results[results["status"] == "fitted"]
+    if fitted.empty:
+        return None
+    verdicts = []
+    for _, group in fitted.groupby("pedestrian"):
+        values = group.sort_values("speed_kmh")[column].to_numpy()
+        if len(values) < 2:
+            continue
+        verdicts.append(bool((sign * (values[1:] - values[:-1]) > 0).all()))
+    return all(verdicts) if verdicts else None
+
+
+def madymo_claims(results: pd.DataFrame, what: str) -> list[Check]:
+    """The paper's statements about its MADYMO fits, checked on ``fit_cases`` results.
+
+    'e rises and f_pc falls with speed; the percentage loss falls; f_p averages 0.42;
+    μ stays at or below critical; all matches were exact'. Each is "no data" while no
+    case of ``results`` has been fitted.
+    """
+    fitted = results[results["status"] == "fitted"]
+    missing = f"no MADYMO values for {what} in data/madymo_hamacher2012.csv"
+    out = [
+        claim("e rises with speed (each pedestrian)", _monotonic(results, "restitution", +1), missing),
+        claim("f_pc falls with speed (each pedestrian)", _monotonic(results, "impulse_ratio", -1),
+              missing),
+        claim("percentage KE loss falls with speed", _monotonic(results, "ke_loss_percent", -1),
+              missing),
+        claim("μ at or below the critical impulse ratio",
+              None if fitted.empty
+              else bool((fitted.impulse_ratio <= fitted.critical_impulse_ratio + 1e-12).all()),
+              missing),
+        claim("all matches exact (sum of squares zero)",
+              None if fitted.empty else bool(fitted.exact.all()), missing),
+    ]
+    if fitted.empty:
+        out.append(no_data("mean f_p over the fits", "0.42", missing))
+    else:
+        out.append(check("mean f_p over the fits", "0.42", float(fitted.ground_drag.mean())))
     return out

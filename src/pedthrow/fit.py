@@ -29,6 +29,7 @@ __all__ = [
     "RestitutionSolution",
     "fit_cases",
     "fit_throw",
+    "restitution_series",
     "round_trip",
     "solve_restitution",
 ]
@@ -575,4 +576,55 @@ def round_trip(speeds, *, restitution, impulse_ratio, ground_drag, **fixed):
                 "residual_ssq": fit.residual_ssq,
             }
         )
+    return pd.DataFrame(rows)
+
+
+def restitution_series(
+    speeds,
+    target_distances,
+    *,
+    vehicle_mass,
+    pedestrian_mass,
+    impact_angle,
+    impulse_ratio,
+    ground_drag,
+    launch_height,
+    vehicle_decel,
+    contact_distance=0.0,
+    contact_time=None,
+    uniform_distance=0.0,
+    gravity=GRAVITY,
+    contact_decel=None,
+    lower=0.0,
+):
+    """:func:`solve_restitution` at each speed, for a target throw distance at each speed.
+
+    ``speeds`` in m/s and ``target_distances`` in m (e.g. from a Type I formula). With
+    ``contact_time`` (s) the contact distance grows with speed, ``x_L = v_c t_0``; otherwise
+    ``contact_distance`` is used at every speed. Returns a DataFrame with ``speed_kmh``,
+    ``target_distance``, ``restitution`` (NaN where unreachable), ``physical``,
+    ``contact_distance``, ``ke_loss_percent``, ``throw_distance``, ``launch_angle_deg``.
+    """
+    import pandas as pd
+
+    rows = []
+    speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
+    targets = np.broadcast_to(np.asarray(target_distances, dtype=float), speeds.shape)
+    for v, target in zip(speeds, targets, strict=True):
+        x_l = v * contact_time if contact_time is not None else contact_distance
+        sol = solve_restitution(
+            target, vehicle_speed=v, vehicle_mass=vehicle_mass, pedestrian_mass=pedestrian_mass,
+            impact_angle=impact_angle, impulse_ratio=impulse_ratio, ground_drag=ground_drag,
+            launch_height=launch_height, vehicle_decel=vehicle_decel, contact_distance=x_l,
+            uniform_distance=uniform_distance, gravity=gravity, contact_decel=contact_decel,
+            lower=lower,
+        )
+        res = sol.result
+        rows.append({
+            "speed_kmh": v * 3.6, "target_distance": target, "restitution": sol.restitution,
+            "physical": sol.physical, "contact_distance": x_l,
+            "ke_loss_percent": float(res.ke_loss_percent) if res is not None else np.nan,
+            "throw_distance": float(res.throw_distance) if res is not None else np.nan,
+            "launch_angle_deg": float(np.degrees(res.launch_angle)) if res is not None else np.nan,
+        })
     return pd.DataFrame(rows)

@@ -1,0 +1,273 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: ipynb,py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: pedthrow (Python 3.11)
+#     language: python
+#     name: pedthrow
+# ---
+
+# %% [markdown]
+# # 04 · OneBox and a 6-year-old child against Toor–Araszewski (Figure 8, Appendix B)
+#
+# **Paper section.** Brach (EVU 2016), *Analysis of the Trend of Restitution Using
+# Experimental Throw Data*, and Appendix B.
+#
+# **Question.** "For a range of speeds, what coefficients of restitution, $e$, are necessary
+# for the collision of a OneBox vehicle and a 6 year-old child to attain the empirical throw
+# distances given by Equation 8?" ($v_c = 2.29\,s_p^{0.6147}$, Toor & Araszewski.)
+#
+# **Model.** OneBox ($m_c$ = 2350 kg) and child ($m_p$ = 23.0 kg, cg 0.666 m), $f_p = 0.6$,
+# $\mu = 0$, vehicle deceleration 0.70 g (Appendix B). The launch surface is the grille at
+# $\gamma$ = 0° or 10° from the vertical. At each speed from 20 to 50 km/h, $e$ is solved so
+# that the model's throw distance equals Eq 8's (`pedthrow.fit.restitution_series`, Brent's
+# method).
+#
+# **The 10° case.** Appendix B (0°) has $x_L = 0$ and no braking during contact. Read that
+# way, 0° reproduces the paper, but 10° does not. This notebook tests a reconstruction:
+# for 10°, the vehicle brakes during a contact of fixed duration $t_0$ ($x_L = v_c t_0$), as
+# Appendix A's sheet does ($t_0 = x_L/v_c \approx 0.1$ s there).
+#
+# **Produces.** `figures/fig8_onebox_toor.{png,pdf,csv}`; Appendix B row by row; the checks
+# table `figures/checks/04_onebox_toor.csv`. Runs in a few seconds.
+
+# %% tags=["parameters"]
+vehicle: str = "OneBox"  # vehicle preset from data/vehicles.csv (grille gamma = 0, Appendix B)
+pedestrian: str = "child6"  # pedestrian preset from data/pedestrians.csv
+speeds_kmh: list = [20.0, 25.0, 30.0, 35.0, 40.0, 45.0, 50.0]  # speeds of the series, km/h
+grille_angles_deg: list = [0.0, 10.0]  # launch-surface slopes from the vertical, deg
+ground_drag: float = 0.6  # f_p, pedestrian-ground drag (text and Appendix B)
+impulse_ratio: float = 0.0  # mu = f_pc (text: 'approximately zero for all results')
+reconstruction_contact_time_s: float = 0.1  # t_0 of the 10-degree reconstruction, s
+scan_contact_times_s: list = [0.090, 0.105, 0.0001]  # start, stop, step of the t_0 scan, s
+figures_dir: str = ""  # output folder for figures and checks; empty = the project's figures/
+
+# %%
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+from IPython.display import Markdown, display
+
+from pedthrow import checks, data, paths, plotting
+from pedthrow.fit import restitution_series, solve_restitution
+from pedthrow.formulas import toor_araszewski_distance
+from pedthrow.sheet import OUTPUT_ROWS, inputs_from_sheet, sheet_values
+from pedthrow.throw import throw
+
+veh, ped = data.vehicle(vehicle), data.pedestrian(pedestrian)
+out_dir = plotting.figures_dir(figures_dir)
+speeds = np.asarray(speeds_kmh, dtype=float) / 3.6  # m/s
+toor = toor_araszewski_distance(speeds)  # Eq 8 throw distance at each speed, m
+fixed = dict(
+    vehicle_mass=veh.get("mass_kg"), pedestrian_mass=ped.get("mass_kg"),
+    impulse_ratio=impulse_ratio, ground_drag=ground_drag, launch_height=ped.get("cg_height_m"),
+    vehicle_decel=veh.get("decel_g"),
+)
+t0_grid = np.arange(*scan_contact_times_s)
+text = pd.read_csv(paths.PUBLISHED / "text_values.csv", comment="#", dtype=str)
+text = text[text.case == "OneBox + child Toor fit"]
+
+
+def printed(quantity, speed, slope):
+    """A value printed in the text for this section, as its string."""
+    sel = text[(text.quantity == quantity) & (text.speed_kmh == f"{speed:g}")
+               & (text.slope_deg == f"{slope:g}")]
+    return sel.printed.iloc[0]
+
+
+pd.DataFrame({"speed, km/h": speeds_kmh, "Eq 8 throw distance, m": toor.round(3)})
+
+# %% [markdown]
+# ## The straightforward reading: no contact distance, no braking during contact
+#
+# For 10°, $e$ must fall below zero at the higher speeds, which is unphysical: the solver is
+# allowed to extrapolate below 0 (`lower=-0.5`) only to show how far below.
+
+# %%
+series = {}
+for angle in grille_angles_deg:
+    series[f"{angle:g} deg, x_L = 0"] = restitution_series(
+        speeds, toor, impact_angle=np.radians(angle), contact_distance=0.0, lower=-0.5, **fixed)
+straight = pd.concat({k: v for k, v in series.items()}, names=["series"]).reset_index(level=0)
+straight[["series", "speed_kmh", "restitution", "physical", "ke_loss_percent", "launch_angle_deg"]].round(4)
+
+# %% [markdown]
+# ## The 10° case: braking during a contact of fixed duration
+#
+# Appendix A's sheet brakes during contact: $P_B = -a_2 m_c g\,t_0$ with $t_0 = x_L/v_c$ =
+# 0.09997 s. If the 10° runs used the same braking over a contact of about 0.1 s, the
+# restitution needed at each speed rises (braking takes speed from the vehicle before launch).
+# The scan below solves the 20 and 50 km/h endpoints for each $t_0$ and asks which $t_0$
+# reproduces all four printed 10° values at their printed precision.
+
+# %%
+angle10 = np.radians(10.0)
+ends = np.array([speeds_kmh[0], speeds_kmh[-1]]) / 3.6
+scan = []
+for t0 in t0_grid:
+    r = restitution_series(ends, toor_araszewski_distance(ends), impact_angle=angle10,
+                           contact_time=t0, lower=-0.5, **fixed)
+    scan.append({"t0_s": t0, "e_20": r.restitution.iloc[0], "e_50": r.restitution.iloc[1],
+                 "ke_20": r.ke_loss_percent.iloc[0], "ke_50": r.ke_loss_percent.iloc[1]})
+scan = pd.DataFrame(scan)
+targets = {"e_20": printed("restitution", 20, 10), "e_50": printed("restitution", 50, 10),
+           "ke_20": printed("ke_loss_percent", 20, 10), "ke_50": printed("ke_loss_percent", 50, 10)}
+for col, p in targets.items():
+    scan[f"{col} ok"] = [data.round_printed(x, data.decimals_of(p)) == p for x in scan[col]]
+scan["all four"] = scan[[f"{c} ok" for c in targets]].all(axis=1)
+window = scan[scan["all four"]]
+if len(window):
+    t_lo, t_hi = window.t0_s.min(), window.t0_s.max()
+    display(Markdown(
+        f"**Every t_0 from {t_lo:.4f} s to {t_hi:.4f} s** (scan step "
+        f"{scan_contact_times_s[2]:g} s) reproduces all four printed 10° values "
+        f"(e {targets['e_20']} → {targets['e_50']}, KE loss {targets['ke_20']} → "
+        f"{targets['ke_50']} %). Appendix A's t_0 = 0.09997 s lies just above this window."))
+else:
+    t_lo = t_hi = np.nan
+    display(Markdown("**No t_0 in the scan reproduces all four printed 10° values.**"))
+scan.iloc[::10].round(4)
+
+# %%
+recon = restitution_series(speeds, toor, impact_angle=angle10,
+                           contact_time=reconstruction_contact_time_s, **fixed)
+series[f"10 deg, braking over t_0 = {reconstruction_contact_time_s:g} s"] = recon
+recon.round(4)
+
+# %% [markdown]
+# **Evidence and limits of the reconstruction.** The printed 0° values need $x_L = 0$ (as
+# Appendix B shows); the printed 10° values need braking during a contact of
+# $t_0 \approx 0.097$–$0.0998$ s. No single convention gives both series: with the same
+# contact time, 0° would need a larger $e$ than printed (the table below). That Brach's 10° runs
+# braked during a ~0.1 s contact is an inference from his numbers, not something the paper
+# states.
+
+# %%
+same_t0_for_0deg = restitution_series(
+    ends, toor_araszewski_distance(ends), impact_angle=0.0,
+    contact_time=reconstruction_contact_time_s, **fixed)
+same_t0_for_0deg[["speed_kmh", "restitution", "ke_loss_percent"]].round(4)
+
+# %% [markdown]
+# ## Figure 8
+
+# %%
+styles = {0: ("C0", "-", "o"), 1: ("C1", "--", "s"), 2: ("C2", "-", "^")}
+with plotting.style():
+    fig, (ax_s, ax_k, ax_e) = plt.subplots(1, 3, figsize=(12.0, 4.0), constrained_layout=True)
+    fine = np.linspace(speeds.min(), speeds.max(), 100)
+    ax_s.plot(fine * 3.6, toor_araszewski_distance(fine), color="k", lw=1,
+              label="Toor–Araszewski, Eq 8")
+    for i, (name, s) in enumerate(series.items()):
+        colour, ls, marker = styles[i % 3]
+        ok = s.physical.to_numpy(bool)
+        ax_s.plot(s.speed_kmh[ok], s.throw_distance[ok], marker, color=colour, label=name, ms=4)
+        ax_k.plot(s.speed_kmh[ok], s.ke_loss_percent[ok], marker=marker, ls=ls, color=colour,
+                  label=name)
+        ax_e.plot(s.speed_kmh, s.restitution, ls=ls, color=colour, lw=1)
+        ax_e.plot(s.speed_kmh[ok], s.restitution[ok], marker, color=colour, label=name)
+        if (~ok).any():
+            ax_e.plot(s.speed_kmh[~ok], s.restitution[~ok], marker, mfc="white", color=colour,
+                      label=f"{name}: e < 0, unphysical")
+    ax_e.axhline(0.0, color="0.4", lw=0.8)
+    ax_s.set(xlabel="vehicle speed, km/h", ylabel="throw distance $s_p$, m")
+    ax_k.set(xlabel="vehicle speed, km/h", ylabel="impact KE loss, % of vehicle KE")
+    ax_e.set(xlabel="vehicle speed, km/h", ylabel="coefficient of restitution e")
+    ax_s.legend(loc="upper left", fontsize=7)
+    ax_e.legend(loc="upper right", fontsize=7)
+    fig.suptitle("Figure 8: OneBox–child collision matched to the Toor–Araszewski throw distance")
+    fig_data = pd.concat(series, names=["series"]).reset_index(level=0)
+    plotting.save_figure(fig, "fig8_onebox_toor", fig_data, out_dir)
+    plt.show()
+
+# %% [markdown]
+# ## Appendix B, row by row
+#
+# The sheet's printed inputs (e = 0.069), and the model at the unrounded $e$ solved for 50 km/h
+# at 0°. The documented difference is in `data/published/appendix_b.csv`.
+
+# %%
+sheet_b = data.sheet("appendix_b")
+b_inputs = inputs_from_sheet(sheet_b)
+solved_50 = solve_restitution(
+    float(toor_araszewski_distance(b_inputs["vehicle_speed"])), vehicle_speed=b_inputs["vehicle_speed"],
+    impact_angle=b_inputs["impact_angle"], contact_distance=b_inputs["contact_distance"], **fixed)
+runs = {"printed inputs": sheet_values(throw(**b_inputs)),
+        f"e solved ({solved_50.restitution:.5f})": sheet_values(solved_50.result)}
+pd.DataFrame([
+    {"row": r["symbol"], "description": r["description"], "printed": r["printed"],
+     **{n: data.round_printed(v[r["key"]], data.decimals_of(r["printed"])) for n, v in runs.items()},
+     "documented difference": r["reason"]}
+    for r in sheet_b if r["section"] == "output"
+])
+
+# %% [markdown]
+# ## Checks against the paper
+
+# %%
+rows = []
+by = {name: s.set_index("speed_kmh") for name, s in series.items()}
+zero, ten = by["0 deg, x_L = 0"], by["10 deg, x_L = 0"]
+rec = by[f"10 deg, braking over t_0 = {reconstruction_contact_time_s:g} s"]
+for speed in (20, 50):
+    rows.append(checks.check(f"e at {speed} km/h, 0°", printed("restitution", speed, 0),
+                             zero.restitution[speed]))
+    rows.append(checks.check(f"KE loss at {speed} km/h, 0°", printed("ke_loss_percent", speed, 0),
+                             zero.ke_loss_percent[speed], unit="%"))
+rows += [
+    checks.check("e at 20 km/h, 10°, x_L = 0", printed("restitution", 20, 10),
+                 ten.restitution[20], expect="differs", pinned="0.138",
+                 why="without braking during contact 10° needs a smaller e"),
+    checks.check("e at 50 km/h, 10°, x_L = 0", printed("restitution", 50, 10),
+                 ten.restitution[50], expect="differs", pinned="-0.003",
+                 why="without braking during contact 10° would need e < 0 (unphysical)"),
+    checks.check(f"e at 20 km/h, 10°, t_0 = {reconstruction_contact_time_s:g} s",
+                 printed("restitution", 20, 10), rec.restitution[20], expect="differs",
+                 pinned="0.176", why="t_0 = 0.1 s is just above the window that gives 0.175"),
+    checks.check(f"e at 50 km/h, 10°, t_0 = {reconstruction_contact_time_s:g} s",
+                 printed("restitution", 50, 10), rec.restitution[50]),
+    checks.check(f"KE loss at 20 km/h, 10°, t_0 = {reconstruction_contact_time_s:g} s",
+                 printed("ke_loss_percent", 20, 10), rec.ke_loss_percent[20], unit="%"),
+    checks.check(f"KE loss at 50 km/h, 10°, t_0 = {reconstruction_contact_time_s:g} s",
+                 printed("ke_loss_percent", 50, 10), rec.ke_loss_percent[50], unit="%"),
+    checks.claim("some t_0 reproduces all four printed 10° values", bool(len(window)), ""),
+    checks.claim("e decreases with speed (0° and 10° reconstruction)",
+                 bool((np.diff(zero.restitution) < 0).all() and (np.diff(rec.restitution) < 0).all()),
+                 ""),
+    checks.claim("KE loss % increases with speed (0° and 10° reconstruction)",
+                 bool((np.diff(zero.ke_loss_percent) > 0).all()
+                      and (np.diff(rec.ke_loss_percent) > 0).all()), ""),
+    checks.check_within("launch angle at 10° (μ = 0) vs MADYMO's 9.7°–10.4°", "9.7", "10.4",
+                        rec.launch_angle_deg.iloc[0], unit="deg"),
+]
+for r in sheet_b:
+    if r["section"] != "output":
+        continue
+    kw = dict(unit=r["unit"])
+    if r["status"] == "differs":
+        kw.update(expect="differs", why=r["reason"], pinned=r["reproduced"])
+    rows.append(checks.check(f"Appendix B {r['symbol']} (printed inputs)", r["printed"],
+                             runs["printed inputs"][r["key"]], **kw))
+rows.append(checks.check("Appendix B e (solved at 50 km/h, 0°)", "0.069", solved_50.restitution))
+check_table = checks.table(rows)
+checks.save_checks(check_table, "04_onebox_toor", out_dir)
+summary = check_table["status"].value_counts().to_dict()
+display(Markdown(f"**{len(check_table)} checks**: " + ", ".join(f"{v} {k}" for k, v in summary.items())))
+check_table.drop(columns="expected")
+
+# %%
+checks.assert_expected(check_table)
+
+# %% [markdown]
+# ## Try it
+#
+# * Raise `impulse_ratio` to 0.1: the launch angle at 10° drops to $10° - \arctan 0.1 = 4.3°$,
+#   outside MADYMO's 9.7°–10.4°. Which $e$ does Toor–Araszewski then need?
+# * Set `ground_drag` to 0.45: the throw distance needs more restitution. At which speeds can
+#   $e \le 1$ still match Eq 8?
+# * Change `scan_contact_times_s` to `[0.0, 0.2, 0.005]`: how quickly do the 20 and 50 km/h
+#   restitutions move with the contact time, and which printed value pins $t_0$ most tightly?
