@@ -41,6 +41,8 @@ def _to_ipynb(py: Path, kernel: str):
         "language": "python",
     }
     nb.metadata.setdefault("jupytext", {})["formats"] = "ipynb,py:percent"
+    for i, cell in enumerate(nb.cells):
+        cell["id"] = f"cell-{i:03d}"  # stable ids: jupytext would draw random ones
     return nb
 
 
