@@ -47,7 +47,7 @@ from IPython.display import Markdown, display
 
 from pedthrow import checks, data, paths, plotting
 from pedthrow.fit import fit_throw
-from pedthrow.sheet import OUTPUT_ROWS, inputs_from_sheet, sheet_values
+from pedthrow.sheet import inputs_from_sheet, sheet_values
 from pedthrow.throw import contact_distance_from_braking_impulse, throw, trajectory, vehicle_path
 
 veh, ped = data.vehicle(vehicle), data.pedestrian(pedestrian)
@@ -56,7 +56,9 @@ out_dir = plotting.figures_dir(figures_dir)
 paper_case = (vehicle, pedestrian, speed_kmh) == ("SUV", "male50", 40.0)
 madymo = pd.read_csv(paths.DATA / "madymo_hamacher2012.csv", comment="#")
 row = madymo[
-    (madymo.vehicle == vehicle) & (madymo.pedestrian == pedestrian) & (madymo.speed_kmh == speed_kmh)
+    (madymo.vehicle == vehicle)
+    & (madymo.pedestrian == pedestrian)
+    & (madymo.speed_kmh == speed_kmh)
 ]
 have_madymo = len(row) == 1 and row.iloc[0][["launch_speed_m_per_s"]].notna().all()
 fixed = dict(
@@ -107,8 +109,12 @@ if have_madymo:
     )
 else:
     fit = None
-    display(Markdown(f"**No MADYMO values for {vehicle} / {pedestrian} / {speed_kmh:g} km/h** in "
-                     "`data/madymo_hamacher2012.csv`: nothing to fit."))
+    display(
+        Markdown(
+            f"**No MADYMO values for {vehicle} / {pedestrian} / {speed_kmh:g} km/h** in "
+            "`data/madymo_hamacher2012.csv`: nothing to fit."
+        )
+    )
 
 # %% [markdown]
 # $e$ ends on its upper bound 1: no $e \le 1$ gives the MADYMO launch speed of 9.4 m/s, so the
@@ -133,14 +139,19 @@ runs = {"printed inputs": sheet_values(throw(**printed_inputs))}
 printed_pb = next(float(r["printed"]) for r in sheet_a if r["key"] == "braking_impulse")
 x_l_from_pb = float(
     contact_distance_from_braking_impulse(
-        printed_pb, printed_inputs["vehicle_speed"], printed_inputs["vehicle_mass"],
-        printed_inputs["vehicle_decel"], printed_inputs["gravity"],
+        printed_pb,
+        printed_inputs["vehicle_speed"],
+        printed_inputs["vehicle_mass"],
+        printed_inputs["vehicle_decel"],
+        printed_inputs["gravity"],
     )
 )
 if paper_case and fit is not None:
     runs["refit"] = sheet_values(fit.result)
     fit_pb = fit_throw(
-        target.launch_speed_m_per_s, target.launch_angle_deg, target.throw_distance_m,
+        target.launch_speed_m_per_s,
+        target.launch_angle_deg,
+        target.throw_distance_m,
         **{**fixed, "contact_distance": x_l_from_pb},
     )
     runs["refit, x_L from P_B"] = sheet_values(fit_pb.result)
@@ -150,8 +161,10 @@ compare = pd.DataFrame(
             "row": r["symbol"],
             "description": r["description"],
             "printed": r["printed"],
-            **{name: data.round_printed(v[r["key"]], data.decimals_of(r["printed"]))
-               for name, v in runs.items()},
+            **{
+                name: data.round_printed(v[r["key"]], data.decimals_of(r["printed"]))
+                for name, v in runs.items()
+            },
             "documented difference (printed inputs)": r["reason"],
         }
         for r in sheet_a
@@ -175,10 +188,15 @@ compare
 m_c, m_p = printed_inputs["vehicle_mass"], printed_inputs["pedestrian_mass"]
 v_p = float(next(r["printed"] for r in sheet_a if r["key"] == "launch_speed"))
 theta = np.radians(float(next(r["printed"] for r in sheet_a if r["key"] == "launch_angle_deg")))
-momentum_vehicle_speed = (m_c * printed_inputs["vehicle_speed"] + printed_pb
-                          - m_p * v_p * np.cos(theta)) / m_c
-display(Markdown(f"Vehicle speed after contact from the x-momentum balance with the sheet's own "
-                 f"P_B and launch: **{momentum_vehicle_speed:.3f} m/s** (sheet: 9.95 m/s)."))
+momentum_vehicle_speed = (
+    m_c * printed_inputs["vehicle_speed"] + printed_pb - m_p * v_p * np.cos(theta)
+) / m_c
+display(
+    Markdown(
+        f"Vehicle speed after contact from the x-momentum balance with the sheet's own "
+        f"P_B and launch: **{momentum_vehicle_speed:.3f} m/s** (sheet: 9.95 m/s)."
+    )
+)
 
 # %% [markdown]
 # ## The trajectory (the quantities of the paper's Figure 1)
@@ -196,32 +214,53 @@ with plotting.style():
         sel = ped_path["phase"] == phase
         ax1.plot(ped_path["x"][sel], ped_path["y"][sel], color=colour, label=f"pedestrian: {phase}")
     ax1.plot([float(case.vehicle_travel)], [0.0], "s", color="C3", label="vehicle at rest")
-    ax1.set(xlabel="x, m (from first contact)", ylabel="height of pedestrian cg, m",
-            title=f"{vehicle}, {pedestrian}, {speed_kmh:g} km/h: "
-                  f"$s_p$ = {float(case.throw_distance):.2f} m, d = {float(case.rest_gap):.2f} m")
+    ax1.set(
+        xlabel="x, m (from first contact)",
+        ylabel="height of pedestrian cg, m",
+        title=f"{vehicle}, {pedestrian}, {speed_kmh:g} km/h: "
+        f"$s_p$ = {float(case.throw_distance):.2f} m, d = {float(case.rest_gap):.2f} m",
+    )
     ax1.legend(loc="upper right")
     ax2.plot(ped_path["t"], ped_path["x"], color="C0", label="pedestrian")
     ax2.plot(veh_path["t"], veh_path["x"], color="C3", label="vehicle front")
     ax2.set(xlabel="time from first contact, s", ylabel="x, m")
     ax2.legend(loc="lower right")
-    fig_data = pd.concat([
-        pd.DataFrame({"body": "pedestrian", "phase": ped_path["phase"], "t_s": ped_path["t"],
-                      "x_m": ped_path["x"], "y_m": ped_path["y"]}),
-        pd.DataFrame({"body": "vehicle", "phase": "", "t_s": veh_path["t"], "x_m": veh_path["x"],
-                      "y_m": 0.0}),
-    ])
+    fig_data = pd.concat(
+        [
+            pd.DataFrame(
+                {
+                    "body": "pedestrian",
+                    "phase": ped_path["phase"],
+                    "t_s": ped_path["t"],
+                    "x_m": ped_path["x"],
+                    "y_m": ped_path["y"],
+                }
+            ),
+            pd.DataFrame(
+                {
+                    "body": "vehicle",
+                    "phase": "",
+                    "t_s": veh_path["t"],
+                    "x_m": veh_path["x"],
+                    "y_m": 0.0,
+                }
+            ),
+        ]
+    )
     plotting.save_figure(fig, "fig1_suv_trajectory", fig_data, out_dir)
     plt.show()
 ahead = veh_path["x"] > np.interp(veh_path["t"], ped_path["t"], ped_path["x"]) + 1e-9
 if ahead.any():
-    display(Markdown(
-        f"The pedestrian leaves with a horizontal speed of "
-        f"{float(case.impact.pedestrian_vx):.2f} m/s, less than the vehicle's "
-        f"{float(case.vehicle_speed_after):.2f} m/s: the vehicle's front passes under the airborne "
-        f"pedestrian from t = {veh_path['t'][ahead].min():.2f} s to "
-        f"{veh_path['t'][ahead].max():.2f} s. The model, like the paper, assumes no further "
-        "contact after launch."
-    ))
+    display(
+        Markdown(
+            f"The pedestrian leaves with a horizontal speed of "
+            f"{float(case.impact.pedestrian_vx):.2f} m/s, less than the vehicle's "
+            f"{float(case.vehicle_speed_after):.2f} m/s: the vehicle's front passes under the "
+            f"airborne pedestrian from t = {veh_path['t'][ahead].min():.2f} s to "
+            f"{veh_path['t'][ahead].max():.2f} s. The model, like the paper, assumes no further "
+            "contact after launch."
+        )
+    )
 
 # %% [markdown]
 # ## Checks against the paper
@@ -239,12 +278,24 @@ if paper_case and fit is not None:
         checks.check("Table 1: e", "1.00", fit.restitution),
         checks.check("Table 1: f_pc", "1.67", fit.impulse_ratio),
         checks.check("Table 1: f_p", "0.49", fit.ground_drag),
-        checks.check("Table 1: model launch speed", f"{model.launch_speed_m_per_s}",
-                     fit.launch_speed, unit="m/s"),
-        checks.check("Table 1: model launch angle", f"{model.launch_angle_deg}",
-                     fit.launch_angle_deg, unit="deg"),
-        checks.check("Table 1: model throw distance", f"{model.throw_distance_m}",
-                     fit.throw_distance, unit="m"),
+        checks.check(
+            "Table 1: model launch speed",
+            f"{model.launch_speed_m_per_s}",
+            fit.launch_speed,
+            unit="m/s",
+        ),
+        checks.check(
+            "Table 1: model launch angle",
+            f"{model.launch_angle_deg}",
+            fit.launch_angle_deg,
+            unit="deg",
+        ),
+        checks.check(
+            "Table 1: model throw distance",
+            f"{model.throw_distance_m}",
+            fit.throw_distance,
+            unit="m",
+        ),
         checks.claim("fitted μ at or below the critical impulse ratio", fit.below_critical, ""),
     ]
     for r in sheet_a:
@@ -252,45 +303,92 @@ if paper_case and fit is not None:
             continue
         value = runs["printed inputs"][r["key"]]
         if r["status"] == "differs":
-            rows.append(checks.check(f"Appendix A {r['symbol']} (printed inputs)", r["printed"],
-                                     value, unit=r["unit"], expect="differs", why=r["reason"],
-                                     pinned=r["reproduced"]))
+            rows.append(
+                checks.check(
+                    f"Appendix A {r['symbol']} (printed inputs)",
+                    r["printed"],
+                    value,
+                    unit=r["unit"],
+                    expect="differs",
+                    why=r["reason"],
+                    pinned=r["reproduced"],
+                )
+            )
         else:
-            rows.append(checks.check(f"Appendix A {r['symbol']} (printed inputs)", r["printed"],
-                                     value, unit=r["unit"]))
+            rows.append(
+                checks.check(
+                    f"Appendix A {r['symbol']} (printed inputs)",
+                    r["printed"],
+                    value,
+                    unit=r["unit"],
+                )
+            )
     vehicle_rows = {
-        "vehicle_speed_after": "9.93", "vehicle_braking_distance": "6.29",
-        "vehicle_travel": "7.40", "rest_gap": "-5.00",
+        "vehicle_speed_after": "9.93",
+        "vehicle_braking_distance": "6.29",
+        "vehicle_travel": "7.40",
+        "rest_gap": "-5.00",
     }
     for r in sheet_a:
         if r["section"] != "output" or r["key"] == "braking_impulse":
             continue  # P_B matches by construction once x_L comes from it
         value = runs["refit, x_L from P_B"][r["key"]]
         if r["key"] in vehicle_rows:
-            rows.append(checks.check(
-                f"Appendix A {r['symbol']} (refit, x_L from P_B)", r["printed"], value,
-                unit=r["unit"], expect="differs", pinned=vehicle_rows[r["key"]],
-                why="the vehicle's speed after contact: 9.93 m/s from momentum balance, 9.95 printed"))
+            rows.append(
+                checks.check(
+                    f"Appendix A {r['symbol']} (refit, x_L from P_B)",
+                    r["printed"],
+                    value,
+                    unit=r["unit"],
+                    expect="differs",
+                    pinned=vehicle_rows[r["key"]],
+                    why="the vehicle's speed after contact: 9.93 m/s from momentum balance, "
+                    "9.95 printed",
+                )
+            )
         else:
-            rows.append(checks.check(f"Appendix A {r['symbol']} (refit, x_L from P_B)",
-                                     r["printed"], value, unit=r["unit"]))
-    text = {r["quantity"]: r for r in data.read_csv(paths.PUBLISHED / "text_values.csv")
-            if r["case"] == "SUV + 50th male"}
+            rows.append(
+                checks.check(
+                    f"Appendix A {r['symbol']} (refit, x_L from P_B)",
+                    r["printed"],
+                    value,
+                    unit=r["unit"],
+                )
+            )
+    text = {
+        r["quantity"]: r
+        for r in data.read_csv(paths.PUBLISHED / "text_values.csv")
+        if r["case"] == "SUV + 50th male"
+    }
     rows += [
         checks.check("text: range R", text["range"]["printed"], fit_pb.result.range, unit="m"),
-        checks.check("text: slide distance s", text["slide_distance"]["printed"],
-                     fit_pb.result.slide_distance, unit="m", expect="differs", pinned="4.1",
-                     why="the text's 4.2 m disagrees with the sheet's own 4.13 m, which rounds to 4.1"),
-        checks.check("text: rest gap d", text["rest_gap"]["printed"], fit_pb.result.rest_gap,
-                     unit="m", expect="differs", pinned="-5.00",
-                     why="follows from the vehicle's speed after contact (see v'c0)"),
+        checks.check(
+            "text: slide distance s",
+            text["slide_distance"]["printed"],
+            fit_pb.result.slide_distance,
+            unit="m",
+            expect="differs",
+            pinned="4.1",
+            why="the text's 4.2 m disagrees with the sheet's own 4.13 m, which rounds to 4.1",
+        ),
+        checks.check(
+            "text: rest gap d",
+            text["rest_gap"]["printed"],
+            fit_pb.result.rest_gap,
+            unit="m",
+            expect="differs",
+            pinned="-5.00",
+            why="follows from the vehicle's speed after contact (see v'c0)",
+        ),
     ]
 else:
     rows.append(checks.no_data("checks against the paper", "-", "not the paper's case"))
 check_table = checks.table(rows)
 checks.save_checks(check_table, "01_single_suv_case", out_dir)
 summary = check_table["status"].value_counts().to_dict()
-display(Markdown(f"**{len(check_table)} checks**: " + ", ".join(f"{v} {k}" for k, v in summary.items())))
+display(
+    Markdown(f"**{len(check_table)} checks**: " + ", ".join(f"{v} {k}" for k, v in summary.items()))
+)
 check_table.drop(columns="expected")
 
 # %%

@@ -66,11 +66,13 @@ results = fit_cases(
     contact_distance=assumed_contact_distance_m,
 )
 n_fitted = int((results.status == "fitted").sum())
-display(Markdown(
-    f"**{n_fitted} of {len(results)} cases fitted.** Vehicle preset `{vehicle}`: "
-    f"m_c = {veh.get('mass_kg')} kg, γ = {veh.get('impact_angle_deg')}° "
-    f"({veh.source})."
-))
+display(
+    Markdown(
+        f"**{n_fitted} of {len(results)} cases fitted.** Vehicle preset `{vehicle}`: "
+        f"m_c = {veh.get('mass_kg')} kg, γ = {veh.get('impact_angle_deg')}° "
+        f"({veh.source})."
+    )
+)
 results
 
 # %% [markdown]
@@ -83,12 +85,20 @@ results
 with plotting.style():
     fig4, ax = plt.subplots()
     plotting.plot_vs_speed(ax, results, "ke_loss")
-    ax.set(xlabel="vehicle speed, km/h", ylabel="impact energy loss (Eq 5), J",
-           title=f"Figure 4: impact energy loss, {vehicle} vehicle", xlim=(15, 45))
+    ax.set(
+        xlabel="vehicle speed, km/h",
+        ylabel="impact energy loss (Eq 5), J",
+        title=f"Figure 4: impact energy loss, {vehicle} vehicle",
+        xlim=(15, 45),
+    )
     if n_fitted:
         ax.legend(loc="lower right")
-    plotting.save_figure(fig4, "fig4_impact_energy_loss",
-                         results[["pedestrian", "speed_kmh", "status", "ke_loss"]], out_dir)
+    plotting.save_figure(
+        fig4,
+        "fig4_impact_energy_loss",
+        results[["pedestrian", "speed_kmh", "status", "ke_loss"]],
+        out_dir,
+    )
     plt.show()
 
 # %%
@@ -96,24 +106,48 @@ with plotting.style():
     fig5, (ax_e, ax_mu) = plt.subplots(1, 2, figsize=(9.0, 4.0), constrained_layout=True)
     plotting.plot_vs_speed(ax_e, results, "restitution")
     plotting.plot_vs_speed(ax_mu, results, "impulse_ratio", marker="s")
-    ax_e.set(xlabel="vehicle speed, km/h", ylabel="coefficient of restitution e",
-             ylim=(0, 1.05), xlim=(15, 45))
+    ax_e.set(
+        xlabel="vehicle speed, km/h",
+        ylabel="coefficient of restitution e",
+        ylim=(0, 1.05),
+        xlim=(15, 45),
+    )
     ax_mu.set(xlabel="vehicle speed, km/h", ylabel="impulse ratio f_pc", xlim=(15, 45))
     fig5.suptitle(f"Figure 5: impact coefficients, {vehicle} vehicle")
     plotting.save_figure(
-        fig5, "fig5_impact_coefficients",
-        results[["pedestrian", "speed_kmh", "status", "restitution", "impulse_ratio",
-                 "critical_impulse_ratio", "ground_drag"]], out_dir)
+        fig5,
+        "fig5_impact_coefficients",
+        results[
+            [
+                "pedestrian",
+                "speed_kmh",
+                "status",
+                "restitution",
+                "impulse_ratio",
+                "critical_impulse_ratio",
+                "ground_drag",
+            ]
+        ],
+        out_dir,
+    )
     plt.show()
 
 # %%
 with plotting.style():
     fig6, ax = plt.subplots()
     plotting.plot_vs_speed(ax, results, "ke_loss_percent")
-    ax.set(xlabel="vehicle speed, km/h", ylabel="impact KE loss, % of vehicle's initial KE",
-           title=f"Figure 6: percentage kinetic-energy loss, {vehicle} vehicle", xlim=(15, 45))
-    plotting.save_figure(fig6, "fig6_percent_energy_loss",
-                         results[["pedestrian", "speed_kmh", "status", "ke_loss_percent"]], out_dir)
+    ax.set(
+        xlabel="vehicle speed, km/h",
+        ylabel="impact KE loss, % of vehicle's initial KE",
+        title=f"Figure 6: percentage kinetic-energy loss, {vehicle} vehicle",
+        xlim=(15, 45),
+    )
+    plotting.save_figure(
+        fig6,
+        "fig6_percent_energy_loss",
+        results[["pedestrian", "speed_kmh", "status", "ke_loss_percent"]],
+        out_dir,
+    )
     plt.show()
 
 # %% [markdown]
@@ -128,15 +162,23 @@ selfcheck_pedestrian = next(p for p in pedestrians if data.pedestrian(p).get("ma
 sp = data.pedestrian(selfcheck_pedestrian)
 trip = round_trip(
     np.asarray(speeds_kmh) / 3.6,
-    restitution=selfcheck_restitution, impulse_ratio=selfcheck_impulse_ratio,
-    ground_drag=selfcheck_ground_drag, vehicle_mass=veh.get("mass_kg"),
-    pedestrian_mass=sp.get("mass_kg"), impact_angle=np.radians(veh.get("impact_angle_deg")),
-    launch_height=sp.get("cg_height_m"), vehicle_decel=assumed_vehicle_decel_g,
+    restitution=selfcheck_restitution,
+    impulse_ratio=selfcheck_impulse_ratio,
+    ground_drag=selfcheck_ground_drag,
+    vehicle_mass=veh.get("mass_kg"),
+    pedestrian_mass=sp.get("mass_kg"),
+    impact_angle=np.radians(veh.get("impact_angle_deg")),
+    launch_height=sp.get("cg_height_m"),
+    vehicle_decel=assumed_vehicle_decel_g,
     contact_distance=assumed_contact_distance_m,
 )
-display(Markdown(f"Self-check with `{vehicle}` and `{selfcheck_pedestrian}`: e = "
-                 f"{selfcheck_restitution}, μ = {selfcheck_impulse_ratio}, "
-                 f"f_p = {selfcheck_ground_drag}."))
+display(
+    Markdown(
+        f"Self-check with `{vehicle}` and `{selfcheck_pedestrian}`: e = "
+        f"{selfcheck_restitution}, μ = {selfcheck_impulse_ratio}, "
+        f"f_p = {selfcheck_ground_drag}."
+    )
+)
 trip.round(6)
 
 # %%
@@ -151,11 +193,23 @@ assert (trip.max_abs_error < 1e-6).all(), trip  # the fit recovers what the mode
 
 # %%
 speeds = np.asarray(speeds_kmh) / 3.6
-constant = impact(speeds, veh.get("mass_kg"), sp.get("mass_kg"),
-                  np.radians(veh.get("impact_angle_deg")), selfcheck_restitution,
-                  selfcheck_impulse_ratio)
-display(Markdown("KE loss at " + ", ".join(
-    f"{v:g} km/h: {p:.6f} %" for v, p in zip(speeds_kmh, constant.ke_loss_percent, strict=True))))
+constant = impact(
+    speeds,
+    veh.get("mass_kg"),
+    sp.get("mass_kg"),
+    np.radians(veh.get("impact_angle_deg")),
+    selfcheck_restitution,
+    selfcheck_impulse_ratio,
+)
+display(
+    Markdown(
+        "KE loss at "
+        + ", ".join(
+            f"{v:g} km/h: {p:.6f} %"
+            for v, p in zip(speeds_kmh, constant.ke_loss_percent, strict=True)
+        )
+    )
+)
 assert np.ptp(constant.ke_loss_percent) < 1e-12 * constant.ke_loss_percent.max()
 
 # %% [markdown]
@@ -166,18 +220,27 @@ assert np.ptp(constant.ke_loss_percent) < 1e-12 * constant.ke_loss_percent.max()
 
 # %%
 rows = checks.madymo_claims(results, f"the {vehicle} vehicle")
-rows.append(checks.check_within(
-    "self-check: fit recovers e, μ, f_p (max abs error)", "0", "0.000001",
-    float(trip.max_abs_error.max())))
+rows.append(
+    checks.check_within(
+        "self-check: fit recovers e, μ, f_p (max abs error)",
+        "0",
+        "0.000001",
+        float(trip.max_abs_error.max()),
+    )
+)
 check_table = checks.table(rows)
 checks.save_checks(check_table, "02_average_vehicle", out_dir)
 missing = results[results.status != "fitted"]
-display(Markdown(
-    f"**{len(missing)} of {len(results)} cases wait for data:** "
-    + "; ".join(f"{r.pedestrian} {r.speed_kmh:g} km/h ({r.status.removeprefix('missing: ')})"
-                for r in missing.itertuples())
-    + ". To fill them in, see `data/README.md`."
-))
+display(
+    Markdown(
+        f"**{len(missing)} of {len(results)} cases wait for data:** "
+        + "; ".join(
+            f"{r.pedestrian} {r.speed_kmh:g} km/h ({r.status.removeprefix('missing: ')})"
+            for r in missing.itertuples()
+        )
+        + ". To fill them in, see `data/README.md`."
+    )
+)
 check_table.drop(columns="expected")
 
 # %%

@@ -62,11 +62,16 @@ results = fit_cases(
 )
 n_fitted = int((results.status == "fitted").sum())
 unprinted = [k for k in ("mass_kg", "ble_height_m", "impact_angle_deg") if veh.get(k) is None]
-display(Markdown(
-    f"**{n_fitted} of {len(results)} cases fitted.** Vehicle preset `{vehicle}`: "
-    + (f"not printed in the paper: {', '.join(unprinted)} ({veh.source})." if unprinted
-       else f"m_c = {veh.get('mass_kg')} kg, γ = {veh.get('impact_angle_deg')}°.")
-))
+display(
+    Markdown(
+        f"**{n_fitted} of {len(results)} cases fitted.** Vehicle preset `{vehicle}`: "
+        + (
+            f"not printed in the paper: {', '.join(unprinted)} ({veh.source})."
+            if unprinted
+            else f"m_c = {veh.get('mass_kg')} kg, γ = {veh.get('impact_angle_deg')}°."
+        )
+    )
+)
 results
 
 # %% [markdown]
@@ -76,11 +81,28 @@ results
 with plotting.style():
     fig7, ax = plt.subplots()
     plotting.plot_vs_speed(ax, results, "ke_loss_percent")
-    ax.set(xlabel="vehicle speed, km/h", ylabel="impact KE loss, % of vehicle's initial KE",
-           title=f"Figure 7: percentage kinetic-energy loss, {vehicle} car", xlim=(15, 45))
-    plotting.save_figure(fig7, "fig7_compact_percent_energy_loss",
-                         results[["pedestrian", "speed_kmh", "status", "ke_loss_percent",
-                                  "restitution", "impulse_ratio", "ground_drag"]], out_dir)
+    ax.set(
+        xlabel="vehicle speed, km/h",
+        ylabel="impact KE loss, % of vehicle's initial KE",
+        title=f"Figure 7: percentage kinetic-energy loss, {vehicle} car",
+        xlim=(15, 45),
+    )
+    plotting.save_figure(
+        fig7,
+        "fig7_compact_percent_energy_loss",
+        results[
+            [
+                "pedestrian",
+                "speed_kmh",
+                "status",
+                "ke_loss_percent",
+                "restitution",
+                "impulse_ratio",
+                "ground_drag",
+            ]
+        ],
+        out_dir,
+    )
     plt.show()
 
 # %% [markdown]
@@ -92,18 +114,24 @@ tv = data.vehicle(trip_vehicle)
 sp = data.pedestrian(next(p for p in pedestrians if data.pedestrian(p).get("mass_kg") is not None))
 trip = round_trip(
     np.asarray(speeds_kmh) / 3.6,
-    restitution=selfcheck_restitution, impulse_ratio=selfcheck_impulse_ratio,
-    ground_drag=selfcheck_ground_drag, vehicle_mass=tv.get("mass_kg"),
-    pedestrian_mass=sp.get("mass_kg"), impact_angle=np.radians(tv.get("impact_angle_deg")),
-    launch_height=sp.get("cg_height_m"), vehicle_decel=assumed_vehicle_decel_g,
+    restitution=selfcheck_restitution,
+    impulse_ratio=selfcheck_impulse_ratio,
+    ground_drag=selfcheck_ground_drag,
+    vehicle_mass=tv.get("mass_kg"),
+    pedestrian_mass=sp.get("mass_kg"),
+    impact_angle=np.radians(tv.get("impact_angle_deg")),
+    launch_height=sp.get("cg_height_m"),
+    vehicle_decel=assumed_vehicle_decel_g,
     contact_distance=assumed_contact_distance_m,
 )
-display(Markdown(
-    f"Self-check on the `{trip_vehicle}` vehicle"
-    + (f" (the `{vehicle}` preset has no {', '.join(unprinted)})" if unprinted else "")
-    + f" with `{sp.name}`: e = {selfcheck_restitution}, μ = {selfcheck_impulse_ratio}, "
-    f"f_p = {selfcheck_ground_drag}."
-))
+display(
+    Markdown(
+        f"Self-check on the `{trip_vehicle}` vehicle"
+        + (f" (the `{vehicle}` preset has no {', '.join(unprinted)})" if unprinted else "")
+        + f" with `{sp.name}`: e = {selfcheck_restitution}, μ = {selfcheck_impulse_ratio}, "
+        f"f_p = {selfcheck_ground_drag}."
+    )
+)
 assert (trip.max_abs_error < 1e-6).all(), trip
 trip.round(6)
 
@@ -115,18 +143,27 @@ rows = checks.madymo_claims(results, f"the {vehicle} car")
 rows = [r for r in rows if "falls with speed" in r.quantity and "percentage" in r.quantity] + [
     r for r in rows if r.quantity.startswith("μ")
 ]
-rows.append(checks.check_within(
-    "self-check: fit recovers e, μ, f_p (max abs error)", "0", "0.000001",
-    float(trip.max_abs_error.max())))
+rows.append(
+    checks.check_within(
+        "self-check: fit recovers e, μ, f_p (max abs error)",
+        "0",
+        "0.000001",
+        float(trip.max_abs_error.max()),
+    )
+)
 check_table = checks.table(rows)
 checks.save_checks(check_table, "03_compact_car", out_dir)
 missing = results[results.status != "fitted"]
-display(Markdown(
-    f"**{len(missing)} of {len(results)} cases wait for data:** "
-    + "; ".join(f"{r.pedestrian} {r.speed_kmh:g} km/h ({r.status.removeprefix('missing: ')})"
-                for r in missing.itertuples())
-    + ". To fill them in, see `data/README.md`."
-))
+display(
+    Markdown(
+        f"**{len(missing)} of {len(results)} cases wait for data:** "
+        + "; ".join(
+            f"{r.pedestrian} {r.speed_kmh:g} km/h ({r.status.removeprefix('missing: ')})"
+            for r in missing.itertuples()
+        )
+        + ". To fill them in, see `data/README.md`."
+    )
+)
 check_table.drop(columns="expected")
 
 # %%

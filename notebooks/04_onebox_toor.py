@@ -55,7 +55,7 @@ from IPython.display import Markdown, display
 from pedthrow import checks, data, paths, plotting
 from pedthrow.fit import restitution_series, solve_restitution
 from pedthrow.formulas import toor_araszewski_distance
-from pedthrow.sheet import OUTPUT_ROWS, inputs_from_sheet, sheet_values
+from pedthrow.sheet import inputs_from_sheet, sheet_values
 from pedthrow.throw import throw
 
 veh, ped = data.vehicle(vehicle), data.pedestrian(pedestrian)
@@ -63,8 +63,11 @@ out_dir = plotting.figures_dir(figures_dir)
 speeds = np.asarray(speeds_kmh, dtype=float) / 3.6  # m/s
 toor = toor_araszewski_distance(speeds)  # Eq 8 throw distance at each speed, m
 fixed = dict(
-    vehicle_mass=veh.get("mass_kg"), pedestrian_mass=ped.get("mass_kg"),
-    impulse_ratio=impulse_ratio, ground_drag=ground_drag, launch_height=ped.get("cg_height_m"),
+    vehicle_mass=veh.get("mass_kg"),
+    pedestrian_mass=ped.get("mass_kg"),
+    impulse_ratio=impulse_ratio,
+    ground_drag=ground_drag,
+    launch_height=ped.get("cg_height_m"),
     vehicle_decel=veh.get("decel_g"),
 )
 t0_grid = np.arange(*scan_contact_times_s)
@@ -74,8 +77,11 @@ text = text[text.case == "OneBox + child Toor fit"]
 
 def printed(quantity, speed, slope):
     """A value printed in the text for this section, as its string."""
-    sel = text[(text.quantity == quantity) & (text.speed_kmh == f"{speed:g}")
-               & (text.slope_deg == f"{slope:g}")]
+    sel = text[
+        (text.quantity == quantity)
+        & (text.speed_kmh == f"{speed:g}")
+        & (text.slope_deg == f"{slope:g}")
+    ]
     return sel.printed.iloc[0]
 
 
@@ -91,9 +97,12 @@ pd.DataFrame({"speed, km/h": speeds_kmh, "Eq 8 throw distance, m": toor.round(3)
 series = {}
 for angle in grille_angles_deg:
     series[f"{angle:g} deg, x_L = 0"] = restitution_series(
-        speeds, toor, impact_angle=np.radians(angle), contact_distance=0.0, lower=-0.5, **fixed)
+        speeds, toor, impact_angle=np.radians(angle), contact_distance=0.0, lower=-0.5, **fixed
+    )
 straight = pd.concat({k: v for k, v in series.items()}, names=["series"]).reset_index(level=0)
-straight[["series", "speed_kmh", "restitution", "physical", "ke_loss_percent", "launch_angle_deg"]].round(4)
+straight[
+    ["series", "speed_kmh", "restitution", "physical", "ke_loss_percent", "launch_angle_deg"]
+].round(4)
 
 # %% [markdown]
 # ## The 10° case: braking during a contact of fixed duration
@@ -109,32 +118,53 @@ angle10 = np.radians(10.0)
 ends = np.array([speeds_kmh[0], speeds_kmh[-1]]) / 3.6
 scan = []
 for t0 in t0_grid:
-    r = restitution_series(ends, toor_araszewski_distance(ends), impact_angle=angle10,
-                           contact_time=t0, lower=-0.5, **fixed)
-    scan.append({"t0_s": t0, "e_20": r.restitution.iloc[0], "e_50": r.restitution.iloc[1],
-                 "ke_20": r.ke_loss_percent.iloc[0], "ke_50": r.ke_loss_percent.iloc[1]})
+    r = restitution_series(
+        ends,
+        toor_araszewski_distance(ends),
+        impact_angle=angle10,
+        contact_time=t0,
+        lower=-0.5,
+        **fixed,
+    )
+    scan.append(
+        {
+            "t0_s": t0,
+            "e_20": r.restitution.iloc[0],
+            "e_50": r.restitution.iloc[1],
+            "ke_20": r.ke_loss_percent.iloc[0],
+            "ke_50": r.ke_loss_percent.iloc[1],
+        }
+    )
 scan = pd.DataFrame(scan)
-targets = {"e_20": printed("restitution", 20, 10), "e_50": printed("restitution", 50, 10),
-           "ke_20": printed("ke_loss_percent", 20, 10), "ke_50": printed("ke_loss_percent", 50, 10)}
+targets = {
+    "e_20": printed("restitution", 20, 10),
+    "e_50": printed("restitution", 50, 10),
+    "ke_20": printed("ke_loss_percent", 20, 10),
+    "ke_50": printed("ke_loss_percent", 50, 10),
+}
 for col, p in targets.items():
     scan[f"{col} ok"] = [data.round_printed(x, data.decimals_of(p)) == p for x in scan[col]]
 scan["all four"] = scan[[f"{c} ok" for c in targets]].all(axis=1)
 window = scan[scan["all four"]]
 if len(window):
     t_lo, t_hi = window.t0_s.min(), window.t0_s.max()
-    display(Markdown(
-        f"**Every t_0 from {t_lo:.4f} s to {t_hi:.4f} s** (scan step "
-        f"{scan_contact_times_s[2]:g} s) reproduces all four printed 10° values "
-        f"(e {targets['e_20']} → {targets['e_50']}, KE loss {targets['ke_20']} → "
-        f"{targets['ke_50']} %). Appendix A's t_0 = 0.09997 s lies just above this window."))
+    display(
+        Markdown(
+            f"**Every t_0 from {t_lo:.4f} s to {t_hi:.4f} s** (scan step "
+            f"{scan_contact_times_s[2]:g} s) reproduces all four printed 10° values "
+            f"(e {targets['e_20']} → {targets['e_50']}, KE loss {targets['ke_20']} → "
+            f"{targets['ke_50']} %). Appendix A's t_0 = 0.09997 s lies just above this window."
+        )
+    )
 else:
     t_lo = t_hi = np.nan
     display(Markdown("**No t_0 in the scan reproduces all four printed 10° values.**"))
 scan.iloc[::10].round(4)
 
 # %%
-recon = restitution_series(speeds, toor, impact_angle=angle10,
-                           contact_time=reconstruction_contact_time_s, **fixed)
+recon = restitution_series(
+    speeds, toor, impact_angle=angle10, contact_time=reconstruction_contact_time_s, **fixed
+)
 series[f"10 deg, braking over t_0 = {reconstruction_contact_time_s:g} s"] = recon
 recon.round(4)
 
@@ -148,8 +178,12 @@ recon.round(4)
 
 # %%
 same_t0_for_0deg = restitution_series(
-    ends, toor_araszewski_distance(ends), impact_angle=0.0,
-    contact_time=reconstruction_contact_time_s, **fixed)
+    ends,
+    toor_araszewski_distance(ends),
+    impact_angle=0.0,
+    contact_time=reconstruction_contact_time_s,
+    **fixed,
+)
 same_t0_for_0deg[["speed_kmh", "restitution", "ke_loss_percent"]].round(4)
 
 # %% [markdown]
@@ -160,19 +194,27 @@ styles = {0: ("C0", "-", "o"), 1: ("C1", "--", "s"), 2: ("C2", "-", "^")}
 with plotting.style():
     fig, (ax_s, ax_k, ax_e) = plt.subplots(1, 3, figsize=(12.0, 4.0), constrained_layout=True)
     fine = np.linspace(speeds.min(), speeds.max(), 100)
-    ax_s.plot(fine * 3.6, toor_araszewski_distance(fine), color="k", lw=1,
-              label="Toor–Araszewski, Eq 8")
+    ax_s.plot(
+        fine * 3.6, toor_araszewski_distance(fine), color="k", lw=1, label="Toor–Araszewski, Eq 8"
+    )
     for i, (name, s) in enumerate(series.items()):
         colour, ls, marker = styles[i % 3]
         ok = s.physical.to_numpy(bool)
         ax_s.plot(s.speed_kmh[ok], s.throw_distance[ok], marker, color=colour, label=name, ms=4)
-        ax_k.plot(s.speed_kmh[ok], s.ke_loss_percent[ok], marker=marker, ls=ls, color=colour,
-                  label=name)
+        ax_k.plot(
+            s.speed_kmh[ok], s.ke_loss_percent[ok], marker=marker, ls=ls, color=colour, label=name
+        )
         ax_e.plot(s.speed_kmh, s.restitution, ls=ls, color=colour, lw=1)
         ax_e.plot(s.speed_kmh[ok], s.restitution[ok], marker, color=colour, label=name)
         if (~ok).any():
-            ax_e.plot(s.speed_kmh[~ok], s.restitution[~ok], marker, mfc="white", color=colour,
-                      label=f"{name}: e < 0, unphysical")
+            ax_e.plot(
+                s.speed_kmh[~ok],
+                s.restitution[~ok],
+                marker,
+                mfc="white",
+                color=colour,
+                label=f"{name}: e < 0, unphysical",
+            )
     ax_e.axhline(0.0, color="0.4", lw=0.8)
     ax_s.set(xlabel="vehicle speed, km/h", ylabel="throw distance $s_p$, m")
     ax_k.set(xlabel="vehicle speed, km/h", ylabel="impact KE loss, % of vehicle KE")
@@ -194,16 +236,32 @@ with plotting.style():
 sheet_b = data.sheet("appendix_b")
 b_inputs = inputs_from_sheet(sheet_b)
 solved_50 = solve_restitution(
-    float(toor_araszewski_distance(b_inputs["vehicle_speed"])), vehicle_speed=b_inputs["vehicle_speed"],
-    impact_angle=b_inputs["impact_angle"], contact_distance=b_inputs["contact_distance"], **fixed)
-runs = {"printed inputs": sheet_values(throw(**b_inputs)),
-        f"e solved ({solved_50.restitution:.5f})": sheet_values(solved_50.result)}
-pd.DataFrame([
-    {"row": r["symbol"], "description": r["description"], "printed": r["printed"],
-     **{n: data.round_printed(v[r["key"]], data.decimals_of(r["printed"])) for n, v in runs.items()},
-     "documented difference": r["reason"]}
-    for r in sheet_b if r["section"] == "output"
-])
+    float(toor_araszewski_distance(b_inputs["vehicle_speed"])),
+    vehicle_speed=b_inputs["vehicle_speed"],
+    impact_angle=b_inputs["impact_angle"],
+    contact_distance=b_inputs["contact_distance"],
+    **fixed,
+)
+runs = {
+    "printed inputs": sheet_values(throw(**b_inputs)),
+    f"e solved ({solved_50.restitution:.5f})": sheet_values(solved_50.result),
+}
+pd.DataFrame(
+    [
+        {
+            "row": r["symbol"],
+            "description": r["description"],
+            "printed": r["printed"],
+            **{
+                n: data.round_printed(v[r["key"]], data.decimals_of(r["printed"]))
+                for n, v in runs.items()
+            },
+            "documented difference": r["reason"],
+        }
+        for r in sheet_b
+        if r["section"] == "output"
+    ]
+)
 
 # %% [markdown]
 # ## Checks against the paper
@@ -214,35 +272,81 @@ by = {name: s.set_index("speed_kmh") for name, s in series.items()}
 zero, ten = by["0 deg, x_L = 0"], by["10 deg, x_L = 0"]
 rec = by[f"10 deg, braking over t_0 = {reconstruction_contact_time_s:g} s"]
 for speed in (20, 50):
-    rows.append(checks.check(f"e at {speed} km/h, 0°", printed("restitution", speed, 0),
-                             zero.restitution[speed]))
-    rows.append(checks.check(f"KE loss at {speed} km/h, 0°", printed("ke_loss_percent", speed, 0),
-                             zero.ke_loss_percent[speed], unit="%"))
+    rows.append(
+        checks.check(
+            f"e at {speed} km/h, 0°", printed("restitution", speed, 0), zero.restitution[speed]
+        )
+    )
+    rows.append(
+        checks.check(
+            f"KE loss at {speed} km/h, 0°",
+            printed("ke_loss_percent", speed, 0),
+            zero.ke_loss_percent[speed],
+            unit="%",
+        )
+    )
 rows += [
-    checks.check("e at 20 km/h, 10°, x_L = 0", printed("restitution", 20, 10),
-                 ten.restitution[20], expect="differs", pinned="0.138",
-                 why="without braking during contact 10° needs a smaller e"),
-    checks.check("e at 50 km/h, 10°, x_L = 0", printed("restitution", 50, 10),
-                 ten.restitution[50], expect="differs", pinned="-0.003",
-                 why="without braking during contact 10° would need e < 0 (unphysical)"),
-    checks.check(f"e at 20 km/h, 10°, t_0 = {reconstruction_contact_time_s:g} s",
-                 printed("restitution", 20, 10), rec.restitution[20], expect="differs",
-                 pinned="0.176", why="t_0 = 0.1 s is just above the window that gives 0.175"),
-    checks.check(f"e at 50 km/h, 10°, t_0 = {reconstruction_contact_time_s:g} s",
-                 printed("restitution", 50, 10), rec.restitution[50]),
-    checks.check(f"KE loss at 20 km/h, 10°, t_0 = {reconstruction_contact_time_s:g} s",
-                 printed("ke_loss_percent", 20, 10), rec.ke_loss_percent[20], unit="%"),
-    checks.check(f"KE loss at 50 km/h, 10°, t_0 = {reconstruction_contact_time_s:g} s",
-                 printed("ke_loss_percent", 50, 10), rec.ke_loss_percent[50], unit="%"),
+    checks.check(
+        "e at 20 km/h, 10°, x_L = 0",
+        printed("restitution", 20, 10),
+        ten.restitution[20],
+        expect="differs",
+        pinned="0.138",
+        why="without braking during contact 10° needs a smaller e",
+    ),
+    checks.check(
+        "e at 50 km/h, 10°, x_L = 0",
+        printed("restitution", 50, 10),
+        ten.restitution[50],
+        expect="differs",
+        pinned="-0.003",
+        why="without braking during contact 10° would need e < 0 (unphysical)",
+    ),
+    checks.check(
+        f"e at 20 km/h, 10°, t_0 = {reconstruction_contact_time_s:g} s",
+        printed("restitution", 20, 10),
+        rec.restitution[20],
+        expect="differs",
+        pinned="0.176",
+        why="t_0 = 0.1 s is just above the window that gives 0.175",
+    ),
+    checks.check(
+        f"e at 50 km/h, 10°, t_0 = {reconstruction_contact_time_s:g} s",
+        printed("restitution", 50, 10),
+        rec.restitution[50],
+    ),
+    checks.check(
+        f"KE loss at 20 km/h, 10°, t_0 = {reconstruction_contact_time_s:g} s",
+        printed("ke_loss_percent", 20, 10),
+        rec.ke_loss_percent[20],
+        unit="%",
+    ),
+    checks.check(
+        f"KE loss at 50 km/h, 10°, t_0 = {reconstruction_contact_time_s:g} s",
+        printed("ke_loss_percent", 50, 10),
+        rec.ke_loss_percent[50],
+        unit="%",
+    ),
     checks.claim("some t_0 reproduces all four printed 10° values", bool(len(window)), ""),
-    checks.claim("e decreases with speed (0° and 10° reconstruction)",
-                 bool((np.diff(zero.restitution) < 0).all() and (np.diff(rec.restitution) < 0).all()),
-                 ""),
-    checks.claim("KE loss % increases with speed (0° and 10° reconstruction)",
-                 bool((np.diff(zero.ke_loss_percent) > 0).all()
-                      and (np.diff(rec.ke_loss_percent) > 0).all()), ""),
-    checks.check_within("launch angle at 10° (μ = 0) vs MADYMO's 9.7°–10.4°", "9.7", "10.4",
-                        rec.launch_angle_deg.iloc[0], unit="deg"),
+    checks.claim(
+        "e decreases with speed (0° and 10° reconstruction)",
+        bool((np.diff(zero.restitution) < 0).all() and (np.diff(rec.restitution) < 0).all()),
+        "",
+    ),
+    checks.claim(
+        "KE loss % increases with speed (0° and 10° reconstruction)",
+        bool(
+            (np.diff(zero.ke_loss_percent) > 0).all() and (np.diff(rec.ke_loss_percent) > 0).all()
+        ),
+        "",
+    ),
+    checks.check_within(
+        "launch angle at 10° (μ = 0) vs MADYMO's 9.7°–10.4°",
+        "9.7",
+        "10.4",
+        rec.launch_angle_deg.iloc[0],
+        unit="deg",
+    ),
 ]
 for r in sheet_b:
     if r["section"] != "output":
@@ -250,13 +354,21 @@ for r in sheet_b:
     kw = dict(unit=r["unit"])
     if r["status"] == "differs":
         kw.update(expect="differs", why=r["reason"], pinned=r["reproduced"])
-    rows.append(checks.check(f"Appendix B {r['symbol']} (printed inputs)", r["printed"],
-                             runs["printed inputs"][r["key"]], **kw))
+    rows.append(
+        checks.check(
+            f"Appendix B {r['symbol']} (printed inputs)",
+            r["printed"],
+            runs["printed inputs"][r["key"]],
+            **kw,
+        )
+    )
 rows.append(checks.check("Appendix B e (solved at 50 km/h, 0°)", "0.069", solved_50.restitution))
 check_table = checks.table(rows)
 checks.save_checks(check_table, "04_onebox_toor", out_dir)
 summary = check_table["status"].value_counts().to_dict()
-display(Markdown(f"**{len(check_table)} checks**: " + ", ".join(f"{v} {k}" for k, v in summary.items())))
+display(
+    Markdown(f"**{len(check_table)} checks**: " + ", ".join(f"{v} {k}" for k, v in summary.items()))
+)
 check_table.drop(columns="expected")
 
 # %%

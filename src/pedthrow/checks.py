@@ -196,17 +196,31 @@ def madymo_claims(results: pd.DataFrame, what: str) -> list[Check]:
     fitted = results[results["status"] == "fitted"]
     missing = f"no MADYMO values for {what} in data/madymo_hamacher2012.csv"
     out = [
-        claim("e rises with speed (each pedestrian)", _monotonic(results, "restitution", +1), missing),
-        claim("f_pc falls with speed (each pedestrian)", _monotonic(results, "impulse_ratio", -1),
-              missing),
-        claim("percentage KE loss falls with speed", _monotonic(results, "ke_loss_percent", -1),
-              missing),
-        claim("μ at or below the critical impulse ratio",
-              None if fitted.empty
-              else bool((fitted.impulse_ratio <= fitted.critical_impulse_ratio + 1e-12).all()),
-              missing),
-        claim("all matches exact (sum of squares zero)",
-              None if fitted.empty else bool(fitted.exact.all()), missing),
+        claim(
+            "e rises with speed (each pedestrian)", _monotonic(results, "restitution", +1), missing
+        ),
+        claim(
+            "f_pc falls with speed (each pedestrian)",
+            _monotonic(results, "impulse_ratio", -1),
+            missing,
+        ),
+        claim(
+            "percentage KE loss falls with speed",
+            _monotonic(results, "ke_loss_percent", -1),
+            missing,
+        ),
+        claim(
+            "μ at or below the critical impulse ratio",
+            None
+            if fitted.empty
+            else bool((fitted.impulse_ratio <= fitted.critical_impulse_ratio + 1e-12).all()),
+            missing,
+        ),
+        claim(
+            "all matches exact (sum of squares zero)",
+            None if fitted.empty else bool(fitted.exact.all()),
+            missing,
+        ),
     ]
     if fitted.empty:
         out.append(no_data("mean f_p over the fits", "0.42", missing))

@@ -613,18 +613,34 @@ def restitution_series(
     for v, target in zip(speeds, targets, strict=True):
         x_l = v * contact_time if contact_time is not None else contact_distance
         sol = solve_restitution(
-            target, vehicle_speed=v, vehicle_mass=vehicle_mass, pedestrian_mass=pedestrian_mass,
-            impact_angle=impact_angle, impulse_ratio=impulse_ratio, ground_drag=ground_drag,
-            launch_height=launch_height, vehicle_decel=vehicle_decel, contact_distance=x_l,
-            uniform_distance=uniform_distance, gravity=gravity, contact_decel=contact_decel,
+            target,
+            vehicle_speed=v,
+            vehicle_mass=vehicle_mass,
+            pedestrian_mass=pedestrian_mass,
+            impact_angle=impact_angle,
+            impulse_ratio=impulse_ratio,
+            ground_drag=ground_drag,
+            launch_height=launch_height,
+            vehicle_decel=vehicle_decel,
+            contact_distance=x_l,
+            uniform_distance=uniform_distance,
+            gravity=gravity,
+            contact_decel=contact_decel,
             lower=lower,
         )
         res = sol.result
-        rows.append({
-            "speed_kmh": v * 3.6, "target_distance": target, "restitution": sol.restitution,
-            "physical": sol.physical, "contact_distance": x_l,
-            "ke_loss_percent": float(res.ke_loss_percent) if res is not None else np.nan,
-            "throw_distance": float(res.throw_distance) if res is not None else np.nan,
-            "launch_angle_deg": float(np.degrees(res.launch_angle)) if res is not None else np.nan,
-        })
+        rows.append(
+            {
+                "speed_kmh": v * 3.6,
+                "target_distance": target,
+                "restitution": sol.restitution,
+                "physical": sol.physical,
+                "contact_distance": x_l,
+                "ke_loss_percent": float(res.ke_loss_percent) if res is not None else np.nan,
+                "throw_distance": float(res.throw_distance) if res is not None else np.nan,
+                "launch_angle_deg": float(np.degrees(res.launch_angle))
+                if res is not None
+                else np.nan,
+            }
+        )
     return pd.DataFrame(rows)

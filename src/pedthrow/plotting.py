@@ -73,21 +73,43 @@ def save_figure(fig, name: str, data: pd.DataFrame, directory: str | Path | None
     return png
 
 
-def plot_vs_speed(ax, results: pd.DataFrame, column: str, *, label: str = "{pedestrian}",
-                  marker: str = "o", **kwargs) -> int:
+def plot_vs_speed(
+    ax,
+    results: pd.DataFrame,
+    column: str,
+    *,
+    label: str = "{pedestrian}",
+    marker: str = "o",
+    **kwargs,
+) -> int:
     """Plot ``column`` of the fitted rows of a ``fit_cases`` table against speed, one line per
     pedestrian; name the missing cases on the axes. Returns the number of points plotted."""
     fitted = results[results["status"] == "fitted"]
     for i, (ped, group) in enumerate(fitted.groupby("pedestrian", sort=False)):
         group = group.sort_values("speed_kmh")
-        ax.plot(group.speed_kmh, group[column], marker=marker, color=kwargs.get("color", f"C{i}"),
-                linestyle=kwargs.get("linestyle", "-"), label=label.format(pedestrian=ped))
+        ax.plot(
+            group.speed_kmh,
+            group[column],
+            marker=marker,
+            color=kwargs.get("color", f"C{i}"),
+            linestyle=kwargs.get("linestyle", "-"),
+            label=label.format(pedestrian=ped),
+        )
     missing = results[results["status"] != "fitted"]
     if len(missing):
         names = sorted({f"{r.pedestrian} {r.speed_kmh:g} km/h" for r in missing.itertuples()})
-        ax.text(0.02, 0.97, f"no data for {len(missing)} of {len(results)} cases:\n"
-                + "\n".join(_wrap(", ".join(names), 48)) + "\n(data/madymo_hamacher2012.csv)",
-                transform=ax.transAxes, va="top", ha="left", fontsize=8, color="0.35")
+        ax.text(
+            0.02,
+            0.97,
+            f"no data for {len(missing)} of {len(results)} cases:\n"
+            + "\n".join(_wrap(", ".join(names), 48))
+            + "\n(data/madymo_hamacher2012.csv)",
+            transform=ax.transAxes,
+            va="top",
+            ha="left",
+            fontsize=8,
+            color="0.35",
+        )
     return len(fitted)
 
 
