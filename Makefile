@@ -37,6 +37,7 @@ all: $(STAMP) ## rebuild every notebook (executed by papermill, outputs written 
 	@for nb in $(NOTEBOOKS); do \
 	  $(BIN)/python -m pedthrow.build execute notebooks/$$nb --kernel $(KERNEL) --timeout $(NB_TIMEOUT); \
 	done
+	$(BIN)/python -m pedthrow.build status
 
 test: lint unit sync nbval ## lint, unit tests, notebook pairing check and nbval over every notebook
 

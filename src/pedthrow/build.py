@@ -19,7 +19,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from .paths import BUILD, NOTEBOOKS, ROOT
+from .paths import BUILD, FIGURES, NOTEBOOKS, ROOT
 
 __all__ = ["check_sync", "clean", "execute", "pair_differences"]
 
@@ -151,6 +151,73 @@ def run(number: str, kernel: str, timeout: int, params: list[str]) -> int:
     return code
 
 
+STATUS_BEGIN = "<!-- status:begin (written by make all: python -m pedthrow.build status) -->"
+STATUS_END = "<!-- status:end -->"
+
+
+def status_markdown(checks_dir: Path) -> str:
+    """The reproduction status table, built from the notebooks' saved checks."""
+    import pandas as pd
+
+    from .checks import summary
+
+    frames = {
+        p.stem: pd.read_csv(p, dtype=str, keep_default_na=False)
+        for p in sorted(checks_dir.glob("*.csv"))
+    }
+    counts = summary(frames)
+    lines = [
+        "| notebook | checks | reproduced | differs (explained) | no data |",
+        "|---|---:|---:|---:|---:|",
+    ]
+    for _, r in counts.iterrows():
+        nb = r["notebook"]
+        name = nb if nb == "all" else f"[{nb}](notebooks/{nb}.ipynb)"
+        lines.append(
+            f"| {name} | {r['checks']} | {r['reproduced']} | {r['differs']} | {r['no data']} |"
+        )
+    total = counts.iloc[-1] if len(counts) else None
+    if total is not None:
+        lines += [
+            "",
+            f"**{total['reproduced']} of {total['checks']} checks reproduced; "
+            f"{total['differs']} differ, each with its reason; {total['no data']} "
+            "wait for data.**",
+        ]
+    lines += [
+        "",
+        "What differs, and why:",
+        "",
+        "| notebook | quantity | printed | reproduced | why |",
+        "|---|---|---|---|---|",
+    ]
+    for name, df in frames.items():
+        for r in df[df.status == "differs"].itertuples():
+            lines.append(f"| {name[:2]} | {r.quantity} | {r.printed} | {r.reproduced} | {r.why} |")
+    waiting = sorted(
+        {
+            (name[:2], r.quantity, r.why)
+            for name, df in frames.items()
+            for r in df[df.status == "no data"].itertuples()
+        }
+    )
+    if waiting:
+        lines += ["", "What waits for data:", ""]
+        lines += [f"- {nb}: {q} ({why})" for nb, q, why in waiting]
+    return "\n".join(lines)
+
+
+def write_status(readme: Path, checks_dir: Path) -> bool:
+    """Rewrite the status block of ``readme``; return True if it changed."""
+    text = readme.read_text(encoding="utf-8")
+    head, rest = text.split(STATUS_BEGIN, 1)
+    _, tail = rest.split(STATUS_END, 1)
+    new = f"{head}{STATUS_BEGIN}\n{status_markdown(checks_dir)}\n{STATUS_END}{tail}"
+    if new != text:
+        readme.write_text(new, encoding="utf-8")
+    return new != text
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(
         prog="python -m pedthrow.build", description=__doc__.splitlines()[0]
@@ -166,7 +233,12 @@ def main(argv: list[str] | None = None) -> int:
     r.add_argument("params", nargs=argparse.REMAINDER)
     c = sub.add_parser("check-sync")
     c.add_argument("stems", nargs="*", type=Path)
+    sub.add_parser("status", help="rewrite the README's reproduction status from figures/checks/")
     a = p.parse_args(argv)
+    if a.cmd == "status":
+        changed = write_status(ROOT / "README.md", FIGURES / "checks")
+        print("README status " + ("updated" if changed else "unchanged"))
+        return 0
     if a.cmd == "execute":
         for s in a.stems:
             execute(s.with_suffix(""), a.kernel, a.timeout)

@@ -308,7 +308,7 @@ def _cmd_fit(args) -> int:
     from .data import round_printed
     from .fit import fit_throw
 
-    kw = _resolve_case(args, not_needed=FITTED)
+    kw = {k: v for k, v in _resolve_case(args, not_needed=FITTED).items() if k not in FITTED}
     fit = fit_throw(args.launch_speed, args.launch_angle, args.throw_distance, **kw)
     if args.json:
         print(json.dumps(fit.as_dict(), indent=2))

@@ -165,14 +165,28 @@ def _analytic_start(targets, fx) -> np.ndarray:
     """Parameters that match the targets exactly if the bounds allow (clipped to them).
 
     The launch angle is ``γ - atan μ`` whatever ``e``; the launch speed is linear in
-    ``1 + e``; ``f_p`` then follows from the throw distance (found by the fit itself).
+    ``1 + e``; with both fixed, the slide ``(V_px - f_p v_y)² / (2 f_p g)`` falls
+    monotonically from infinity to zero as ``f_p`` rises to ``V_px / v_y``, so ``f_p``
+    follows from the throw distance by Brent's method.
     """
-    v_t, th_t, _ = targets
+    v_t, th_t, s_t = targets
     mu = max(np.tan(fx["gamma"] - np.radians(th_t)), 0.0)
     c = np.cos(fx["gamma"]) * np.sqrt(1.0 + mu**2) / (fx["m_c"] + fx["m_p"])
     p_b = -fx["f_c"] * fx["m_c"] * fx["g"] * fx["x_l"] / fx["v_c"]
-    e = (v_t / c - p_b) / (fx["m_c"] * fx["v_c"]) - 1.0
-    return np.clip([e, mu, 0.5], LOWER, np.where(np.isinf(UPPER), 1e6, UPPER))
+    e = float(np.clip((v_t / c - p_b) / (fx["m_c"] * fx["v_c"]) - 1.0, 0.0, 1.0))
+    r = _run((e, mu, 1.0), fx)
+    vpx, v_y = float(r.impact.pedestrian_vx), float(r.landing_vertical_speed)
+    f_stop = vpx / v_y if v_y > 0 else 1e3  # f_p at which the ground impact stops the slide
+    slide_needed = s_t - fx["x_l"] - float(r.range)
+    if slide_needed <= 0 or f_stop <= LOWER[2]:
+        f_p = max(f_stop, LOWER[2])
+    else:
+
+        def gap(f):
+            return (vpx - f * v_y) ** 2 / (2.0 * f * fx["g"]) - slide_needed
+
+        f_p = brentq(gap, LOWER[2] if gap(LOWER[2]) > 0 else 1e-9, f_stop)
+    return np.array([e, mu, max(f_p, LOWER[2])])
 
 
 def fit_throw(
@@ -262,7 +276,7 @@ def fit_throw(
         )
 
     starts = [_analytic_start(targets, fx)]
-    starts += [np.array([e, mu, fp]) for e in (0.2, 0.8) for mu in (0.1, 1.0) for fp in (0.3, 0.9)]
+    starts += [np.array([e, mu, fp]) for e in (0.2, 0.8) for mu in (0.1, 1.0) for fp in (0.1, 0.6)]
     if start is not None:
         starts.append(
             np.clip(np.asarray(start, dtype=float), LOWER, np.where(np.isinf(UPPER), 1e6, UPPER))

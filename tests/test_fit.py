@@ -1,0 +1,228 @@
+"""pedthrow.fit: bounded least squares against Table 1, round trips, the restitution solver."""
+
+import json
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from pedthrow.cli import main
+from pedthrow.data import round_printed
+from pedthrow.fit import fit_throw, solve_restitution
+from pedthrow.formulas import toor_araszewski_distance
+from pedthrow.impact import critical_impulse_ratio
+from pedthrow.throw import throw
+
+# Table 1 case: SUV (Appendix A inputs), 50th male (cg 0.959 m), 40 km/h; MADYMO 9.4 / 17.5 / 12.4.
+SUV = dict(
+    vehicle_speed=40 / 3.6,
+    vehicle_mass=1700.0,
+    pedestrian_mass=75.7,
+    impact_angle=np.radians(76.6),
+    launch_height=0.959,
+    vehicle_decel=0.8,
+    contact_distance=1.11,
+)
+
+
+def test_table1_fit():
+    """Brach 2016, Table 1: e = 1.00, f_pc = 1.67, f_p = 0.49; model 9.3 / 17.5 / 12.4."""
+    fit = fit_throw(9.4, 17.5, 12.4, **SUV)
+    assert round_printed(fit.restitution, 2) == "1.00"
+    assert round_printed(fit.impulse_ratio, 2) == "1.67"
+    assert round_printed(fit.ground_drag, 2) == "0.49"
+    assert round_printed(fit.launch_speed, 1) == "9.3"
+    assert round_printed(fit.launch_angle_deg, 1) == "17.5"
+    assert round_printed(fit.throw_distance, 1) == "12.4"
+    assert fit.active_bounds == ("restitution=1 (upper)",)
+    assert not fit.exact and fit.below_critical
+    assert fit.residual_ssq == pytest.approx(float(fit.residuals @ fit.residuals))
+    # Appendix A's unrounded outputs, which the sheet prints: 9.27 m/s and 17.47 deg.
+    assert round_printed(fit.launch_speed, 2) == "9.27"
+    assert round_printed(fit.launch_angle_deg, 2) == "17.47"
+
+
+@pytest.mark.parametrize("start", [(0, 0, 0.001), (1, 5, 5), (0.5, 0.1, 3.0), (0.9, 3.0, 0.05)])
+def test_same_optimum_from_any_start(start):
+    ref = fit_throw(9.4, 17.5, 12.4, **SUV)
+    fit = fit_throw(9.4, 17.5, 12.4, **SUV, start=start)
+    assert fit.residual_ssq == pytest.approx(ref.residual_ssq, rel=1e-9)
+    assert (fit.restitution, fit.impulse_ratio, fit.ground_drag) == pytest.approx(
+        (ref.restitution, ref.impulse_ratio, ref.ground_drag), abs=1e-7
+    )
+
+
+@settings(max_examples=25)
+@given(st.floats(0.05, 0.95), st.floats(0.1, 0.9), st.floats(0.25, 1.0), st.floats(4.0, 20.0))
+def test_round_trip_recovers_parameters(e, frac, f_p, v):
+    fixed = dict(
+        vehicle_mass=1642.0,
+        pedestrian_mass=75.7,
+        impact_angle=np.radians(71.3),
+        launch_height=0.96,
+        vehicle_decel=0.8,
+        contact_distance=0.3,
+    )
+    mu = frac * float(critical_impulse_ratio(v, 1642.0, np.radians(71.3), e))
+    fwd = throw(
+        v,
+        fixed["vehicle_mass"],
+        fixed["pedestrian_mass"],
+        fixed["impact_angle"],
+        e,
+        mu,
+        f_p,
+        fixed["launch_height"],
+        fixed["vehicle_decel"],
+        fixed["contact_distance"],
+    )
+    if float(fwd.slide_distance) == 0.0:
+        return  # f_p is not identifiable when the ground impact stops the slide outright
+    fit = fit_throw(
+        float(fwd.launch_speed),
+        float(fwd.launch_angle_deg),
+        float(fwd.throw_distance),
+        vehicle_speed=v,
+        **fixed,
+    )
+    assert fit.exact
+    assert (fit.restitution, fit.impulse_ratio, fit.ground_drag) == pytest.approx(
+        (e, mu, f_p), abs=1e-6
+    )
+
+
+def test_no_unphysical_second_root():
+    """A start deep in the region where the ground impact stops the pedestrian still finds
+    the physical optimum: the clipped slide has no second root to fall into."""
+    fwd = throw(
+        SUV["vehicle_speed"], 1700.0, 75.7, SUV["impact_angle"], 0.8, 1.0, 0.5, 0.959, 0.8, 1.11
+    )
+    fit = fit_throw(
+        float(fwd.launch_speed),
+        float(fwd.launch_angle_deg),
+        float(fwd.throw_distance),
+        **SUV,
+        start=(0.8, 1.0, 4.0),
+    )
+    assert fit.ground_drag == pytest.approx(0.5, abs=1e-6)
+    assert float(fit.result.ground_speed_after_landing) > 0
+
+
+def test_bad_fit_input():
+    with pytest.raises(ValueError, match="launch_speed"):
+        fit_throw(-1.0, 17.5, 12.4, **SUV)
+    with pytest.raises(ValueError, match="launch_angle_deg"):
+        fit_throw(9.4, 95.0, 12.4, **SUV)
+    with pytest.raises(ValueError, match="throw_distance"):
+        fit_throw(9.4, 17.5, np.nan, **SUV)
+
+
+ONEBOX = dict(
+    vehicle_mass=2350.0,
+    pedestrian_mass=23.0,
+    impulse_ratio=0.0,
+    ground_drag=0.6,
+    launch_height=0.666,
+    vehicle_decel=0.7,
+)
+
+
+@pytest.mark.parametrize(("kmh", "printed"), [(20, "0.220"), (50, "0.069")])
+def test_solve_restitution_onebox_toor_0deg(kmh, printed):
+    """OneBox-Toor section: e 0.220 at 20 km/h and 0.069 at 50 km/h for a 0 deg grille."""
+    v = kmh / 3.6
+    sol = solve_restitution(
+        float(toor_araszewski_distance(v)), vehicle_speed=v, impact_angle=0.0, **ONEBOX
+    )
+    assert sol.physical and round_printed(sol.restitution, 3) == printed
+    assert float(sol.result.throw_distance) == pytest.approx(float(toor_araszewski_distance(v)))
+
+
+def test_solve_restitution_says_when_unreachable():
+    v = 50 / 3.6
+    target = float(toor_araszewski_distance(v))
+    sol = solve_restitution(target, vehicle_speed=v, impact_angle=np.radians(10), **ONEBOX)
+    assert not sol.reachable and np.isnan(sol.restitution) and sol.lowest_distance > target
+    ext = solve_restitution(
+        target, vehicle_speed=v, impact_angle=np.radians(10), lower=-0.5, **ONEBOX
+    )
+    assert ext.reachable and not ext.physical and ext.restitution < 0
+
+
+def test_fit_cli_json(capsys):
+    code = main(
+        [
+            "fit",
+            "--vehicle",
+            "SUV",
+            "--pedestrian",
+            "male50",
+            "--speed-kmh",
+            "40",
+            "--launch-speed",
+            "9.4",
+            "--launch-angle",
+            "17.5",
+            "--throw-distance",
+            "12.4",
+            "--json",
+        ]
+    )
+    out = json.loads(capsys.readouterr().out)
+    assert code == 0
+    for key in (
+        "restitution",
+        "impulse_ratio",
+        "ground_drag",
+        "launch_speed",
+        "launch_angle_deg",
+        "throw_distance",
+        "residual_ssq",
+        "active_bounds",
+        "critical_impulse_ratio",
+    ):
+        assert key in out
+    assert (
+        round(out["restitution"], 2),
+        round(out["impulse_ratio"], 2),
+        round(out["ground_drag"], 2),
+    ) == (1.0, 1.67, 0.49)
+    assert (
+        round(out["launch_speed"], 1),
+        round(out["launch_angle_deg"], 1),
+        round(out["throw_distance"], 1),
+    ) == (9.3, 17.5, 12.4)
+
+
+def test_fit_cli_text_and_bad_input(capsys):
+    code = main(
+        [
+            "fit",
+            "--sheet",
+            "A",
+            "--launch-speed",
+            "9.4",
+            "--launch-angle",
+            "17.5",
+            "--throw-distance",
+            "12.4",
+        ]
+    )
+    out = capsys.readouterr().out
+    assert code == 0 and "e    = 1.000" in out and "f_pc = 1.673" in out
+    code = main(
+        [
+            "fit",
+            "--sheet",
+            "A",
+            "--launch-speed",
+            "-9",
+            "--launch-angle",
+            "17.5",
+            "--throw-distance",
+            "12.4",
+        ]
+    )
+    err = capsys.readouterr().err
+    assert code == 2 and "--launch-speed=-9 is outside" in err and err.count("\n") == 1
