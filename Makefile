@@ -67,7 +67,7 @@ lab: $(STAMP) ## open JupyterLab on the notebooks
 
 run: $(STAMP) ## run one notebook with other parameters into build/: make run NB=01 PARAMS='-p speed_kmh 30'
 	@test -n "$(NB)" || { echo "give NB=01 (a notebook number)"; exit 2; }
-	$(BIN)/python -m pedthrow.build run $(NB) --kernel $(KERNEL) --timeout $(NB_TIMEOUT) -- $(PARAMS)
+	$(BIN)/python -m pedthrow.build run --kernel $(KERNEL) --timeout $(NB_TIMEOUT) $(NB) -- $(PARAMS)
 
 lock: ## regenerate requirements.lock from a fresh venv of pyproject.toml's pins (then update environment.yml)
 	rm -rf build/lockenv && $(PYTHON) -m venv build/lockenv

@@ -37,7 +37,7 @@
 vehicle: str = "SUV"  # vehicle preset from data/vehicles.csv
 pedestrian: str = "male50"  # pedestrian preset from data/pedestrians.csv (cg 0.959 m, Appendix A)
 speed_kmh: float = 40.0  # vehicle speed at first contact, km/h
-figures_dir: str = ""  # output folder for figures and checks; empty = the project's figures/
+figures_dir: str = ""  # output folder for figures and checks; empty means the project's figures/
 
 # %%
 import matplotlib.pyplot as plt

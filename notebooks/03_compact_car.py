@@ -36,13 +36,13 @@
 vehicle: str = "compact"  # vehicle preset from data/vehicles.csv
 pedestrians: list = ["male50", "male95"]  # pedestrian presets from data/pedestrians.csv
 speeds_kmh: list = [20.0, 30.0, 35.0, 40.0]  # vehicle speeds of the MADYMO runs, km/h
-assumed_vehicle_decel_g: float = 0.8  # a_2 = f_c in g: not printed for these fits (SUV sheet value)
+assumed_vehicle_decel_g: float = 0.8  # a_2 (f_c) in g: not printed for these fits (SUV sheet value)
 assumed_contact_distance_m: float = 0.0  # x_L in m: not printed for these fits
 selfcheck_vehicle: str = "average"  # complete preset for the self-check if `vehicle` lacks values
 selfcheck_restitution: float = 0.3  # e used for the round-trip self-check
 selfcheck_impulse_ratio: float = 0.6  # mu used for the round-trip self-check
 selfcheck_ground_drag: float = 0.42  # f_p used for the round-trip self-check
-figures_dir: str = ""  # output folder for figures and checks; empty = the project's figures/
+figures_dir: str = ""  # output folder for figures and checks; empty means the project's figures/
 
 # %%
 import matplotlib.pyplot as plt

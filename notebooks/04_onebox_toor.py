@@ -36,15 +36,15 @@
 # table `figures/checks/04_onebox_toor.csv`. Runs in a few seconds.
 
 # %% tags=["parameters"]
-vehicle: str = "OneBox"  # vehicle preset from data/vehicles.csv (grille gamma = 0, Appendix B)
+vehicle: str = "OneBox"  # vehicle preset from data/vehicles.csv (grille at 0 deg, Appendix B)
 pedestrian: str = "child6"  # pedestrian preset from data/pedestrians.csv
 speeds_kmh: list = [20.0, 25.0, 30.0, 35.0, 40.0, 45.0, 50.0]  # speeds of the series, km/h
 grille_angles_deg: list = [0.0, 10.0]  # launch-surface slopes from the vertical, deg
 ground_drag: float = 0.6  # f_p, pedestrian-ground drag (text and Appendix B)
-impulse_ratio: float = 0.0  # mu = f_pc (text: 'approximately zero for all results')
+impulse_ratio: float = 0.0  # impulse ratio mu (f_pc); the text: approximately zero for all results
 reconstruction_contact_time_s: float = 0.1  # t_0 of the 10-degree reconstruction, s
 scan_contact_times_s: list = [0.090, 0.105, 0.0001]  # start, stop, step of the t_0 scan, s
-figures_dir: str = ""  # output folder for figures and checks; empty = the project's figures/
+figures_dir: str = ""  # output folder for figures and checks; empty means the project's figures/
 
 # %%
 import matplotlib.pyplot as plt

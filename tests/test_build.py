@@ -58,3 +58,16 @@ def test_every_figure_has_png_pdf_and_csv():
     for png in pngs:
         assert png.with_suffix(".pdf").exists() and png.with_suffix(".csv").exists()
         assert png.name.split("_")[0][3:].isdigit()  # figN_<slug>
+
+
+@pytest.mark.parametrize("stem", STEMS, ids=lambda s: s.name)
+def test_papermill_sees_every_parameter(stem):
+    """`papermill --help-notebook` explains every parameter (one literal per line, with a comment)."""
+    import papermill
+
+    nb = nbformat.read(stem.with_suffix(".ipynb"), as_version=4)
+    cell = next(c for c in nb.cells if "parameters" in c.metadata.get("tags", []))
+    names = [line.split(":")[0] for line in cell.source.splitlines() if line and line[0].isalpha()]
+    found = papermill.inspect_notebook(str(stem.with_suffix(".ipynb")))
+    assert list(found) == names
+    assert all(found[n]["help"] for n in names)
