@@ -62,7 +62,7 @@ def test_every_figure_has_png_pdf_and_csv():
 
 @pytest.mark.parametrize("stem", STEMS, ids=lambda s: s.name)
 def test_papermill_sees_every_parameter(stem):
-    """`papermill --help-notebook` explains every parameter (one literal per line, with a comment)."""
+    """`papermill --help-notebook` explains every parameter: one literal a line, with a comment."""
     import papermill
 
     nb = nbformat.read(stem.with_suffix(".ipynb"), as_version=4)
