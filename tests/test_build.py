@@ -53,11 +53,13 @@ def test_readme_status_matches_the_notebooks_checks():
 
 
 def test_every_figure_has_png_pdf_and_csv():
-    pngs = sorted(FIGURES.glob("fig*.png"))
+    pngs = sorted(FIGURES.glob("*.png"))
     assert pngs
     for png in pngs:
         assert png.with_suffix(".pdf").exists() and png.with_suffix(".csv").exists()
-        assert png.name.split("_")[0][3:].isdigit()  # figN_<slug>
+        prefix = png.name.split("_")[0]
+        # figN_<slug> after the paper's figure N; ext_<slug> for figures beyond the paper
+        assert prefix == "ext" or (prefix.startswith("fig") and prefix[3:].isdigit()), png.name
 
 
 @pytest.mark.parametrize("stem", STEMS, ids=lambda s: s.name)

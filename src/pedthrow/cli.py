@@ -1,4 +1,4 @@
-"""Command line: ``pedthrow case | fit | toor`` (also ``python -m pedthrow``).
+"""Command line: ``pedthrow case | fit | speed | toor`` (also ``python -m pedthrow``).
 
 Bad input exits with status 2 and one line on stderr naming the option and its
 allowed range; no traceback.
@@ -41,6 +41,10 @@ OPTION_OF = {
     "launch_speed": "--launch-speed",
     "launch_angle_deg": "--launch-angle",
     "braking_impulse": "--vehicle-decel/--contact-distance",
+    "launch_angle": "--launch-angle",
+    "samples": "--samples",
+    "vehicle_travel": "--vehicle-travel",
+    "vehicle_travel_tolerance": "--vehicle-travel-tolerance",
 }
 
 # (dest, option, preset source, preset column, unit, description)
@@ -105,7 +109,19 @@ class _Parser(argparse.ArgumentParser):
         raise UsageError(f"{self.prog}: error: {message}")
 
 
-def _add_case_options(p: argparse.ArgumentParser, *, skip: Sequence[str] = ()) -> None:
+def _distribution(text: str):
+    """argparse type of an uncertain option: V, LOW:HIGH, tri:LOW:MODE:HIGH or normal:MEAN:SD."""
+    from .reconstruct import parse_distribution
+
+    try:
+        return parse_distribution(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+def _add_case_options(
+    p: argparse.ArgumentParser, *, skip: Sequence[str] = (), uncertain: bool = False
+) -> None:
     g = p.add_argument_group("case (presets from data/; explicit options override them)")
     g.add_argument("--vehicle", metavar="NAME", help="vehicle preset from data/vehicles.csv")
     g.add_argument(
@@ -114,9 +130,10 @@ def _add_case_options(p: argparse.ArgumentParser, *, skip: Sequence[str] = ()) -
     g.add_argument(
         "--sheet", choices=sorted(SHEETS), help="all inputs of the paper's Appendix A or B"
     )
+    kind, metavar = (_distribution, "X|LOW:HIGH|...") if uncertain else (float, "X")
     for dest, opt, _, _, unit, desc in CASE_OPTIONS:
         if dest not in skip:
-            g.add_argument(opt, dest=dest, type=float, metavar="X", help=f"{desc} [{unit}]")
+            g.add_argument(opt, dest=dest, type=kind, metavar=metavar, help=f"{desc} [{unit}]")
     g.add_argument(
         "--gravity",
         type=float,
@@ -163,11 +180,16 @@ def _resolve_case(args, *, not_needed: Sequence[str] = ()) -> dict[str, float]:
                 f"{column} (the paper does not print it)"
             )
         raise UsageError(f"pedthrow: error: {opt} is required (or a preset that provides it)")
-    check("--speed-kmh", values["speed_kmh"], 0, lower_closed=False, unit="km/h")
-    check("--bonnet-angle", values["bonnet_angle"], 0, 90, upper_closed=False, unit="deg")
     kw = {KWARG_OF[d]: values[d] for d in KWARG_OF if values[d] is not None}
-    kw["vehicle_speed"] = values["speed_kmh"] / KMH
-    kw["impact_angle"] = math.radians(values["bonnet_angle"])
+    if values["speed_kmh"] is not None:
+        check("--speed-kmh", values["speed_kmh"], 0, lower_closed=False, unit="km/h")
+        kw["vehicle_speed"] = values["speed_kmh"] / KMH
+    angle = values["bonnet_angle"]
+    if hasattr(angle, "scaled"):  # an uncertain angle (pedthrow speed), checked by reconstruct
+        kw["impact_angle"] = angle.scaled(math.pi / 180)
+    else:
+        check("--bonnet-angle", angle, 0, 90, upper_closed=False, unit="deg")
+        kw["impact_angle"] = math.radians(angle)
     kw["gravity"] = values["gravity"]
     return kw
 
@@ -298,7 +320,102 @@ def build_parser() -> argparse.ArgumentParser:
     )
     _add_case_options(p, skip=FITTED)
     p.set_defaults(func=_cmd_fit)
+
+    p = sub.add_parser(
+        "speed", help="impact speed from a measured throw distance, with an uncertainty range"
+    )
+    p.add_argument(
+        "--throw-distance",
+        type=_distribution,
+        required=True,
+        metavar="M|LOW:HIGH|...",
+        help="measured throw distance [m], optionally with its uncertainty",
+    )
+    p.add_argument(
+        "--launch-angle",
+        type=_distribution,
+        metavar="DEG|LOW:HIGH|...",
+        help="measured launch angle [deg]: sets μ = tan(γ - θ)",
+    )
+    p.add_argument(
+        "--vehicle-travel",
+        type=float,
+        metavar="M",
+        help="measured vehicle travel from first contact to rest [m]",
+    )
+    p.add_argument(
+        "--vehicle-travel-tolerance",
+        type=float,
+        default=0.5,
+        metavar="M",
+        help="accepted difference from --vehicle-travel [m] (default 0.5)",
+    )
+    p.add_argument(
+        "--samples",
+        type=int,
+        default=100_000,
+        metavar="N",
+        help="Monte Carlo samples (default 100000)",
+    )
+    p.add_argument("--seed", type=int, default=0, metavar="S", help="random seed (default 0)")
+    _add_case_options(p, skip=("speed_kmh",), uncertain=True)
+    p.set_defaults(func=_cmd_speed)
     return parser
+
+
+def _cmd_speed(args) -> int:
+    from .reconstruct import RANGES, reconstruct, sensitivity
+
+    not_needed = ("speed_kmh",) + (("impulse_ratio",) if args.launch_angle is not None else ())
+    kw = _resolve_case(args, not_needed=not_needed)
+    if args.launch_angle is not None:
+        kw["launch_angle"] = args.launch_angle.scaled(math.pi / 180)
+        kw.setdefault("impulse_ratio", 0.0)  # replaced per sample by tan(γ - θ)
+    result = reconstruct(
+        args.throw_distance,
+        **kw,
+        vehicle_travel=args.vehicle_travel,
+        vehicle_travel_tolerance=args.vehicle_travel_tolerance,
+        samples=args.samples,
+        seed=args.seed,
+    )
+    if args.json:
+        print(json.dumps(result.as_dict(), indent=2))
+        return 0
+    p = result.percentiles
+    print("Impact speed from throw distance (enhanced Han-Brach model, Monte Carlo)")
+    for name, d in result.inputs.items():
+        if name in ("impact_angle", "launch_angle"):
+            d, unit = d.scaled(180 / math.pi), "deg"
+        else:
+            unit = RANGES[name][4]
+        print(f"  {name:<18} {d.describe(unit)}")
+    print(
+        f"  samples {result.samples}, seed {result.seed}; without a physical solution: "
+        f"{result.samples_without_solution}"
+    )
+    for reason, count in result.reasons.items():
+        print(f"    {count:>8}  {reason}")
+    print(
+        f"  speed, km/h: 5th {p.get(5, float('nan')):.1f}   median {p.get(50, float('nan')):.1f}"
+        f"   95th {p.get(95, float('nan')):.1f}"
+    )
+    f = result.formulas
+    print(
+        f"  Type I, same throw distance: Toor-Araszewski {f['toor_araszewski_kmh']:.1f} km/h; "
+        f"Searle {f['searle_min_kmh']:.1f} to {f['searle_max_kmh']:.1f} km/h "
+        f"(friction {f['searle_friction'][0]:.2f} to {f['searle_friction'][1]:.2f})"
+    )
+    if result.draws and result.valid.sum() > 2:
+        print(
+            "  sensitivity (speed with each input at its 5th / 95th percentile, others at median):"
+        )
+        for r in sensitivity(result).itertuples():
+            print(
+                f"    {r.input:<18} {r.speed_kmh_at_low:7.1f} {r.speed_kmh_at_high:7.1f}  "
+                f"swing {r.swing_kmh:5.1f} km/h"
+            )
+    return 0
 
 
 FITTED = ("restitution", "impulse_ratio", "ground_drag")

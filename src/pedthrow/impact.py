@@ -214,12 +214,25 @@ def max_energy_impulse_ratio(impact_angle, restitution):
     return (r + np.sqrt(r**2 + 1.0 - e**2)) / (1.0 + e)
 
 
+def _normal_impulse(v_c, m_c, m_p, cos_gamma, e, p_b):
+    """``P_n = m̄ [(1 + e) v_c + P_B / m_c] cos γ`` (unchecked)."""
+    return m_c * m_p / (m_c + m_p) * ((1.0 + e) * v_c + p_b / m_c) * cos_gamma
+
+
+def _launch(v_c, m_c, m_p, gamma, e, mu, p_b):
+    """Lean kernel for sweeps: ``(P_n, V_px, V_py, V_cx)`` only, from the same equations."""
+    c, s = np.cos(gamma), np.sin(gamma)
+    p_n = _normal_impulse(v_c, m_c, m_p, c, e, p_b)
+    along_x, along_y = c + mu * s, s - mu * c  # x and y parts of n + μ t
+    return p_n, p_n * along_x / m_p, p_n * along_y / m_p, v_c + (p_b - p_n * along_x) / m_c
+
+
 def _impact(v_c, m_c, m_p, gamma, e, mu, p_b) -> ImpactResult:
     """Unchecked kernel of :func:`impact` (arrays in, arrays out, broadcasting)."""
     c, s = np.cos(gamma), np.sin(gamma)
     m_bar = m_c * m_p / (m_c + m_p)
     dv_b = p_b / m_c
-    p_n = m_bar * ((1.0 + e) * v_c + dv_b) * c
+    p_n = _normal_impulse(v_c, m_c, m_p, c, e, p_b)
     p_t = mu * p_n
     vpn = p_n / m_p
     vpt = mu * vpn

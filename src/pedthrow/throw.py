@@ -40,6 +40,7 @@ from .impact import (
     ImpactResult,
     _at_first,
     _impact,
+    _launch,
     check_impact_inputs,
     check_representable,
 )
@@ -116,18 +117,28 @@ class ThrowResult:
         return {f.name: getattr(self, f.name) for f in fields(self) if f.name != "impact"}
 
 
+def _flight_and_slide(vpx, vpy, f_p, h, g):
+    """Phases 2-4: ``(v_y, t_f, R, v_g, s, t_s)`` from the launch velocity (unchecked)."""
+    v_y = np.sqrt(vpy**2 + 2.0 * g * h)
+    t_f = (vpy + v_y) / g
+    v_g = np.maximum(vpx - f_p * v_y, 0.0)
+    return v_y, t_f, vpx * t_f, v_g, v_g**2 / (2.0 * f_p * g), v_g / (f_p * g)
+
+
+def _throw_distance(v_c, m_c, m_p, gamma, e, mu, f_p, h, x_l, g, f_c):
+    """Lean kernel for sweeps: ``(s_p, P_n, V_cx)`` without the full sheet (unchecked)."""
+    p_n, vpx, vpy, vcx = _launch(v_c, m_c, m_p, gamma, e, mu, -f_c * m_c * g * x_l / v_c)
+    _, _, rng, _, s, _ = _flight_and_slide(vpx, vpy, f_p, h, g)
+    return x_l + rng + s, p_n, vcx
+
+
 def _throw(v_c, m_c, m_p, gamma, e, mu, f_p, h, a_2, x_l, s_1, g, f_c) -> ThrowResult:
     """Unchecked kernel of :func:`throw` (broadcasting arrays)."""
     t_0 = x_l / v_c
     p_b = -f_c * m_c * g * t_0
     imp = _impact(v_c, m_c, m_p, gamma, e, mu, p_b)
-    vpx, vpy, vcx = imp.pedestrian_vx, imp.pedestrian_vy, imp.vehicle_vx
-    v_y = np.sqrt(vpy**2 + 2.0 * g * h)
-    t_f = (vpy + v_y) / g
-    rng = vpx * t_f
-    v_g = np.maximum(vpx - f_p * v_y, 0.0)
-    s = v_g**2 / (2.0 * f_p * g)
-    t_s = v_g / (f_p * g)
+    vpx, vcx = imp.pedestrian_vx, imp.vehicle_vx
+    v_y, t_f, rng, v_g, s, t_s = _flight_and_slide(vpx, imp.pedestrian_vy, f_p, h, g)
     s_p = x_l + rng + s
     t_p1 = t_0 + t_f
     t_c1 = (x_l + s_1) / vcx
@@ -136,8 +147,8 @@ def _throw(v_c, m_c, m_p, gamma, e, mu, f_p, h, a_2, x_l, s_1, g, f_c) -> ThrowR
     t_c = t_c1 + vcx / (a_2 * g)
     shape = np.broadcast_shapes(np.shape(rng), np.shape(s_veh))
 
-    def full(x):
-        return np.broadcast_to(np.asarray(x, dtype=float), shape).copy()
+    def full(x):  # every field has the case's shape (read-only views, no copies)
+        return np.broadcast_to(np.asarray(x, dtype=float), shape)
 
     return ThrowResult(
         impact=imp,
