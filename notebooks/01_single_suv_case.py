@@ -207,48 +207,18 @@ display(
 
 # %%
 case = fit.result if fit is not None else throw(**printed_inputs)
-ped_path, veh_path = trajectory(case), vehicle_path(case)
 with plotting.style():
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7.0, 6.0), constrained_layout=True)
-    for phase, colour in (("contact", "0.5"), ("flight", "C0"), ("slide", "C1")):
-        sel = ped_path["phase"] == phase
-        ax1.plot(ped_path["x"][sel], ped_path["y"][sel], color=colour, label=f"pedestrian: {phase}")
-    ax1.plot([float(case.vehicle_travel)], [0.0], "s", color="C3", label="vehicle at rest")
-    ax1.set(
-        xlabel="x, m (from first contact)",
-        ylabel="height of pedestrian cg, m",
+    fig_data = plotting.plot_case(
+        ax1,
+        ax2,
+        case,
         title=f"{vehicle}, {pedestrian}, {speed_kmh:g} km/h: "
         f"$s_p$ = {float(case.throw_distance):.2f} m, d = {float(case.rest_gap):.2f} m",
     )
-    ax1.legend(loc="upper right")
-    ax2.plot(ped_path["t"], ped_path["x"], color="C0", label="pedestrian")
-    ax2.plot(veh_path["t"], veh_path["x"], color="C3", label="vehicle front")
-    ax2.set(xlabel="time from first contact, s", ylabel="x, m")
-    ax2.legend(loc="lower right")
-    fig_data = pd.concat(
-        [
-            pd.DataFrame(
-                {
-                    "body": "pedestrian",
-                    "phase": ped_path["phase"],
-                    "t_s": ped_path["t"],
-                    "x_m": ped_path["x"],
-                    "y_m": ped_path["y"],
-                }
-            ),
-            pd.DataFrame(
-                {
-                    "body": "vehicle",
-                    "phase": "",
-                    "t_s": veh_path["t"],
-                    "x_m": veh_path["x"],
-                    "y_m": 0.0,
-                }
-            ),
-        ]
-    )
     plotting.save_figure(fig, "fig1_suv_trajectory", fig_data, out_dir)
     plt.show()
+ped_path, veh_path = trajectory(case), vehicle_path(case)
 ahead = veh_path["x"] > np.interp(veh_path["t"], ped_path["t"], ped_path["x"]) + 1e-9
 if ahead.any():
     display(

@@ -13,7 +13,15 @@ import pandas as pd
 
 from .paths import FIGURES
 
-__all__ = ["STYLE", "figures_dir", "plot_vs_speed", "save_figure", "style"]
+__all__ = [
+    "STYLE",
+    "figures_dir",
+    "plot_case",
+    "plot_energy_split",
+    "plot_vs_speed",
+    "save_figure",
+    "style",
+]
 
 STYLE = {
     "figure.figsize": (7.0, 4.2),
@@ -117,3 +125,67 @@ def _wrap(text: str, width: int) -> list[str]:
     import textwrap
 
     return textwrap.wrap(text, width)
+
+
+def plot_case(ax_path, ax_time, result, title: str = ""):
+    """Draw one case: the pedestrian's path (height against x) with the vehicle's rest
+    position, and both bodies' x against time. Returns the plotted data as a DataFrame."""
+    import numpy as np
+
+    from .throw import trajectory, vehicle_path
+
+    ped, veh = trajectory(result), vehicle_path(result)
+    for phase, colour in (("contact", "0.5"), ("flight", "C0"), ("slide", "C1")):
+        sel = ped["phase"] == phase
+        ax_path.plot(ped["x"][sel], ped["y"][sel], color=colour, label=f"pedestrian: {phase}")
+    ax_path.plot([float(result.vehicle_travel)], [0.0], "s", color="C3", label="vehicle at rest")
+    ax_path.set(
+        xlabel="x, m (from first contact)",
+        ylabel="height of pedestrian cg, m",
+        title=title
+        or f"$s_p$ = {float(result.throw_distance):.2f} m, d = {float(result.rest_gap):.2f} m",
+    )
+    ax_path.legend(loc="upper right")
+    ax_time.plot(ped["t"], ped["x"], color="C0", label="pedestrian")
+    ax_time.plot(veh["t"], veh["x"], color="C3", label="vehicle front")
+    ax_time.set(xlabel="time from first contact, s", ylabel="x, m")
+    ax_time.legend(loc="lower right")
+    return pd.concat(
+        [
+            pd.DataFrame(
+                {
+                    "body": "pedestrian",
+                    "phase": ped["phase"],
+                    "t_s": ped["t"],
+                    "x_m": ped["x"],
+                    "y_m": ped["y"],
+                }
+            ),
+            pd.DataFrame(
+                {
+                    "body": "vehicle",
+                    "phase": "",
+                    "t_s": veh["t"],
+                    "x_m": veh["x"],
+                    "y_m": np.zeros_like(veh["x"]),
+                }
+            ),
+        ],
+        ignore_index=True,
+    )
+
+
+def plot_energy_split(ax, result, vehicle_mass, pedestrian_mass):
+    """Horizontal stacked bar of where the vehicle's initial kinetic energy goes (percent)."""
+    split = result.impact.energy_split(vehicle_mass, pedestrian_mass)
+    total = float(result.impact.ke_initial)
+    left = 0.0
+    rows = []
+    for i, (name, value) in enumerate(split.items()):
+        pct = 100.0 * float(value) / total
+        ax.barh(0, pct, left=left, color=f"C{i}", label=f"{name}: {pct:.2f} %")
+        left += pct
+        rows.append({"part": name, "energy_J": float(value), "percent": pct})
+    ax.set(xlim=(0, 100), yticks=[], xlabel="share of the vehicle's initial kinetic energy, %")
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.45), ncol=2, fontsize=8)
+    return pd.DataFrame(rows)
