@@ -18,7 +18,7 @@ export MPLBACKEND := Agg
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
 .DEFAULT_GOAL := help
-.PHONY: help venv all notebooks test unit nbval sync lint format lab run bench lock clean
+.PHONY: help venv all notebooks test unit nbval sync lint format lab run report bench lock clean
 
 help: ## list every target
 	@grep -hE '^[a-zA-Z_-]+:.*## ' $(MAKEFILE_LIST) | awk 'BEGIN {FS = ":.*## "}; {printf "  make %-10s %s\n", $$1, $$2}'
@@ -68,6 +68,9 @@ lab: $(STAMP) ## open JupyterLab on the notebooks
 run: $(STAMP) ## run one notebook with other parameters into build/: make run NB=01 PARAMS='-p speed_kmh 30'
 	@test -n "$(NB)" || { echo "give NB=01 (a notebook number)"; exit 2; }
 	$(BIN)/python -m pedthrow.build run --kernel $(KERNEL) --timeout $(NB_TIMEOUT) $(NB) -- $(PARAMS)
+
+report: $(STAMP) ## static HTML report of every executed notebook, with an index, in build/report/
+	$(BIN)/python -m pedthrow.build report --out build/report
 
 bench: $(STAMP) ## benchmarks: 10^6-sample reconstruction, forward model vs a Python loop, make all vs its floor
 	$(BIN)/python benchmarks/bench.py

@@ -36,6 +36,7 @@
 samples: int = 500  # random physical cases on which the derivation is checked against the code
 seed: int = 0  # seed of those cases
 tolerance: float = 1e-9  # largest relative difference accepted between derivation and code
+figures_dir: str = ""  # output folder for the checks table; empty means the project's figures/
 
 # %%
 import inspect
@@ -44,7 +45,7 @@ import numpy as np
 import sympy as sp
 from IPython.display import Markdown, display
 
-from pedthrow import data, symbolic
+from pedthrow import checks, data, plotting, symbolic
 from pedthrow.impact import impact, reduced_mass
 from pedthrow.symbolic import S
 
@@ -191,6 +192,32 @@ display(
 # %%
 worst = {k: v for k, v in differences.items() if not v < tolerance}
 assert not worst, f"derivation and code differ: {worst}"
+
+# %% [markdown]
+# ## Checks against the paper
+#
+# The printed forms of Eqs 1–5 against the derivation (saved with the other notebooks' checks
+# for the README's status table).
+
+# %%
+rows = [
+    checks.agreement(
+        f"{name} as printed",
+        same,
+        expect=name != "Eq 1: V_pn",
+        why="bracket misplaced: P_B/(m_p + m_c) belongs outside m̄/m_p (Eq 2 and Appendix A agree)",
+    )
+    for name, same in verdict.items()
+]
+rows.append(
+    checks.agreement("derived expressions equal pedthrow.impact and pedthrow.throw", not worst)
+)
+check_table = checks.table(rows)
+checks.save_checks(check_table, "00_impact_mechanics", plotting.figures_dir(figures_dir))
+check_table.drop(columns="expected")
+
+# %%
+checks.assert_expected(check_table)
 
 # %% [markdown]
 # ## 7. Limiting cases worth knowing

@@ -53,6 +53,9 @@ def clean(nb):
     for cell in nb.cells:
         for key in ("papermill", "execution", "ExecuteTime", "collapsed", "scrolled"):
             cell.metadata.pop(key, None)
+        for output in cell.get("outputs", []):
+            # A widget's view carries a random model id; its text/plain repr stays.
+            output.get("data", {}).pop("application/vnd.jupyter.widget-view+json", None)
     return nb
 
 
@@ -218,6 +221,76 @@ def write_status(readme: Path, checks_dir: Path) -> bool:
     return new != text
 
 
+def _title(nb) -> str:
+    first = next((c.source for c in nb.cells if c.cell_type == "markdown"), "")
+    line = next((ln for ln in first.splitlines() if ln.startswith("# ")), "# notebook")
+    return line[2:].strip()
+
+
+def report(out: Path) -> Path:
+    """Static HTML report: every executed notebook as HTML (figures embedded) and an index."""
+    import html
+    import shutil
+
+    import mistune
+    import nbformat
+    from nbconvert import HTMLExporter
+
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "figures").mkdir(exist_ok=True)
+    exporter = HTMLExporter(template_name="lab")
+    pages = []
+    for ipynb in sorted(NOTEBOOKS.glob("[0-9][0-9]_*.ipynb")):
+        nb = nbformat.read(ipynb, as_version=4)
+        body, _ = exporter.from_notebook_node(nb)
+        page = out / f"{ipynb.stem}.html"
+        page.write_text(body, encoding="utf-8")
+        pages.append((page.name, _title(nb)))
+    figures = sorted(FIGURES.glob("*.png"))
+    for png in figures:
+        shutil.copyfile(png, out / "figures" / png.name)
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    status = (
+        readme.split(STATUS_BEGIN, 1)[1].split(STATUS_END, 1)[0] if STATUS_BEGIN in readme else ""
+    )
+    status = status.replace("](notebooks/", "](").replace(".ipynb)", ".html)")
+    to_html = mistune.create_markdown(plugins=["table"])
+    items = "\n".join(
+        f'<li><a href="{name}">{html.escape(title)}</a></li>' for name, title in pages
+    )
+    imgs = "\n".join(
+        f'<figure><img src="figures/{p.name}" alt="{p.stem}" style="max-width:100%">'
+        f"<figcaption>{p.stem}</figcaption></figure>"
+        for p in figures
+    )
+    index = f"""<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>pedthrow report</title>
+<style>body{{font-family:sans-serif;max-width:70em;margin:2em auto;padding:0 1em;line-height:1.45}}
+table{{border-collapse:collapse;font-size:90%}}td,th{{border:1px solid #ccc;padding:.2em .5em}}
+figure{{display:inline-block;width:48%;margin:.5%;vertical-align:top}}</style></head><body>
+<h1>pedthrow: a reproduction of Brach (EVU 2016)</h1>
+<p>Impulse-momentum analysis of vehicle-pedestrian collisions: the enhanced Han&ndash;Brach
+throw model, fitted to multibody results and compared with the Toor&ndash;Araszewski formula.
+Every page below is an executed notebook; every number in it comes from the package
+<code>src/pedthrow</code> fed by <code>data/</code>.</p>
+<h2>How to rerun everything</h2>
+<pre>make all     # execute every notebook, rebuild every figure
+make test    # unit tests, notebook pairing, nbval
+make report  # this report, in build/report/</pre>
+<h2>The notebooks, in reading order</h2>
+<ol>
+{items}
+</ol>
+<h2>Reproduction status</h2>
+{to_html(status)}
+<h2>Figures</h2>
+{imgs}
+</body></html>
+"""
+    (out / "index.html").write_text(index, encoding="utf-8")
+    return out / "index.html"
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(
         prog="python -m pedthrow.build", description=__doc__.splitlines()[0]
@@ -234,7 +307,12 @@ def main(argv: list[str] | None = None) -> int:
     c = sub.add_parser("check-sync")
     c.add_argument("stems", nargs="*", type=Path)
     sub.add_parser("status", help="rewrite the README's reproduction status from figures/checks/")
+    rp = sub.add_parser("report", help="static HTML report of every executed notebook")
+    rp.add_argument("--out", type=Path, default=BUILD / "report")
     a = p.parse_args(argv)
+    if a.cmd == "report":
+        print(f"wrote {report(a.out)}")
+        return 0
     if a.cmd == "status":
         changed = write_status(ROOT / "README.md", FIGURES / "checks")
         print("README status " + ("updated" if changed else "unchanged"))

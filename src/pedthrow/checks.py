@@ -18,6 +18,7 @@ from .data import decimals_of, round_printed
 
 __all__ = [
     "Check",
+    "agreement",
     "assert_expected",
     "check",
     "check_within",
@@ -111,6 +112,21 @@ def claim(quantity: str, holds: bool | None, why_if_no_data: str) -> Check:
         "reproduced" if holds else "differs",
         "reproduced",
         "" if holds else "see notebook",
+    )
+
+
+def agreement(quantity: str, agrees: bool, *, expect: bool = True, why: str = "") -> Check:
+    """A printed equation or statement that agrees, or is documented not to, with the derivation."""
+    if not expect and not why:
+        raise ValueError(f"{quantity}: an expected disagreement needs why=")
+    return Check(
+        quantity,
+        "",
+        "printed form",
+        "agrees" if agrees else "disagrees",
+        "reproduced" if agrees else "differs",
+        "reproduced" if expect else "differs",
+        "" if agrees else why,
     )
 
 

@@ -15,6 +15,7 @@ from .paths import FIGURES
 
 __all__ = [
     "STYLE",
+    "case_figure",
     "figures_dir",
     "plot_case",
     "plot_energy_split",
@@ -189,3 +190,18 @@ def plot_energy_split(ax, result, vehicle_mass, pedestrian_mass):
     ax.set(xlim=(0, 100), yticks=[], xlabel="share of the vehicle's initial kinetic energy, %")
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.45), ncol=2, fontsize=8)
     return pd.DataFrame(rows)
+
+
+def case_figure(result, vehicle_mass, pedestrian_mass, title: str = ""):
+    """One figure of a case: the pedestrian's path and the vehicle's rest position, both
+    bodies against time, and the energy split. Returns ``(fig, data)``."""
+    import matplotlib.pyplot as plt
+
+    fig = plt.figure(figsize=(9.0, 6.4), constrained_layout=True)
+    grid = fig.add_gridspec(3, 2, height_ratios=[3, 3, 1.1])
+    ax_path = fig.add_subplot(grid[0:2, 0])
+    ax_time = fig.add_subplot(grid[0:2, 1])
+    ax_energy = fig.add_subplot(grid[2, :])
+    data = plot_case(ax_path, ax_time, result, title=title)
+    split = plot_energy_split(ax_energy, result, vehicle_mass, pedestrian_mass)
+    return fig, (data, split)
