@@ -220,27 +220,10 @@ assert np.ptp(constant.ke_loss_percent) < 1e-12 * constant.ke_loss_percent.max()
 
 # %%
 rows = checks.madymo_claims(results, f"the {vehicle} vehicle")
-rows.append(
-    checks.check_within(
-        "self-check: fit recovers e, μ, f_p (max abs error)",
-        "0",
-        "0.000001",
-        float(trip.max_abs_error.max()),
-    )
-)
+rows.append(checks.round_trip_check(trip))
 check_table = checks.table(rows)
 checks.save_checks(check_table, "02_average_vehicle", out_dir)
-missing = results[results.status != "fitted"]
-display(
-    Markdown(
-        f"**{len(missing)} of {len(results)} cases wait for data:** "
-        + "; ".join(
-            f"{r.pedestrian} {r.speed_kmh:g} km/h ({r.status.removeprefix('missing: ')})"
-            for r in missing.itertuples()
-        )
-        + ". To fill them in, see `data/README.md`."
-    )
-)
+display(Markdown(checks.waiting_for_data(results)))
 check_table.drop(columns="expected")
 
 # %%

@@ -51,6 +51,7 @@ from IPython.display import Markdown, display
 
 from pedthrow import checks, data, plotting
 from pedthrow.fit import fit_cases, round_trip
+from pedthrow.impact import impact
 
 veh = data.vehicle(vehicle)
 out_dir = plotting.figures_dir(figures_dir)
@@ -136,34 +137,43 @@ assert (trip.max_abs_error < 1e-6).all(), trip
 trip.round(6)
 
 # %% [markdown]
+# ## Constant $e$ and $\mu$ give a speed-independent percentage loss
+#
+# The paper's reason for looking at the percentage loss at all: if the MADYMO runs had constant
+# impact coefficients, Figure 7 would be flat. The self-check's forward runs show it.
+
+# %%
+flat = impact(
+    np.asarray(speeds_kmh) / 3.6,
+    tv.get("mass_kg"),
+    sp.get("mass_kg"),
+    np.radians(tv.get("impact_angle_deg")),
+    selfcheck_restitution,
+    selfcheck_impulse_ratio,
+)
+display(
+    Markdown(
+        "KE loss at "
+        + ", ".join(
+            f"{v:g} km/h: {p:.6f} %" for v, p in zip(speeds_kmh, flat.ke_loss_percent, strict=True)
+        )
+    )
+)
+assert np.ptp(flat.ke_loss_percent) < 1e-12 * flat.ke_loss_percent.max()
+
+# %% [markdown]
 # ## Checks against the paper
 
 # %%
-rows = checks.madymo_claims(results, f"the {vehicle} car")
-rows = [r for r in rows if "falls with speed" in r.quantity and "percentage" in r.quantity] + [
-    r for r in rows if r.quantity.startswith("μ")
+rows = [
+    r
+    for r in checks.madymo_claims(results, f"the {vehicle} car")
+    if r.quantity.startswith(("percentage KE loss", "μ"))
 ]
-rows.append(
-    checks.check_within(
-        "self-check: fit recovers e, μ, f_p (max abs error)",
-        "0",
-        "0.000001",
-        float(trip.max_abs_error.max()),
-    )
-)
+rows.append(checks.round_trip_check(trip))
 check_table = checks.table(rows)
 checks.save_checks(check_table, "03_compact_car", out_dir)
-missing = results[results.status != "fitted"]
-display(
-    Markdown(
-        f"**{len(missing)} of {len(results)} cases wait for data:** "
-        + "; ".join(
-            f"{r.pedestrian} {r.speed_kmh:g} km/h ({r.status.removeprefix('missing: ')})"
-            for r in missing.itertuples()
-        )
-        + ". To fill them in, see `data/README.md`."
-    )
-)
+display(Markdown(checks.waiting_for_data(results)))
 check_table.drop(columns="expected")
 
 # %%

@@ -25,9 +25,11 @@ __all__ = [
     "claim",
     "madymo_claims",
     "no_data",
+    "round_trip_check",
     "save_checks",
     "summary",
     "table",
+    "waiting_for_data",
 ]
 
 COLUMNS = ["quantity", "unit", "printed", "reproduced", "status", "why"]
@@ -200,6 +202,29 @@ def _monotonic(results: pd.DataFrame, column: str, sign: int) -> bool | None:
             continue
         verdicts.append(bool((sign * (values[1:] - values[:-1]) > 0).all()))
     return all(verdicts) if verdicts else None
+
+
+def waiting_for_data(results: pd.DataFrame) -> str:
+    """Markdown naming the ``fit_cases`` rows that wait for data, and what each lacks."""
+    missing = results[results["status"] != "fitted"]
+    if missing.empty:
+        return f"All {len(results)} cases have data and were fitted."
+    cases = "; ".join(
+        f"{r.pedestrian} {r.speed_kmh:g} km/h ({r.status.removeprefix('missing: ')})"
+        for r in missing.itertuples()
+    )
+    return (
+        f"**{len(missing)} of {len(results)} cases wait for data:** {cases}. "
+        "To fill them in, see `data/README.md`."
+    )
+
+
+def round_trip_check(trip: pd.DataFrame, tolerance: float = 1e-6) -> Check:
+    """The fitting method's self-check: every parameter recovered within ``tolerance``."""
+    return agreement(
+        f"self-check: the fit recovers e, μ, f_p within {tolerance:g}",
+        bool((trip["max_abs_error"] < tolerance).all()),
+    )
 
 
 def madymo_claims(results: pd.DataFrame, what: str) -> list[Check]:

@@ -142,9 +142,10 @@ def _fixed_inputs(kw: dict) -> dict:
     )
 
 
-def _run(p, fx) -> ThrowResult:
+def _args(p, fx) -> tuple:
+    """Positional arguments of ``throw``/``_throw`` for parameters ``p = (e, μ, f_p)``."""
     e, mu, f_p = p
-    return _throw(
+    return (
         fx["v_c"],
         fx["m_c"],
         fx["m_p"],
@@ -159,6 +160,10 @@ def _run(p, fx) -> ThrowResult:
         fx["g"],
         fx["f_c"],
     )
+
+
+def _run(p, fx) -> ThrowResult:
+    return _throw(*_args(p, fx))
 
 
 def _analytic_start(targets, fx) -> np.ndarray:
@@ -331,21 +336,7 @@ def fit_throw(
         exact=ssq < EXACT_SSQ,
         critical_impulse_ratio=mu_c,
         below_critical=mu <= mu_c + 1e-12,
-        result=throw(
-            fx["v_c"],
-            fx["m_c"],
-            fx["m_p"],
-            fx["gamma"],
-            e,
-            mu,
-            f_p,
-            fx["h"],
-            fx["a_2"],
-            fx["x_l"],
-            fx["s_1"],
-            fx["g"],
-            fx["f_c"],
-        ),
+        result=throw(*_args(x, fx)),
         starts=len(starts),
     )
 
@@ -423,25 +414,8 @@ def solve_restitution(
         return RestitutionSolution(np.nan, target, False, False, lo, hi)
     e = brentq(gap, lower, 1.0, xtol=1e-14, rtol=1e-14)
     physical = e >= 0.0
-    res = (
-        _run((e, mu, f_p), fx)
-        if not physical
-        else throw(
-            fx["v_c"],
-            fx["m_c"],
-            fx["m_p"],
-            fx["gamma"],
-            e,
-            mu,
-            f_p,
-            fx["h"],
-            fx["a_2"],
-            fx["x_l"],
-            fx["s_1"],
-            fx["g"],
-            fx["f_c"],
-        )
-    )
+    p = (e, mu, f_p)
+    res = throw(*_args(p, fx)) if physical else _run(p, fx)  # unchecked below e = 0
     return RestitutionSolution(float(e), target, physical, True, lo, hi, res)
 
 

@@ -63,7 +63,18 @@ RANGES = {
     "uniform_distance": (0.0, np.inf, True, False, "m"),
     "launch_angle": (-np.pi / 2, np.pi / 2, False, False, "rad"),
 }
-ORDER = tuple(RANGES)  # the order in which inputs are drawn: fixed, so a seed means one result
+ORDER = tuple(RANGES)
+# The sampled inputs of the lean model kernel, in its argument order (gravity and f_c follow).
+_MODEL_KEYS = (
+    "vehicle_mass",
+    "pedestrian_mass",
+    "impact_angle",
+    "restitution",
+    "impulse_ratio",
+    "ground_drag",
+    "launch_height",
+    "contact_distance",
+)  # the order in which inputs are drawn: fixed, so a seed means one result
 
 
 @dataclass(frozen=True)
@@ -238,18 +249,7 @@ class Reconstruction:
 
 def _solve(args: dict, target) -> tuple[np.ndarray, dict[str, np.ndarray]]:
     """Vectorised solve of ``s_p(v) = target``; returns speeds (NaN = none) and reason masks."""
-    keys = (
-        "vehicle_mass",
-        "pedestrian_mass",
-        "impact_angle",
-        "restitution",
-        "impulse_ratio",
-        "ground_drag",
-        "launch_height",
-        "contact_distance",
-        "gravity",
-        "contact_decel",
-    )
+    keys = (*_MODEL_KEYS, "gravity", "contact_decel")
     a = tuple(np.asarray(args[k], dtype=float) for k in keys)
 
     def f(v, *p):
@@ -459,16 +459,7 @@ def reconstruct(
 
 def _vehicle_travel(speed, draws, g, contact_decel):
     f_c = draws["vehicle_decel"] if contact_decel is None else contact_decel
-    keys = (
-        "vehicle_mass",
-        "pedestrian_mass",
-        "impact_angle",
-        "restitution",
-        "impulse_ratio",
-        "ground_drag",
-        "launch_height",
-        "contact_distance",
-    )
+    keys = _MODEL_KEYS
     v = np.where(np.isfinite(speed), speed, 1.0)
     _, _, v_cx = _throw_distance(v, *(draws[k] for k in keys), g, f_c)
     return (
