@@ -236,9 +236,11 @@ def _normal_impulse(v_c, m_c, m_p, cos_gamma, e, p_b):
     return m_c * m_p / (m_c + m_p) * ((1.0 + e) * v_c + p_b / m_c) * cos_gamma
 
 
-def _launch(v_c, m_c, m_p, gamma, e, mu, p_b):
-    """Lean kernel for sweeps: ``(P_n, V_px, V_py, V_cx)`` only, from the same equations."""
-    c, s = np.cos(gamma), np.sin(gamma)
+def _launch(v_c, m_c, m_p, c, s, e, mu, p_b):
+    """Lean kernel for sweeps: ``(P_n, V_px, V_py, V_cx)`` only, from the same equations.
+
+    ``c, s`` are ``cos γ, sin γ``, computed once by the caller for a whole sweep.
+    """
     p_n = _normal_impulse(v_c, m_c, m_p, c, e, p_b)
     along_x, along_y = c + mu * s, s - mu * c  # x and y parts of n + μ t
     return p_n, p_n * along_x / m_p, p_n * along_y / m_p, v_c + (p_b - p_n * along_x) / m_c

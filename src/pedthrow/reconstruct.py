@@ -247,10 +247,24 @@ class Reconstruction:
         }
 
 
+def _kernel_args(args: dict, g, f_c) -> tuple:
+    """Arguments of the lean kernel after ``v_c``, with ``cos γ, sin γ`` computed once."""
+    a = [np.asarray(args[k], dtype=float) for k in _MODEL_KEYS]
+    gamma = a.pop(2)
+    return (
+        a[0],
+        a[1],
+        np.cos(gamma),
+        np.sin(gamma),
+        *a[2:],
+        np.asarray(g, float),
+        np.asarray(f_c, float),
+    )
+
+
 def _solve(args: dict, target) -> tuple[np.ndarray, dict[str, np.ndarray]]:
     """Vectorised solve of ``s_p(v) = target``; returns speeds (NaN = none) and reason masks."""
-    keys = (*_MODEL_KEYS, "gravity", "contact_decel")
-    a = tuple(np.asarray(args[k], dtype=float) for k in keys)
+    a = _kernel_args(args, args["gravity"], args["contact_decel"])
 
     def f(v, *p):
         return _throw_distance(v, *p[:-1])[0] - p[-1]
@@ -271,7 +285,11 @@ def _solve(args: dict, target) -> tuple[np.ndarray, dict[str, np.ndarray]]:
     _, p_n, v_cx = _throw_distance(np.where(np.isfinite(v), v, 1.0), *a)
     stopped = np.isfinite(v) & ((p_n <= 0) | (v_cx <= 0))
     energy = np.isfinite(v) & (
-        np.broadcast_to(_ke_bracket(a[3], a[4], np.tan(a[2])), shape) < -1e-12
+        np.broadcast_to(
+            _ke_bracket(args["restitution"], args["impulse_ratio"], np.tan(args["impact_angle"])),
+            shape,
+        )
+        < -1e-12
     )
     reasons = {
         f"no speed from {SPEED_BOUNDS[0] * KMH:g} to {SPEED_BOUNDS[1] * KMH:g} km/h gives the "
@@ -459,9 +477,8 @@ def reconstruct(
 
 def _vehicle_travel(speed, draws, g, contact_decel):
     f_c = draws["vehicle_decel"] if contact_decel is None else contact_decel
-    keys = _MODEL_KEYS
     v = np.where(np.isfinite(speed), speed, 1.0)
-    _, _, v_cx = _throw_distance(v, *(draws[k] for k in keys), g, f_c)
+    _, _, v_cx = _throw_distance(v, *_kernel_args(draws, g, f_c))
     return (
         draws["contact_distance"]
         + draws["uniform_distance"]

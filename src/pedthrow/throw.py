@@ -125,9 +125,12 @@ def _flight_and_slide(vpx, vpy, f_p, h, g):
     return v_y, t_f, vpx * t_f, v_g, v_g**2 / (2.0 * f_p * g), v_g / (f_p * g)
 
 
-def _throw_distance(v_c, m_c, m_p, gamma, e, mu, f_p, h, x_l, g, f_c):
-    """Lean kernel for sweeps: ``(s_p, P_n, V_cx)`` without the full sheet (unchecked)."""
-    p_n, vpx, vpy, vcx = _launch(v_c, m_c, m_p, gamma, e, mu, -f_c * m_c * g * x_l / v_c)
+def _throw_distance(v_c, m_c, m_p, cos_g, sin_g, e, mu, f_p, h, x_l, g, f_c):
+    """Lean kernel for sweeps: ``(s_p, P_n, V_cx)`` without the full sheet (unchecked).
+
+    Takes ``cos γ`` and ``sin γ`` (computed once per sweep) instead of ``γ``.
+    """
+    p_n, vpx, vpy, vcx = _launch(v_c, m_c, m_p, cos_g, sin_g, e, mu, -f_c * m_c * g * x_l / v_c)
     _, _, rng, _, s, _ = _flight_and_slide(vpx, vpy, f_p, h, g)
     return x_l + rng + s, p_n, vcx
 
