@@ -44,6 +44,7 @@ ground_drag: float = 0.6  # f_p, pedestrian-ground drag (text and Appendix B)
 impulse_ratio: float = 0.0  # impulse ratio mu (f_pc); the text: approximately zero for all results
 reconstruction_contact_time_s: float = 0.1  # t_0 of the 10-degree reconstruction, s
 scan_contact_times_s: list = [0.090, 0.105, 0.0001]  # start, stop, step of the t_0 scan, s
+assert_against_paper: bool = True  # stop if a check against the paper changes (False: explore)
 figures_dir: str = ""  # output folder for figures and checks; empty means the project's figures/
 
 # %%
@@ -372,10 +373,18 @@ display(
 check_table.drop(columns="expected")
 
 # %%
-checks.assert_expected(check_table)
+if assert_against_paper:
+    checks.assert_expected(
+        check_table, hint="set assert_against_paper = False to explore other parameter values"
+    )
+else:
+    display(Markdown("`assert_against_paper` is off: the checks above are shown, not asserted."))
 
 # %% [markdown]
 # ## Try it
+#
+# (These change results the checks pin: set `assert_against_paper = False` first, e.g.
+# `make run NB=04 PARAMS='-p impulse_ratio 0.1 -p assert_against_paper False'`.)
 #
 # * Raise `impulse_ratio` to 0.1: the launch angle at 10° drops to $10° - \arctan 0.1 = 4.3°$,
 #   outside MADYMO's 9.7°–10.4°. Which $e$ does Toor–Araszewski then need?

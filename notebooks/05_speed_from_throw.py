@@ -44,6 +44,7 @@ grille_angle_deg: str = "0:10"  # launch-surface slope from vertical, deg
 launch_height_m: str = "0.6:0.7"  # launch height h, m
 samples: int = 200000  # Monte Carlo samples
 seed: int = 1  # seed of the random generator
+assert_against_paper: bool = True  # stop if a check against the paper changes (False: explore)
 figures_dir: str = ""  # output folder for figures and checks; empty means the project's figures/
 
 # %%
@@ -220,10 +221,17 @@ checks.save_checks(check_table, "05_speed_from_throw", out_dir)
 check_table.drop(columns="expected")
 
 # %%
-checks.assert_expected(check_table)
+if assert_against_paper:
+    checks.assert_expected(
+        check_table, hint="set assert_against_paper = False to explore other parameter values"
+    )
+else:
+    display(Markdown("`assert_against_paper` is off: the checks above are shown, not asserted."))
 
 # %% [markdown]
 # ## Try it
+#
+# (Set `assert_against_paper = False` when a change moves the interval away from 50 km/h.)
 #
 # * Narrow `ground_drag` to `"0.55:0.65"` (a well-characterised road surface): how much does
 #   the interval shrink, and which input now tops the tornado chart?

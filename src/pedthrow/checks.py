@@ -149,11 +149,12 @@ def table(checks: list[Check]) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=[*COLUMNS, "expected"])
 
 
-def assert_expected(df: pd.DataFrame) -> None:
+def assert_expected(df: pd.DataFrame, hint: str = "") -> None:
     """Raise AssertionError naming every check whose outcome is not the expected one."""
     bad = df[df["status"] != df["expected"]]
     if len(bad):
-        lines = [
+        lines = [hint] if hint else []
+        lines += [
             f"{r.quantity}: expected {r.expected}, got {r.status} ({r.reproduced} vs printed "
             f"{r.printed})"
             for r in bad.itertuples()
