@@ -268,63 +268,21 @@ if paper_case and fit is not None:
         ),
         checks.claim("fitted μ at or below the critical impulse ratio", fit.below_critical, ""),
     ]
-    for r in sheet_a:
-        if r["section"] != "output":
-            continue
-        value = runs["printed inputs"][r["key"]]
-        if r["status"] == "differs":
-            rows.append(
-                checks.check(
-                    f"Appendix A {r['symbol']} (printed inputs)",
-                    r["printed"],
-                    value,
-                    unit=r["unit"],
-                    expect="differs",
-                    why=r["reason"],
-                    pinned=r["reproduced"],
-                )
-            )
-        else:
-            rows.append(
-                checks.check(
-                    f"Appendix A {r['symbol']} (printed inputs)",
-                    r["printed"],
-                    value,
-                    unit=r["unit"],
-                )
-            )
-    vehicle_rows = {
-        "vehicle_speed_after": "9.93",
-        "vehicle_braking_distance": "6.29",
-        "vehicle_travel": "7.40",
-        "rest_gap": "-5.00",
-    }
-    for r in sheet_a:
-        if r["section"] != "output" or r["key"] == "braking_impulse":
-            continue  # P_B matches by construction once x_L comes from it
-        value = runs["refit, x_L from P_B"][r["key"]]
-        if r["key"] in vehicle_rows:
-            rows.append(
-                checks.check(
-                    f"Appendix A {r['symbol']} (refit, x_L from P_B)",
-                    r["printed"],
-                    value,
-                    unit=r["unit"],
-                    expect="differs",
-                    pinned=vehicle_rows[r["key"]],
-                    why="the vehicle's speed after contact: 9.93 m/s from momentum balance, "
-                    "9.95 printed",
-                )
-            )
-        else:
-            rows.append(
-                checks.check(
-                    f"Appendix A {r['symbol']} (refit, x_L from P_B)",
-                    r["printed"],
-                    value,
-                    unit=r["unit"],
-                )
-            )
+    rows += checks.sheet_checks(sheet_a, runs["printed inputs"], "Appendix A", "printed inputs")
+    why_vehicle = "the vehicle's speed after contact: 9.93 m/s from momentum balance, 9.95 printed"
+    rows += checks.sheet_checks(
+        sheet_a,
+        runs["refit, x_L from P_B"],
+        "Appendix A",
+        "refit, x_L from P_B",
+        documented={
+            "vehicle_speed_after": ("9.93", why_vehicle),
+            "vehicle_braking_distance": ("6.29", why_vehicle),
+            "vehicle_travel": ("7.40", why_vehicle),
+            "rest_gap": ("-5.00", why_vehicle),
+        },
+        skip=("braking_impulse",),  # P_B matches by construction once x_L comes from it
+    )
     text = {
         r["quantity"]: r
         for r in data.read_csv(paths.PUBLISHED / "text_values.csv")

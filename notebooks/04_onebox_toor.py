@@ -349,20 +349,7 @@ rows += [
         unit="deg",
     ),
 ]
-for r in sheet_b:
-    if r["section"] != "output":
-        continue
-    kw = dict(unit=r["unit"])
-    if r["status"] == "differs":
-        kw.update(expect="differs", why=r["reason"], pinned=r["reproduced"])
-    rows.append(
-        checks.check(
-            f"Appendix B {r['symbol']} (printed inputs)",
-            r["printed"],
-            runs["printed inputs"][r["key"]],
-            **kw,
-        )
-    )
+rows += checks.sheet_checks(sheet_b, runs["printed inputs"], "Appendix B", "printed inputs")
 rows.append(checks.check("Appendix B e (solved at 50 km/h, 0°)", "0.069", solved_50.restitution))
 check_table = checks.table(rows)
 checks.save_checks(check_table, "04_onebox_toor", out_dir)

@@ -27,6 +27,7 @@ __all__ = [
     "no_data",
     "round_trip_check",
     "save_checks",
+    "sheet_checks",
     "summary",
     "table",
     "waiting_for_data",
@@ -203,6 +204,43 @@ def _monotonic(results: pd.DataFrame, column: str, sign: int) -> bool | None:
             continue
         verdicts.append(bool((sign * (values[1:] - values[:-1]) > 0).all()))
     return all(verdicts) if verdicts else None
+
+
+def sheet_checks(
+    sheet_rows: list[dict[str, str]],
+    values: dict[str, float],
+    label: str,
+    run: str,
+    *,
+    documented: dict[str, tuple[str, str]] | None = None,
+    skip: tuple[str, ...] = (),
+) -> list[Check]:
+    """One check per output row of a published sheet (``data/published/appendix_*.csv``).
+
+    ``values`` are a model run's sheet values (:func:`pedthrow.sheet.sheet_values`). The
+    expected differences are the sheet file's own (its ``status``, ``reproduced`` and
+    ``reason`` columns, which describe the run from the printed inputs), or, for another
+    run, ``documented``: ``{key: (pinned value, why)}``; every other row must reproduce.
+    """
+    out = []
+    for r in sheet_rows:
+        if r["section"] != "output" or r["key"] in skip:
+            continue
+        if documented is None:
+            known = (r["reproduced"], r["reason"]) if r["status"] == "differs" else None
+        else:
+            known = documented.get(r["key"])
+        kw = {"expect": "differs", "pinned": known[0], "why": known[1]} if known else {}
+        out.append(
+            check(
+                f"{label} {r['symbol']} ({run})",
+                r["printed"],
+                values[r["key"]],
+                unit=r["unit"],
+                **kw,
+            )
+        )
+    return out
 
 
 def waiting_for_data(results: pd.DataFrame) -> str:
