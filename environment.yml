@@ -20,6 +20,7 @@ dependencies:
   - ipykernel=7.4.0
   - ipywidgets=8.1.9
   - nbconvert=7.18.0
+  - jupyter-server-mathjax=0.2.6
   - sympy=1.14.0
   - pytest=9.2.0
   - hypothesis=6.173.2

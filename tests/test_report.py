@@ -48,6 +48,9 @@ def test_each_notebook_page_exists_with_its_images_embedded(built, ipynb):
     embedded = [s for s in parser.imgs if s.startswith("data:image/png;base64,")]
     assert len(embedded) >= images
     assert all(s.startswith("data:") for s in parser.imgs)  # nothing to fetch
+    html = page.read_text(encoding="utf-8")
+    assert "mathjax/MathJax.js" in html and (built / "mathjax" / "MathJax.js").exists()
+    assert "libs/mathjax" not in html  # MathJax is local: the equations render offline
 
 
 def test_index_links_every_notebook_in_order_and_shows_figures(built):

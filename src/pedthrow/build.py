@@ -231,6 +231,7 @@ def report(out: Path) -> Path:
     """Static HTML report: every executed notebook as HTML (figures embedded) and an index."""
     import html
     import shutil
+    from importlib.resources import files
 
     import mistune
     import nbformat
@@ -238,7 +239,11 @@ def report(out: Path) -> Path:
 
     out.mkdir(parents=True, exist_ok=True)
     (out / "figures").mkdir(exist_ok=True)
-    exporter = HTMLExporter(template_name="lab")
+    # MathJax 2 from the jupyter-server-mathjax package, so the equations render offline.
+    shutil.copytree(files("jupyter_server_mathjax") / "static", out / "mathjax", dirs_exist_ok=True)
+    exporter = HTMLExporter(
+        template_name="lab", mathjax_url="mathjax/MathJax.js?config=TeX-AMS-MML_HTMLorMML-full,Safe"
+    )
     pages = []
     for ipynb in sorted(NOTEBOOKS.glob("[0-9][0-9]_*.ipynb")):
         nb = nbformat.read(ipynb, as_version=4)
