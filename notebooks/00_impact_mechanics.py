@@ -45,7 +45,8 @@ import numpy as np
 import sympy as sp
 from IPython.display import Markdown, display
 
-from pedthrow import checks, data, plotting, symbolic
+from pedthrow import checks, data, paths, plotting, symbolic
+from pedthrow.fit import fit_throw
 from pedthrow.impact import impact, reduced_mass
 from pedthrow.symbolic import S
 
@@ -103,8 +104,8 @@ for name, (derived, printed, note) in forms.items():
 # %% [markdown]
 # Only Eq 1 differs, by the placement of one bracket: as printed, the braking term is
 # multiplied by $\bar m/m_p = m_c/(m_c+m_p)$. Eq 2 (which is $\mu$ times Eq 1) has it right.
-# Appendix A tells which is meant: with the fitted $\mu$, the derived form gives the printed
-# launch speed 9.27 m/s, the printed form does not (notebook 01 refits; here the sizes).
+# Appendix A tells which is meant: with the fitted $\mu$, the derived form gives the sheet's
+# printed launch speed and the printed form does not (notebook 01 refits; here the sizes).
 
 # %%
 sheet_a = {r["key"]: float(r["printed"]) for r in data.sheet("appendix_a") if r["printed"]}
@@ -117,12 +118,29 @@ case = {
     S.P_B: sheet_a["braking_impulse"],
 }
 derived_eq1, printed_eq1, _ = forms["Eq 1: V_pn"]
+table1 = data.read_csv(paths.PUBLISHED / "table1.csv")[0]  # the MADYMO row
+fit = fit_throw(
+    float(table1["launch_speed_m_per_s"]),
+    float(table1["launch_angle_deg"]),
+    float(table1["throw_distance_m"]),
+    vehicle_speed=float(case[S.v_c]),
+    vehicle_mass=sheet_a["vehicle_mass"],
+    pedestrian_mass=sheet_a["pedestrian_mass"],
+    impact_angle=float(case[S.gamma]),
+    launch_height=sheet_a["launch_height"],
+    vehicle_decel=sheet_a["vehicle_decel"],
+    contact_distance=sheet_a["contact_distance"],
+)
+case[S.mu] = fit.impulse_ratio
+speed = sp.sqrt(1 + S.mu**2)  # |V_pn n + μ V_pn t| / V_pn
 display(
     Markdown(
         f"Appendix A's case: V_pn = {float(derived_eq1.subs(case)):.4f} m/s derived, "
-        f"{float(printed_eq1.subs(case)):.4f} m/s from the printed form; times √(1 + μ²) with the "
-        f"fitted μ = 1.673, launch speeds {float(derived_eq1.subs(case)) * np.hypot(1, 1.673):.3f} "
-        f"and {float(printed_eq1.subs(case)) * np.hypot(1, 1.673):.3f} m/s (printed: 9.27)."
+        f"{float(printed_eq1.subs(case)):.4f} m/s from the printed form. With the fitted "
+        f"μ = {fit.impulse_ratio:.4f}, the launch speeds are "
+        f"{float((speed * derived_eq1).subs(case)):.3f} and "
+        f"{float((speed * printed_eq1).subs(case)):.3f} m/s; Appendix A prints "
+        f"{sheet_a['launch_speed']:.2f} m/s."
     )
 )
 assert [k for k, same in verdict.items() if not same] == ["Eq 1: V_pn"]
@@ -229,12 +247,15 @@ checks.assert_expected(check_table)
 # %%
 limit = sp.simplify(solution[S.V_pn].subs({S.gamma: 0, S.P_B: 0}))
 show("$V_{pn}$ at $\\gamma = 0$, $P_B = 0$", sp.Eq(S.V_pn, limit))
+sheet_b = {r["key"]: float(r["printed"]) for r in data.sheet("appendix_b") if r["printed"]}
 veh, ped = data.vehicle("OneBox"), data.pedestrian("child6")
-point = {S.m_c: veh.get("mass_kg"), S.m_p: ped.get("mass_kg"), S.v_c: 50 / 3.6, S.e: 0.069}
-r = impact(50 / 3.6, veh.get("mass_kg"), ped.get("mass_kg"), 0.0, 0.069, 0.0)
+v_b, e_b = sheet_b["speed_kmh"] / 3.6, sheet_b["restitution"]
+point = {S.m_c: veh.get("mass_kg"), S.m_p: ped.get("mass_kg"), S.v_c: v_b, S.e: e_b}
+r = impact(v_b, veh.get("mass_kg"), ped.get("mass_kg"), 0.0, e_b, 0.0)
 display(
     Markdown(
-        f"OneBox, child, 50 km/h, e = 0.069: the code launches at "
+        f"Appendix B (OneBox, child, {sheet_b['speed_kmh']:g} km/h, e = {e_b:g}): "
+        "the code launches at "
         f"{float(r.launch_speed):.3f} m/s, θ = {float(r.launch_angle_deg):.1f}°; the limit gives "
         f"{float(limit.subs(point)):.3f} m/s; the reduced mass is "
         f"m̄ = {float(reduced_mass(veh.get('mass_kg'), ped.get('mass_kg'))):.2f} kg."

@@ -47,6 +47,7 @@ from IPython.display import Markdown, display
 
 from pedthrow import checks, data, paths, plotting
 from pedthrow.fit import fit_throw
+from pedthrow.impact import vehicle_speed_from_momentum
 from pedthrow.sheet import inputs_from_sheet, sheet_values
 from pedthrow.throw import contact_distance_from_braking_impulse, throw, trajectory, vehicle_path
 
@@ -177,24 +178,28 @@ compare
 # %% [markdown]
 # **Reading the table.** With the refit and the contact distance implied by the printed
 # $P_B$, every pedestrian row and $P_B$ match the sheet. The four rows that still differ,
-# $v'_{c0}$, $s_2$, $s_{veh}$ and $d$, all follow from the vehicle's speed after contact:
-# impulse-momentum gives 9.93 m/s, the sheet prints 9.95 m/s (with 9.95 m/s the sheet's own
-# $s_2 = v'^2/(2 a_2 g) = 6.31$ m follows). The $x$-momentum balance
-# $m_c v'_c = m_c v_c + P_B - m_p V_{px}$ with the sheet's own $P_B$ and launch velocity gives
-# 9.93 m/s, so the sheet's 9.95 m/s cannot come from these equations; the sheet's formula for
-# that row is not printed. Appendix B, which has no braking, reproduces its $v'_{c0}$.
+# $v'_{c0}$, $s_2$, $s_{veh}$ and $d$, all follow from the vehicle's speed after contact
+# ($s_2 = v'^2/(2 a_2 g)$, $s_{veh} = x_L + s_1 + s_2$, $d = s_{veh} - s_p$). The $x$-momentum
+# balance $m_c v'_c = m_c v_c + P_B - m_p V_{px}$, evaluated below with the sheet's own $P_B$
+# and launch velocity, does not give the sheet's $v'_{c0}$, so that row cannot come from these
+# equations; the sheet's formula for it is not printed. Appendix B, which has no braking,
+# reproduces its $v'_{c0}$.
 
 # %%
-m_c, m_p = printed_inputs["vehicle_mass"], printed_inputs["pedestrian_mass"]
-v_p = float(next(r["printed"] for r in sheet_a if r["key"] == "launch_speed"))
-theta = np.radians(float(next(r["printed"] for r in sheet_a if r["key"] == "launch_angle_deg")))
-momentum_vehicle_speed = (
-    m_c * printed_inputs["vehicle_speed"] + printed_pb - m_p * v_p * np.cos(theta)
-) / m_c
+printed_a = {r["key"]: float(r["printed"]) for r in sheet_a if r["printed"]}
+momentum_vehicle_speed = vehicle_speed_from_momentum(
+    printed_inputs["vehicle_speed"],
+    printed_inputs["vehicle_mass"],
+    printed_inputs["pedestrian_mass"],
+    printed_a["launch_speed"],
+    np.radians(printed_a["launch_angle_deg"]),
+    printed_a["braking_impulse"],
+)
 display(
     Markdown(
-        f"Vehicle speed after contact from the x-momentum balance with the sheet's own "
-        f"P_B and launch: **{momentum_vehicle_speed:.3f} m/s** (sheet: 9.95 m/s)."
+        "Vehicle speed after contact from the x-momentum balance with the sheet's own P_B and "
+        f"launch: **{float(momentum_vehicle_speed):.3f} m/s**; the sheet prints "
+        f"{printed_a['vehicle_speed_after']:.2f} m/s."
     )
 )
 

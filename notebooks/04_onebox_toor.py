@@ -108,13 +108,18 @@ straight[
 # %% [markdown]
 # ## The 10° case: braking during a contact of fixed duration
 #
-# Appendix A's sheet brakes during contact: $P_B = -a_2 m_c g\,t_0$ with $t_0 = x_L/v_c$ =
-# 0.09997 s. If the 10° runs used the same braking over a contact of about 0.1 s, the
+# Appendix A's sheet brakes during contact: $P_B = -a_2 m_c g\,t_0$ with $t_0 = x_L/v_c$
+# (its value, from the sheet's printed $P_B$, is printed below the scan). If the 10° runs used
+# the same braking over a contact of about 0.1 s, the
 # restitution needed at each speed rises (braking takes speed from the vehicle before launch).
 # The scan below solves the 20 and 50 km/h endpoints for each $t_0$ and asks which $t_0$
 # reproduces all four printed 10° values at their printed precision.
 
 # %%
+sheet_a = {r["key"]: float(r["printed"]) for r in data.sheet("appendix_a") if r["printed"]}
+t0_appendix_a = -sheet_a["braking_impulse"] / (
+    sheet_a["vehicle_decel"] * sheet_a["vehicle_mass"] * sheet_a["gravity"]
+)  # Eq 7 solved for t_0
 angle10 = np.radians(10.0)
 ends = np.array([speeds_kmh[0], speeds_kmh[-1]]) / 3.6
 scan = []
@@ -154,7 +159,9 @@ if len(window):
             f"**Every t_0 from {t_lo:.4f} s to {t_hi:.4f} s** (scan step "
             f"{scan_contact_times_s[2]:g} s) reproduces all four printed 10° values "
             f"(e {targets['e_20']} → {targets['e_50']}, KE loss {targets['ke_20']} → "
-            f"{targets['ke_50']} %). Appendix A's t_0 = 0.09997 s lies just above this window."
+            f"{targets['ke_50']} %). Appendix A's t_0 = {t0_appendix_a:.5f} s lies "
+            + ("inside" if t_lo <= t0_appendix_a <= t_hi else "outside")
+            + " this window."
         )
     )
 else:
@@ -171,11 +178,11 @@ recon.round(4)
 
 # %% [markdown]
 # **Evidence and limits of the reconstruction.** The printed 0° values need $x_L = 0$ (as
-# Appendix B shows); the printed 10° values need braking during a contact of
-# $t_0 \approx 0.097$–$0.0998$ s. No single convention gives both series: with the same
-# contact time, 0° would need a larger $e$ than printed (the table below). That Brach's 10° runs
-# braked during a ~0.1 s contact is an inference from his numbers, not something the paper
-# states.
+# Appendix B shows); the printed 10° values need braking during a contact whose duration lies
+# in the narrow window found above, close to Appendix A's. No single convention gives both
+# series: with the same contact time, 0° would need a larger $e$ than printed (the table
+# below). That Brach's 10° runs braked during a contact of about 0.1 s is an inference from
+# his numbers, not something the paper states.
 
 # %%
 same_t0_for_0deg = restitution_series(

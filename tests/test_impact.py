@@ -183,3 +183,11 @@ def test_impulse_ratio_above_critical_is_flagged_not_hidden():
     r = impact(10.0, 1500.0, 70.0, 1.0, 0.5, 1.2)
     assert bool(r.sliding_reversed)
     assert not bool(impact(10.0, 1500.0, 70.0, 1.0, 0.5, 0.5).sliding_reversed)
+
+
+def test_vehicle_speed_from_momentum_matches_the_impact():
+    from pedthrow.impact import vehicle_speed_from_momentum
+
+    r = impact(11.0, 1700.0, 75.7, 1.3, 0.7, 0.9, -1200.0)
+    v = vehicle_speed_from_momentum(11.0, 1700.0, 75.7, r.launch_speed, r.launch_angle, -1200.0)
+    assert float(v) == pytest.approx(float(r.vehicle_vx), rel=1e-12)

@@ -70,6 +70,7 @@ __all__ = [
     "ke_loss",
     "max_energy_impulse_ratio",
     "reduced_mass",
+    "vehicle_speed_from_momentum",
 ]
 
 GRAVITY = 9.81  # m/s², the paper's value
@@ -222,6 +223,20 @@ def critical_impulse_ratio(
     dv_b = np.asarray(braking_impulse, dtype=float) / np.asarray(vehicle_mass, dtype=float)
     e = np.asarray(restitution, dtype=float)
     return np.tan(impact_angle) * (v_c + dv_b) / ((1.0 + e) * v_c + dv_b)
+
+
+def vehicle_speed_from_momentum(
+    vehicle_speed, vehicle_mass, pedestrian_mass, launch_speed, launch_angle, braking_impulse=0.0
+):
+    """Vehicle speed after contact from the x-momentum balance, m/s.
+
+    ``m_c v'_c = m_c v_c + P_B - m_p V_p cos θ``: what any pedestrian launch (speed
+    ``V_p``, angle ``θ`` in radians) and braking impulse ``P_B`` leave the vehicle, whatever
+    the contact model. Used to test a sheet's printed values against each other.
+    """
+    m_c = np.asarray(vehicle_mass, dtype=float)
+    p_x = np.asarray(pedestrian_mass, dtype=float) * np.asarray(launch_speed) * np.cos(launch_angle)
+    return (m_c * np.asarray(vehicle_speed, dtype=float) + braking_impulse - p_x) / m_c
 
 
 def max_energy_impulse_ratio(impact_angle, restitution):
