@@ -237,6 +237,10 @@ def test_speed_cli_json(capsys):
             ["--bonnet-angle", "0:95"],
             "--bonnet-angle=95 deg is outside the allowed range [0, 90) deg",
         ),
+        (
+            ["--launch-angle", "0:95"],
+            "--launch-angle=95 deg is outside the allowed range (-90, 90) deg",
+        ),
     ],
 )
 def test_speed_cli_bad_input(capsys, extra, message):

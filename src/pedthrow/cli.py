@@ -460,9 +460,11 @@ def _one_line(exc: Exception) -> str:
     if isinstance(exc, ParameterError):
         name = OPTION_OF.get(exc.parameter, exc.parameter)
         text = f"{name}={exc.value:g} is outside the allowed range {exc.allowed}"
-        if exc.parameter == "impact_angle":
+        degrees = {"impact_angle": "[0, 90) deg", "launch_angle": "(-90, 90) deg"}
+        if exc.parameter in degrees:  # the model works in radians, the options in degrees
             text = (
-                f"{name}={math.degrees(exc.value):g} deg is outside the allowed range [0, 90) deg"
+                f"{name}={math.degrees(exc.value):g} deg is outside the allowed range "
+                f"{degrees[exc.parameter]}"
             )
         if exc.reason:
             text += f" ({exc.reason})"
