@@ -48,7 +48,7 @@ from IPython.display import Markdown, display
 from pedthrow import checks, data, paths, plotting
 from pedthrow.fit import fit_throw
 from pedthrow.impact import vehicle_speed_from_momentum
-from pedthrow.sheet import inputs_from_sheet, sheet_values
+from pedthrow.sheet import comparison, inputs_from_sheet, sheet_values
 from pedthrow.throw import contact_distance_from_braking_impulse, throw, trajectory, vehicle_path
 
 veh, ped = data.vehicle(vehicle), data.pedestrian(pedestrian)
@@ -156,23 +156,13 @@ if paper_case and fit is not None:
         **{**fixed, "contact_distance": x_l_from_pb},
     )
     runs["refit, x_L from P_B"] = sheet_values(fit_pb.result)
-compare = pd.DataFrame(
-    [
-        {
-            "row": r["symbol"],
-            "description": r["description"],
-            "printed": r["printed"],
-            **{
-                name: data.round_printed(v[r["key"]], data.decimals_of(r["printed"]))
-                for name, v in runs.items()
-            },
-            "documented difference (printed inputs)": r["reason"],
-        }
-        for r in sheet_a
-        if r["section"] == "output"
-    ]
+compare = comparison(sheet_a, runs)
+display(
+    Markdown(
+        f"x_L implied by the printed P_B: **{x_l_from_pb:.4f} m** "
+        f"(printed {printed_inputs['contact_distance']:.2f} m)."
+    )
 )
-display(Markdown(f"x_L implied by the printed P_B: **{x_l_from_pb:.4f} m** (printed 1.11 m)."))
 compare
 
 # %% [markdown]

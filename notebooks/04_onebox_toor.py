@@ -56,7 +56,7 @@ from IPython.display import Markdown, display
 from pedthrow import checks, data, paths, plotting
 from pedthrow.fit import restitution_series, solve_restitution
 from pedthrow.formulas import toor_araszewski_distance
-from pedthrow.sheet import inputs_from_sheet, sheet_values
+from pedthrow.sheet import comparison, inputs_from_sheet, sheet_values
 from pedthrow.throw import throw
 
 veh, ped = data.vehicle(vehicle), data.pedestrian(pedestrian)
@@ -254,87 +254,64 @@ runs = {
     "printed inputs": sheet_values(throw(**b_inputs)),
     f"e solved ({solved_50.restitution:.5f})": sheet_values(solved_50.result),
 }
-pd.DataFrame(
-    [
-        {
-            "row": r["symbol"],
-            "description": r["description"],
-            "printed": r["printed"],
-            **{
-                n: data.round_printed(v[r["key"]], data.decimals_of(r["printed"]))
-                for n, v in runs.items()
-            },
-            "documented difference": r["reason"],
-        }
-        for r in sheet_b
-        if r["section"] == "output"
-    ]
-)
+comparison(sheet_b, runs)
 
 # %% [markdown]
 # ## Checks against the paper
 
 # %%
-rows = []
 by = {name: s.set_index("speed_kmh") for name, s in series.items()}
 zero, ten = by["0 deg, x_L = 0"], by["10 deg, x_L = 0"]
 rec = by[f"10 deg, braking over t_0 = {reconstruction_contact_time_s:g} s"]
-for speed in (20, 50):
+t0_label = f"10°, t_0 = {reconstruction_contact_time_s:g} s"
+# (label, series, grille slope, quantity, speed, documented difference or None)
+endpoint_checks = [
+    ("0°", zero, 0, "restitution", 20, None),
+    ("0°", zero, 0, "ke_loss_percent", 20, None),
+    ("0°", zero, 0, "restitution", 50, None),
+    ("0°", zero, 0, "ke_loss_percent", 50, None),
+    (
+        "10°, x_L = 0",
+        ten,
+        10,
+        "restitution",
+        20,
+        ("0.138", "without braking during contact 10° needs a smaller e"),
+    ),
+    (
+        "10°, x_L = 0",
+        ten,
+        10,
+        "restitution",
+        50,
+        ("-0.003", "without braking during contact 10° would need e < 0 (unphysical)"),
+    ),
+    (
+        t0_label,
+        rec,
+        10,
+        "restitution",
+        20,
+        ("0.176", "t_0 = 0.1 s is just above the window that gives 0.175"),
+    ),
+    (t0_label, rec, 10, "restitution", 50, None),
+    (t0_label, rec, 10, "ke_loss_percent", 20, None),
+    (t0_label, rec, 10, "ke_loss_percent", 50, None),
+]
+rows = []
+for label, frame, slope, quantity, speed, documented in endpoint_checks:
+    kw = {"expect": "differs", "pinned": documented[0], "why": documented[1]} if documented else {}
+    name = "e" if quantity == "restitution" else "KE loss"
     rows.append(
         checks.check(
-            f"e at {speed} km/h, 0°", printed("restitution", speed, 0), zero.restitution[speed]
-        )
-    )
-    rows.append(
-        checks.check(
-            f"KE loss at {speed} km/h, 0°",
-            printed("ke_loss_percent", speed, 0),
-            zero.ke_loss_percent[speed],
-            unit="%",
+            f"{name} at {speed} km/h, {label}",
+            printed(quantity, speed, slope),
+            frame[quantity][speed],
+            unit="%" if quantity == "ke_loss_percent" else "",
+            **kw,
         )
     )
 rows += [
-    checks.check(
-        "e at 20 km/h, 10°, x_L = 0",
-        printed("restitution", 20, 10),
-        ten.restitution[20],
-        expect="differs",
-        pinned="0.138",
-        why="without braking during contact 10° needs a smaller e",
-    ),
-    checks.check(
-        "e at 50 km/h, 10°, x_L = 0",
-        printed("restitution", 50, 10),
-        ten.restitution[50],
-        expect="differs",
-        pinned="-0.003",
-        why="without braking during contact 10° would need e < 0 (unphysical)",
-    ),
-    checks.check(
-        f"e at 20 km/h, 10°, t_0 = {reconstruction_contact_time_s:g} s",
-        printed("restitution", 20, 10),
-        rec.restitution[20],
-        expect="differs",
-        pinned="0.176",
-        why="t_0 = 0.1 s is just above the window that gives 0.175",
-    ),
-    checks.check(
-        f"e at 50 km/h, 10°, t_0 = {reconstruction_contact_time_s:g} s",
-        printed("restitution", 50, 10),
-        rec.restitution[50],
-    ),
-    checks.check(
-        f"KE loss at 20 km/h, 10°, t_0 = {reconstruction_contact_time_s:g} s",
-        printed("ke_loss_percent", 20, 10),
-        rec.ke_loss_percent[20],
-        unit="%",
-    ),
-    checks.check(
-        f"KE loss at 50 km/h, 10°, t_0 = {reconstruction_contact_time_s:g} s",
-        printed("ke_loss_percent", 50, 10),
-        rec.ke_loss_percent[50],
-        unit="%",
-    ),
     checks.claim("some t_0 reproduces all four printed 10° values", bool(len(window)), ""),
     checks.claim(
         "e decreases with speed (0° and 10° reconstruction)",

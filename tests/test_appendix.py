@@ -60,3 +60,12 @@ def test_rounding_like_a_spreadsheet():
     assert round_printed(2.345, 2) == "2.35"  # half away from zero (decimal repr), not half-even
     assert round_printed(-0.0, 2) == "0.00"
     assert round_printed(-4.993, 2) == "-4.99"
+
+
+def test_comparison_table_shows_each_run_at_printed_precision():
+    from pedthrow.sheet import comparison
+
+    rows = sheet("appendix_b")
+    table = comparison(rows, {"run": sheet_values(throw(**inputs_from_sheet(rows)))})
+    assert list(table["row"]) == [r["symbol"] for r in rows if r["section"] == "output"]
+    assert (table["run"] == table["printed"]).sum() == len(table) - 1  # only d differs

@@ -271,14 +271,13 @@ def fit_throw(
     )
     goal = np.array(targets)
 
-    def residuals(p):
-        r = _run(p, fx)
-        return (
-            np.array(
-                [float(r.launch_speed), float(np.degrees(r.launch_angle)), float(r.throw_distance)]
-            )
-            - goal
+    def outputs(r):
+        return np.array(
+            [float(r.launch_speed), float(np.degrees(r.launch_angle)), float(r.throw_distance)]
         )
+
+    def residuals(p):
+        return outputs(_run(p, fx)) - goal
 
     starts = [_analytic_start(targets, fx)]
     starts += [np.array([e, mu, fp]) for e in (0.2, 0.8) for mu in (0.1, 1.0) for fp in (0.1, 0.6)]
@@ -305,22 +304,23 @@ def fit_throw(
     x = np.where(np.abs(best.x - LOWER) < 1e-12, LOWER, best.x)
     x = np.where(np.abs(x - UPPER) < 1e-12, UPPER, x)
     e, mu, f_p = (float(v) for v in x)
-    res = _run(x, fx)
-    resid = residuals(x)
-    ssq = float(resid @ resid)
     active = []
     for name, xi, lo, hi in zip(PARAMETERS, x, LOWER, UPPER, strict=True):
         if np.isclose(xi, lo, rtol=0, atol=1e-9):
             active.append(f"{name}={lo:g} (lower)")
         elif np.isfinite(hi) and np.isclose(xi, hi, rtol=0, atol=1e-9):
             active.append(f"{name}={hi:g} (upper)")
-    if mu > float(max_energy_impulse_ratio(fx["gamma"], e)) + 1e-9:
+    mu_max = float(max_energy_impulse_ratio(fx["gamma"], e))
+    if mu > mu_max + 1e-9:
         raise ParameterError(
             "impulse_ratio",
             mu,
-            f"[0, {float(max_energy_impulse_ratio(fx['gamma'], e)):.4g}]",
+            f"[0, {mu_max:.4g}]",
             "the best fit needs a contact that creates energy: these targets are outside the model",
         )
+    res = throw(*_args(x, fx))  # the checked model, run once at the optimum
+    resid = outputs(res) - goal
+    ssq = float(resid @ resid)
     mu_c = float(res.critical_impulse_ratio)
     return FitResult(
         restitution=e,
@@ -336,7 +336,7 @@ def fit_throw(
         exact=ssq < EXACT_SSQ,
         critical_impulse_ratio=mu_c,
         below_critical=mu <= mu_c + 1e-12,
-        result=throw(*_args(x, fx)),
+        result=res,
         starts=len(starts),
     )
 

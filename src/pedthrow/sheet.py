@@ -14,7 +14,15 @@ import numpy as np
 from .data import round_printed
 from .throw import ThrowResult
 
-__all__ = ["EXTRA_ROWS", "OUTPUT_ROWS", "Row", "inputs_from_sheet", "outputs", "sheet_values"]
+__all__ = [
+    "EXTRA_ROWS",
+    "OUTPUT_ROWS",
+    "Row",
+    "comparison",
+    "inputs_from_sheet",
+    "outputs",
+    "sheet_values",
+]
 
 
 class Row(NamedTuple):
@@ -99,3 +107,32 @@ def inputs_from_sheet(rows: list[dict[str, str]]) -> dict[str, float]:
         "uniform_distance": v["uniform_distance"],
         "gravity": v["gravity"],
     }
+
+
+def comparison(rows: list[dict[str, str]], runs: dict[str, dict[str, float]]):
+    """A published sheet's output rows beside model runs, each at the row's printed precision.
+
+    ``rows`` from :func:`pedthrow.data.sheet`; ``runs`` maps a column name to
+    :func:`sheet_values` of one run. The last column is the sheet file's documented reason
+    for a row that differs when run from the printed inputs.
+    """
+    import pandas as pd
+
+    from .data import decimals_of
+
+    return pd.DataFrame(
+        [
+            {
+                "row": r["symbol"],
+                "description": r["description"],
+                "printed": r["printed"],
+                **{
+                    name: round_printed(v[r["key"]], decimals_of(r["printed"]))
+                    for name, v in runs.items()
+                },
+                "documented difference (printed inputs)": r["reason"],
+            }
+            for r in rows
+            if r["section"] == "output"
+        ]
+    )
