@@ -14,7 +14,6 @@ NB_TIMEOUT := 600
 # Fixed dates in PDFs and no per-run metadata: rebuilds are byte-identical.
 export SOURCE_DATE_EPOCH := 0
 export PYTHONHASHSEED := 0
-export MPLBACKEND := Agg
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
 .DEFAULT_GOAL := help
@@ -77,8 +76,8 @@ bench: $(STAMP) ## benchmarks: 10^6-sample reconstruction, forward model vs a Py
 
 lock: ## regenerate requirements.lock from a fresh venv of pyproject.toml's pins (then update environment.yml)
 	rm -rf build/lockenv && $(PYTHON) -m venv build/lockenv
-	build/lockenv/bin/pip install --quiet setuptools wheel -e '.[notebooks,dev]'
-	{ sed -n '1,3p' requirements.lock; build/lockenv/bin/pip freeze --all --exclude-editable | grep -v '^pedthrow'; } > requirements.lock.new
+	build/lockenv/bin/pip install --quiet --upgrade setuptools wheel -e '.[notebooks,multibody,dev]'
+	{ sed -n '1,3p' requirements.lock; build/lockenv/bin/pip freeze --all --exclude-editable | grep -v -e '^pedthrow' -e '^pip=='; } > requirements.lock.new
 	mv requirements.lock.new requirements.lock
 
 clean: ## remove build/ and .venv

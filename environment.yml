@@ -22,8 +22,13 @@ dependencies:
   - nbconvert=7.18.0
   - jupyter-server-mathjax=0.2.6
   - sympy=1.14.0
+  - mujoco=4.0.0
+  - dask=2026.8.0
+  - distributed=2026.8.0
   - pytest=9.2.0
   - hypothesis=6.173.2
   - ruff=0.17.7
+  - playwright=1.65.2
+  - mutmut=3.8.1
   - pip:
       - -e .

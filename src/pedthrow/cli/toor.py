@@ -1,0 +1,36 @@
+"""``pedthrow toor``: the Toor-Araszewski forward-projection formula (Eq 8), either way round."""
+
+from __future__ import annotations
+
+import json
+
+from ..formulas import toor_araszewski_distance, toor_araszewski_speed
+from .common import KMH, check
+
+
+def register(sub) -> None:
+    p = sub.add_parser("toor", help="Toor-Araszewski formula (Eq 8)")
+    x = p.add_mutually_exclusive_group(required=True)
+    x.add_argument("--throw-distance", type=float, metavar="M", help="throw distance s_p [m]")
+    x.add_argument("--speed-kmh", type=float, metavar="V", help="vehicle speed [km/h]")
+    p.add_argument("--json", action="store_true", help="print one JSON object (SI units)")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    if args.throw_distance is not None:
+        v = float(toor_araszewski_speed(args.throw_distance))
+        out = {"throw_distance": args.throw_distance, "vehicle_speed": v, "speed_kmh": v * KMH}
+    else:
+        v_kmh = float(check("--speed-kmh", args.speed_kmh, 0, lower_closed=False, unit="km/h"))
+        s = float(toor_araszewski_distance(v_kmh / KMH))
+        out = {"throw_distance": s, "vehicle_speed": v_kmh / KMH, "speed_kmh": v_kmh}
+    if args.json:
+        print(json.dumps(out, indent=2))
+    else:
+        print("Toor-Araszewski forward projection (Brach 2016 Eq 8): v_c = 2.29 s_p^0.6147")
+        print(f"  throw distance s_p  {out['throw_distance']:10.2f} m")
+        print(
+            f"  vehicle speed  v_c  {out['vehicle_speed']:10.2f} m/s  ({out['speed_kmh']:.1f} km/h)"
+        )
+    return 0
