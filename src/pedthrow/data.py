@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import csv
 from dataclasses import dataclass
-from decimal import ROUND_HALF_UP, Decimal
+from decimal import ROUND_DOWN, ROUND_HALF_UP, Decimal
 from functools import cache
 from pathlib import Path
 
@@ -23,6 +23,7 @@ __all__ = [
     "read_csv",
     "round_printed",
     "sheet",
+    "truncate_printed",
     "vehicle",
     "vehicles",
 ]
@@ -110,6 +111,19 @@ def round_printed(value: float, decimals: int) -> str:
     """
     q = Decimal(1).scaleb(-decimals)
     text = str(Decimal(repr(float(value))).quantize(q, rounding=ROUND_HALF_UP))
+    if text.startswith("-") and Decimal(text) == 0:
+        text = text[1:]
+    return text
+
+
+def truncate_printed(value: float, decimals: int) -> str:
+    """Truncate toward zero to ``decimals`` places (the other way a text may shorten a number).
+
+    Like :func:`round_printed`, from the float's shortest decimal representation, so
+    ``0.1759`` → ``"0.175"`` at 3 decimals; negative zero prints as ``0.000``.
+    """
+    q = Decimal(1).scaleb(-decimals)
+    text = str(Decimal(repr(float(value))).quantize(q, rounding=ROUND_DOWN))
     if text.startswith("-") and Decimal(text) == 0:
         text = text[1:]
     return text

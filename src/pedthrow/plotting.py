@@ -177,28 +177,72 @@ def plot_case(ax_path, ax_time, result, title: str = ""):
 
 
 def plot_energy_split(ax, result, vehicle_mass, pedestrian_mass):
-    """Horizontal stacked bar of where the vehicle's initial kinetic energy goes (percent)."""
-    split = result.impact.energy_split(vehicle_mass, pedestrian_mass)
-    total = float(result.impact.ke_initial)
-    left = 0.0
-    rows = []
-    for i, (name, value) in enumerate(split.items()):
-        pct = 100.0 * float(value) / total
-        ax.barh(0, pct, left=left, color=f"C{i}", label=f"{name}: {pct:.2f} %")
-        left += pct
-        rows.append({"part": name, "energy_J": float(value), "percent": pct})
-    ax.set(xlim=(0, 100), yticks=[], xlabel="share of the vehicle's initial kinetic energy, %")
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.45), ncol=2, fontsize=8)
-    return pd.DataFrame(rows)
+    """Bars of the case's energy account (:func:`pedthrow.energy.energy_account`).
+
+    One pair of bars per term, sources first: the term as a percentage of the vehicle's
+    initial kinetic energy ``½ m_c v_c²`` and of ``½ m̄ v_c²`` (on which the pedestrian's
+    share and the impact loss are visible), on a symmetric-log axis so that 0.01 % and
+    2000 % share it. Sinks the model cannot compute (the vehicle's braking without ``a_2``
+    or ``v'_c0``) are named, not drawn. Returns the account's table (J and both
+    percentages) with ``closes``, the relative residual, in its attributes.
+    """
+    import numpy as np
+
+    from .energy import SHORT, energy_account
+
+    account = energy_account(result, vehicle_mass, pedestrian_mass)
+    table = account.table()
+    shown = table[~((table.term == "sheet_excess") & (table.energy_J == 0.0))].reset_index(
+        drop=True
+    )
+    y = np.arange(len(shown))[::-1]
+    scales = (
+        ("percent_of_vehicle_ke", "% of ½ m_c v_c² (vehicle's initial KE)", "C0"),
+        ("percent_of_reduced_ke", "% of ½ m̄ v_c²", "C1"),
+    )
+    for k, (column, label, colour) in enumerate(scales):
+        values = shown[column].to_numpy(float)
+        yk = y + (0.2 - 0.4 * k)
+        ax.barh(yk, np.nan_to_num(values), height=0.38, color=colour, label=label)
+        for yi, v in zip(yk, values, strict=True):
+            ax.annotate(
+                "not known" if np.isnan(v) else f"{v:.3g} %",
+                (0.0 if np.isnan(v) else v, yi),
+                xytext=(-3 if v < 0 else 3, 0),
+                textcoords="offset points",
+                va="center",
+                ha="right" if v < 0 else "left",
+                fontsize=6.5,
+                color=colour,
+            )
+    ax.set_xscale("symlog", linthresh=1.0)
+    ax.set_yticks(y, [f"{r.side}: {SHORT[r.term]}" for r in shown.itertuples()], fontsize=7)
+    ax.axvline(0.0, color="0.3", lw=0.8)
+    residual = account.residual
+    closes = (
+        "incomplete (a sink is not known)"
+        if residual is None
+        else f"sources − sinks = {abs(residual) / account.vehicle_ke:.0e} of ½ m_c v_c²"
+    )
+    ax.set_xlabel(f"percent (symmetric-log axis; linear below 1 %); {closes}", fontsize=8)
+    top = max(shown[[c for c, *_ in scales]].max(skipna=True).max(), 1.0)
+    low = min(shown[[c for c, *_ in scales]].min(skipna=True).min(), 0.0)
+    ax.set_xlim(low * 8 if low < -1 else low - 1.0, top * 8)
+    ax.legend(loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=2, fontsize=7)
+    table.attrs["relative_residual"] = (
+        None if residual is None else float(residual / account.vehicle_ke)
+    )
+    return table
 
 
 def case_figure(result, vehicle_mass, pedestrian_mass, title: str = ""):
     """One figure of a case: the pedestrian's path and the vehicle's rest position, both
-    bodies against time, and the energy split. Returns ``(fig, data)``."""
+    bodies against time, and the energy account (:func:`plot_energy_split`).
+    Returns ``(fig, (path data, energy table))``."""
     import matplotlib.pyplot as plt
 
-    fig = plt.figure(figsize=(9.0, 6.4), constrained_layout=True)
-    grid = fig.add_gridspec(3, 2, height_ratios=[3, 3, 1.1])
+    fig = plt.figure(figsize=(9.0, 9.0), constrained_layout=True)
+    grid = fig.add_gridspec(3, 2, height_ratios=[3, 3, 3.4])
     ax_path = fig.add_subplot(grid[0:2, 0])
     ax_time = fig.add_subplot(grid[0:2, 1])
     ax_energy = fig.add_subplot(grid[2, :])

@@ -41,16 +41,19 @@ from .impact import (
     _at_first,
     _impact,
     _launch,
+    _normal_impulse,
     check_impact_inputs,
     check_representable,
 )
 
 __all__ = [
+    "VEHICLE_CONVENTIONS",
     "ThrowResult",
     "contact_distance_from_braking_impulse",
     "throw",
     "trajectory",
     "vehicle_path",
+    "vehicle_speed_after",
 ]
 
 
@@ -135,12 +138,15 @@ def _throw_distance(v_c, m_c, m_p, cos_g, sin_g, e, mu, f_p, h, x_l, g, f_c):
     return x_l + rng + s, p_n, vcx
 
 
-def _throw(v_c, m_c, m_p, gamma, e, mu, f_p, h, a_2, x_l, s_1, g, f_c) -> ThrowResult:
+def _throw(
+    v_c, m_c, m_p, gamma, e, mu, f_p, h, a_2, x_l, s_1, g, f_c, *, vehicle_convention="momentum"
+) -> ThrowResult:
     """Unchecked kernel of :func:`throw` (broadcasting arrays)."""
     t_0 = x_l / v_c
     p_b = -f_c * m_c * g * t_0
     imp = _impact(v_c, m_c, m_p, gamma, e, mu, p_b)
-    vpx, vcx = imp.pedestrian_vx, imp.vehicle_vx
+    vpx = imp.pedestrian_vx
+    vcx = _vehicle_speed_after(imp, v_c, m_c, m_p, gamma, e, mu, p_b, vehicle_convention)
     v_y, t_f, rng, v_g, s, t_s = _flight_and_slide(vpx, imp.pedestrian_vy, f_p, h, g)
     s_p = x_l + rng + s
     t_p1 = t_0 + t_f
@@ -186,6 +192,70 @@ def _throw(v_c, m_c, m_p, gamma, e, mu, f_p, h, a_2, x_l, s_1, g, f_c) -> ThrowR
     )
 
 
+VEHICLE_CONVENTIONS = ("momentum", "sheet")
+
+
+def check_vehicle_convention(vehicle_convention) -> str:
+    """Return ``vehicle_convention`` if it is one of :data:`VEHICLE_CONVENTIONS`, else raise."""
+    if vehicle_convention not in VEHICLE_CONVENTIONS:
+        raise ParameterError(
+            "vehicle_convention",
+            vehicle_convention,
+            " or ".join(repr(c) for c in VEHICLE_CONVENTIONS),
+        )
+    return vehicle_convention
+
+
+def _vehicle_speed_after(imp, v_c, m_c, m_p, gamma, e, mu, p_b, vehicle_convention):
+    """``v'_c0`` under a vehicle convention (unchecked; see :func:`throw`)."""
+    if vehicle_convention == "momentum":
+        return imp.vehicle_vx
+    c, s = np.cos(gamma), np.sin(gamma)
+    free = _normal_impulse(v_c, m_c, m_p, c, e, 0.0)  # P_n of the braking-free impact
+    return v_c - free * (c + mu * s) / m_c + p_b / (m_c + m_p)
+
+
+def vehicle_speed_after(
+    vehicle_speed,
+    vehicle_mass,
+    pedestrian_mass,
+    impact_angle,
+    restitution,
+    impulse_ratio,
+    braking_impulse=0.0,
+    vehicle_convention="momentum",
+):
+    r"""Vehicle speed after contact ``v'_c0``, m/s, under either vehicle convention.
+
+    ``"momentum"`` (the default, and pedthrow's model): the impact's ``V_cx`` with the
+    braking impulse in the impact, which satisfies the x-momentum balance
+    ``m_c v'_c0 = m_c v_c + P_B - m_p V_px``.
+
+    ``"sheet"``: ``v'_c0 = V_cx(P_B = 0) + P_B / (m_c + m_p)``, the braking-free impact
+    result with the braking impulse then shared over the combined mass. This is an
+    **inference** from the numbers of Brach's Appendix A (the paper does not print the
+    sheet's formula): it reproduces the printed 9.95 m/s and, with it, ``s_2``, ``s_veh``,
+    ``d`` and ``t_c``; without braking (Appendix B) the two conventions coincide. It is not
+    momentum-consistent: it exceeds the momentum result by
+
+    .. math:: v'_{sheet} - v'_{momentum} = -rac{P_B\,m_p}{m_c (m_c + m_p)}
+              [1 - \cos\gamma(\cos\gamma + \mu \sin\gamma)] \ge 0,
+
+    about +0.019 m/s in Appendix A. The pedestrian's launch is the same in both.
+
+    Arguments as in :func:`pedthrow.impact.impact` (SI units, ``impact_angle`` in radians,
+    ``braking_impulse`` <= 0 in N·s); ``vehicle_convention`` is ``"momentum"`` or ``"sheet"``.
+    """
+    conv = check_vehicle_convention(vehicle_convention)
+    v_c, m_c, m_p, gamma, e, mu = check_impact_inputs(
+        vehicle_speed, vehicle_mass, pedestrian_mass, impact_angle, restitution, impulse_ratio
+    )
+    p_b = check("braking_impulse", braking_impulse, upper=0, unit="N·s")
+    imp = _impact(v_c, m_c, m_p, gamma, e, mu, p_b)
+    check_representable(imp, gamma, e, mu)
+    return _vehicle_speed_after(imp, v_c, m_c, m_p, gamma, e, mu, p_b, conv)
+
+
 def check_throw_inputs(
     ground_drag,
     launch_height,
@@ -220,6 +290,7 @@ def throw(
     uniform_distance=0.0,
     gravity=GRAVITY,
     contact_decel=None,
+    vehicle_convention="momentum",
 ) -> ThrowResult:
     """Run the enhanced Han-Brach throw model: contact, flight, ground impact, slide, vehicle path.
 
@@ -252,6 +323,11 @@ def throw(
     contact_decel : array_like, optional
         ``f_c`` of Eq 7, braking during contact, in g, >= 0. Default: ``vehicle_decel``,
         as in the paper's sheets. 0 switches braking during contact off.
+    vehicle_convention : {"momentum", "sheet"}, optional
+        How the vehicle's speed after contact ``v'_c0`` is computed (and with it ``s_2``,
+        ``s_veh``, ``t_c1``, ``t_c`` and ``d``); see :func:`vehicle_speed_after`.
+        ``"momentum"`` (default): the impact's momentum-consistent ``V_cx``. ``"sheet"``:
+        the convention inferred from Appendix A's numbers. The pedestrian rows do not change.
 
     Returns
     -------
@@ -276,7 +352,10 @@ def throw(
         gravity,
         contact_decel,
     )
-    res = _throw(v_c, m_c, m_p, gamma, e, mu, f_p, h, a_2, x_l, s_1, g, f_c)
+    conv = check_vehicle_convention(vehicle_convention)
+    res = _throw(
+        v_c, m_c, m_p, gamma, e, mu, f_p, h, a_2, x_l, s_1, g, f_c, vehicle_convention=conv
+    )
     stopped = (res.impact.normal_impulse <= 0) | (res.vehicle_speed_after <= 0)
     if np.any(stopped):
         raise ParameterError(

@@ -1,0 +1,268 @@
+r"""Where the energy goes, from first contact to rest (the paper's kinetic-energy accounting).
+
+:func:`energy_account` takes one run of the throw model (:func:`pedthrow.throw.throw`) and
+books every joule. The sources are the vehicle's initial kinetic energy ``½ m_c v_c²`` and
+the potential energy ``m_p g h`` the pedestrian's cg gives up falling from the launch
+height ``h`` to the ground (the model lands the cg at ``y = 0``). The sinks, in the order
+the phases happen:
+
+1. **The contact** (first contact to launch): the drop of both bodies' kinetic energy,
+   braking impulse included, ``ΔKE = ½ m_c v_c² - ½ m_c |V_c|² - ½ m_p |V_p|²``
+   (:attr:`pedthrow.impact.ImpactResult.ke_drop`), split three ways:
+
+   a. **Eq 5's impact loss**, the braking-free formula at the same ``e``, ``μ`` and ``v_c``;
+   b. **the braking work during contact** ``W_B = f_c m_c g x_L = -P_B v_c``;
+   c. **the change braking makes to the impact loss**, ``ΔKE - Eq 5 - W_B`` (a remainder).
+
+   *The split's assumption.* The tyre force ``f_c m_c g`` acts over the vehicle's travel
+   during contact ``x_L = v_c t_0``, the sheet's contact at constant speed (Eq 7 with
+   ``t_0 = x_L / v_c``), so braking does the work ``W_B``; what is left after Eq 5 and
+   ``W_B`` is booked as braking's effect on the impact. The point-mass impulse model does
+   not say when within the contact the braking impulse acts, so (b) and (c) are one reading
+   among others; their sum ``ΔKE - Eq 5`` (what the braking impulse adds to the contact's
+   loss) does not depend on it. The old "remainder after Eq 5" label put all of (b) + (c)
+   on braking.
+
+2. **The vehicle's vertical velocity after contact** ``½ m_c V_cy²``: the point-mass impact
+   gives the vehicle a small vertical velocity that the road and suspension take (the model
+   does not carry it; the vehicle continues at ``V_cx``).
+3. **The pedestrian's ground impact at landing**: ``½ m_p (V_px² + v_y²) - ½ m_p v_g²``,
+   all the vertical landing energy and the horizontal speed the ground's impulse removes.
+4. **The pedestrian's slide to rest**: the ground's drag work ``f_p m_p g s``.
+5. **The vehicle's braking from v'_c0 to rest**: ``a_2 m_c g s_2`` (``½ m_c v'²_c0`` when
+   ``a_2`` is not known).
+
+Under the sheet's vehicle convention (``vehicle_convention="sheet"``, see
+:func:`pedthrow.throw.vehicle_speed_after`) the vehicle leaves the contact faster than
+momentum allows; the kinetic energy that creates, ``½ m_c (v'²_sheet - V_cx²)``, is booked as
+a third source so that the account shows it rather than hides it.
+
+Each term is computed from the model's own quantities (impulses, velocities, distances),
+not as a remainder, except (1c); the account closes (sources = sinks) to rounding error.
+
+Two scales: the vehicle's initial kinetic energy (the pedestrian's share and the impact loss
+are slivers of it) and ``½ m̄ v_c²``, the most a perfectly plastic head-on impact of the two
+masses can dissipate (``m̄`` of Eq 6). Notebook 04 uses a third, the energy available in the
+normal direction ``½ m̄ v_n²`` (:func:`normal_energy`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .impact import reduced_mass
+
+__all__ = [
+    "EnergyAccount",
+    "energy_account",
+    "ke_loss_percent_frictionless",
+    "normal_energy",
+]
+
+SOURCES = (
+    ("vehicle_ke", "vehicle's initial kinetic energy ½ m_c v_c²"),
+    ("pedestrian_pe", "pedestrian's cg falling from h to the ground, m_p g h"),
+    ("sheet_excess", "vehicle KE created by the sheet's convention (not momentum-consistent)"),
+)
+SINKS = (
+    ("impact_loss", "contact: impact loss, Eq 5 (braking-free)"),
+    ("braking_work_contact", "contact: braking work f_c m_c g x_L"),
+    ("impact_loss_change", "contact: change of the impact loss with braking (remainder)"),
+    ("vehicle_vertical", "vehicle's vertical velocity after contact, taken by the road"),
+    ("ground_impact", "pedestrian's ground impact at landing"),
+    ("slide", "pedestrian's slide to rest, f_p m_p g s"),
+    ("vehicle_braking", "vehicle's braking from v'c0 to rest, a_2 m_c g s_2"),
+)
+LABELS = dict(SOURCES + SINKS)
+# Short names for plots.
+SHORT = {
+    "vehicle_ke": "vehicle's initial KE",
+    "pedestrian_pe": "pedestrian's cg falls h",
+    "sheet_excess": "created by the sheet's convention",
+    "impact_loss": "contact: Eq 5 impact loss",
+    "braking_work_contact": "contact: braking work",
+    "impact_loss_change": "contact: braking's change to impact loss",
+    "vehicle_vertical": "vehicle's vertical velocity (road)",
+    "ground_impact": "pedestrian: ground impact",
+    "slide": "pedestrian: slide to rest",
+    "vehicle_braking": "vehicle: braking to rest",
+}
+
+
+@dataclass(frozen=True)
+class EnergyAccount:
+    """Sources and sinks of one case, J (see :mod:`pedthrow.energy` for each term).
+
+    Attributes
+    ----------
+    sources, sinks : dict of str to float
+        Keyed as in ``SOURCES`` and ``SINKS``. A sink is ``None`` when the model has no
+        value for it (the vehicle's braking when neither ``a_2`` nor ``v'_c0`` is known).
+    vehicle_ke : float
+        ``½ m_c v_c²``, J (a normalisation).
+    reduced_ke : float
+        ``½ m̄ v_c²``, J (the other normalisation).
+    vehicle_convention : str
+        ``"momentum"`` or ``"sheet"``.
+    """
+
+    sources: dict[str, float]
+    sinks: dict[str, float | None]
+    vehicle_ke: float
+    reduced_ke: float
+    vehicle_convention: str
+
+    @property
+    def contact(self) -> float:
+        """The contact's kinetic-energy drop, braking impulse included (sum of 1a-1c), J."""
+        return sum(
+            self.sinks[k] for k in ("impact_loss", "braking_work_contact", "impact_loss_change")
+        )
+
+    @property
+    def braking_adds(self) -> float:
+        """What the braking impulse adds to the contact's loss beyond Eq 5 (1b + 1c), J."""
+        return self.sinks["braking_work_contact"] + self.sinks["impact_loss_change"]
+
+    @property
+    def complete(self) -> bool:
+        """True if every sink has a value."""
+        return all(v is not None for v in self.sinks.values())
+
+    @property
+    def residual(self) -> float | None:
+        """Sources minus sinks, J (``None`` if a sink is missing); zero up to rounding."""
+        if not self.complete:
+            return None
+        return sum(self.sources.values()) - sum(self.sinks.values())
+
+    def table(self):
+        """The account as a DataFrame: side, term, description, J, % of ``½ m_c v_c²`` and
+        % of ``½ m̄ v_c²``; missing sinks are NaN."""
+        import pandas as pd
+
+        rows = []
+        for side, terms in (("source", self.sources), ("sink", self.sinks)):
+            for key, value in terms.items():
+                v = np.nan if value is None else float(value)
+                rows.append(
+                    {
+                        "side": side,
+                        "term": key,
+                        "description": LABELS[key],
+                        "energy_J": v,
+                        "percent_of_vehicle_ke": 100.0 * v / self.vehicle_ke,
+                        "percent_of_reduced_ke": 100.0 * v / self.reduced_ke,
+                    }
+                )
+        return pd.DataFrame(rows)
+
+
+def _one(result, name) -> float | None:
+    value = getattr(result, name, None)
+    if value is None:
+        return None
+    arr = np.asarray(value, dtype=float)
+    if arr.size != 1:
+        raise ValueError(f"an energy account is for one case; {name} has shape {arr.shape}")
+    x = float(arr.reshape(()))
+    return None if not np.isfinite(x) else x
+
+
+def energy_account(result, vehicle_mass, pedestrian_mass) -> EnergyAccount:
+    """Book the energy of one throw-model case from first contact to rest.
+
+    Parameters
+    ----------
+    result : pedthrow.throw.ThrowResult
+        A single case (every field of size 1).
+    vehicle_mass, pedestrian_mass : float
+        ``m_c``, ``m_p``, kg: the masses the case was run with.
+
+    Returns
+    -------
+    EnergyAccount
+        Sources and sinks in J; ``residual`` is zero up to rounding (tested to 1e-9
+        relative over random cases in ``tests/test_energy.py``).
+
+    Notes
+    -----
+    The vehicle's braking after contact is ``a_2 m_c g s_2``; when ``a_2`` (and so ``s_2``)
+    is unknown (NaN or ``None``) it is ``½ m_c v'²_c0``, the same energy without the
+    distance; when ``v'_c0`` is unknown too it is ``None`` and the account is incomplete.
+    The vehicle convention is recognised from ``v'_c0``: it equals ``V_cx`` under
+    ``"momentum"``; otherwise the difference is booked as ``sheet_excess``.
+    """
+    m_c, m_p = float(vehicle_mass), float(pedestrian_mass)
+    imp = result.impact
+    g = _one(result, "gravity")
+    h = _one(result, "launch_height")
+    v_c = np.sqrt(2.0 * _one(imp, "ke_initial") / m_c)
+    ke0 = 0.5 * m_c * v_c**2
+    vpx = _one(imp, "pedestrian_vx")
+    vcx, vcy = _one(imp, "vehicle_vx"), _one(imp, "vehicle_vy")
+    p_b = _one(imp, "braking_impulse")
+    v_after = _one(result, "vehicle_speed_after")
+    eq5 = _one(imp, "ke_loss")
+    drop = _one(imp, "ke_drop")
+    w_b = -p_b * v_c  # = f_c m_c g x_L with t_0 = x_L / v_c
+    v_y = _one(result, "landing_vertical_speed")
+    v_g = _one(result, "ground_speed_after_landing")
+    f_p, s = _one(result, "ground_drag"), _one(result, "slide_distance")
+    a_2, s_2 = _one(result, "vehicle_decel"), _one(result, "vehicle_braking_distance")
+    if a_2 is not None and s_2 is not None:
+        braking = a_2 * m_c * g * s_2
+    elif v_after is not None:
+        braking = 0.5 * m_c * v_after**2
+    else:
+        braking = None
+    sheet = v_after is not None and v_after != vcx
+    excess = 0.5 * m_c * (v_after**2 - vcx**2) if sheet else 0.0
+    sources = {"vehicle_ke": ke0, "pedestrian_pe": m_p * g * h, "sheet_excess": excess}
+    sinks = {
+        "impact_loss": eq5,
+        "braking_work_contact": w_b,
+        "impact_loss_change": drop - eq5 - w_b,
+        "vehicle_vertical": 0.5 * m_c * vcy**2,
+        "ground_impact": 0.5 * m_p * (vpx**2 + v_y**2) - 0.5 * m_p * v_g**2,
+        "slide": f_p * m_p * g * s,
+        "vehicle_braking": braking,
+    }
+    return EnergyAccount(
+        sources=sources,
+        sinks=sinks,
+        vehicle_ke=ke0,
+        reduced_ke=0.5 * float(reduced_mass(m_c, m_p)) * v_c**2,
+        vehicle_convention="sheet" if sheet else "momentum",
+    )
+
+
+def normal_energy(vehicle_speed, vehicle_mass, pedestrian_mass, impact_angle):
+    """Energy available for dissipation in the normal direction, ``½ m̄ v_n²``, J.
+
+    ``v_n = v_c cos γ`` is the normal closing speed and ``m̄`` the reduced mass (Eq 6):
+    a frictionless impact (``μ = 0``) dissipates the fraction ``1 - e²`` of it, whatever
+    the masses and the angle (Eq 5).
+    """
+    v_n = np.asarray(vehicle_speed, dtype=float) * np.cos(np.asarray(impact_angle, dtype=float))
+    return 0.5 * reduced_mass(vehicle_mass, pedestrian_mass) * v_n**2
+
+
+def ke_loss_percent_frictionless(vehicle_mass, pedestrian_mass, impact_angle, restitution):
+    r"""Eq 5 as a percentage of the vehicle's initial KE when ``μ = 0``, in closed form, %.
+
+    With ``μ = 0`` the bracket of Eq 5 is ``1 - e``, so
+    ``KE_loss = ½ m̄ v_c² cos²γ (1 + e)(1 - e)``; dividing by ``½ m_c v_c²``:
+
+    .. math:: 100\,\frac{\bar m}{m_c}\cos^2\gamma\,(1 - e^2)
+              = 100\,\frac{m_p}{m_c + m_p}\cos^2\gamma\,(1 - e^2),
+
+    independent of speed. Its largest value, at ``e = 0``, is
+    ``100 m_p cos²γ / (m_c + m_p)``: 0.94 % for the OneBox and the child at 10°.
+    """
+    m_c = np.asarray(vehicle_mass, dtype=float)
+    e = np.asarray(restitution, dtype=float)
+    m_bar = reduced_mass(m_c, pedestrian_mass)
+    return 100.0 * m_bar / m_c * np.cos(np.asarray(impact_angle, dtype=float)) ** 2 * (1.0 - e**2)
