@@ -29,7 +29,8 @@
 # ($0 \le e \le 1$, $\mu \ge 0$, $f_p > 0$) on residuals in m/s, degrees and metres, as in the
 # paper (`pedthrow.fit.fit_throw`).
 #
-# **Produces.** Table 1 reproduced; Appendix A row by row, three ways; the trajectory figure
+# **Produces.** Table 1 reproduced; Appendix A row by row, three ways, and under the sheet's
+# vehicle convention (inferred from its numbers); the trajectory figure
 # `figures/fig1_suv_trajectory.{png,pdf,csv}` (the quantities of the paper's Figure 1); the
 # checks table `figures/checks/01_single_suv_case.csv`. Runs in a few seconds.
 
@@ -49,7 +50,13 @@ from pedthrow import checks, data, paths, plotting
 from pedthrow.fit import fit_throw
 from pedthrow.impact import vehicle_speed_from_momentum
 from pedthrow.sheet import comparison, inputs_from_sheet, sheet_values
-from pedthrow.throw import contact_distance_from_braking_impulse, throw, trajectory, vehicle_path
+from pedthrow.throw import (
+    contact_distance_from_braking_impulse,
+    throw,
+    trajectory,
+    vehicle_path,
+    vehicle_speed_after,
+)
 
 veh, ped = data.vehicle(vehicle), data.pedestrian(pedestrian)
 vehicle_speed = speed_kmh / 3.6  # m/s
@@ -171,9 +178,8 @@ compare
 # $v'_{c0}$, $s_2$, $s_{veh}$ and $d$, all follow from the vehicle's speed after contact
 # ($s_2 = v'^2/(2 a_2 g)$, $s_{veh} = x_L + s_1 + s_2$, $d = s_{veh} - s_p$). The $x$-momentum
 # balance $m_c v'_c = m_c v_c + P_B - m_p V_{px}$, evaluated below with the sheet's own $P_B$
-# and launch velocity, does not give the sheet's $v'_{c0}$, so that row cannot come from these
-# equations; the sheet's formula for it is not printed. Appendix B, which has no braking,
-# reproduces its $v'_{c0}$.
+# and launch velocity, does not give the sheet's $v'_{c0}$, so that row does not come from
+# these equations. The next section identifies a formula that does.
 
 # %%
 printed_a = {r["key"]: float(r["printed"]) for r in sheet_a if r["printed"]}
@@ -192,6 +198,83 @@ display(
         f"{printed_a['vehicle_speed_after']:.2f} m/s."
     )
 )
+
+# %% [markdown]
+# ## Appendix A under the sheet's vehicle convention (an inference from the numbers)
+#
+# The paper does not print how its sheet computes $v'_{c0}$. One formula reproduces every
+# vehicle row: the **braking-free** impact result with the braking impulse then shared over
+# the combined mass,
+#
+# $$v'_{c0} = V_{cx}(P_B = 0) + \frac{P_B}{m_c + m_p}.$$
+#
+# pedthrow runs it with `vehicle_convention="sheet"` (`pedthrow.throw.vehicle_speed_after`;
+# `pedthrow case --vehicle-convention sheet`); the pedestrian rows do not change. It is an
+# inference, not the paper's statement, and it is not momentum-consistent: compared with the
+# momentum balance it leaves the vehicle faster by
+# $-P_B\,m_p [1 - \cos\gamma(\cos\gamma + \mu\sin\gamma)] / [m_c (m_c + m_p)]$.
+# Without braking ($P_B = 0$, Appendix B) the two conventions coincide. pedthrow's default
+# stays `"momentum"`.
+
+# %%
+sheet_runs = {
+    "printed inputs, sheet convention": sheet_values(
+        throw(**printed_inputs, vehicle_convention="sheet")
+    )
+}
+if paper_case and fit is not None:
+    refit_pb_inputs = {
+        **fixed,
+        "contact_distance": x_l_from_pb,
+        "restitution": fit_pb.restitution,
+        "impulse_ratio": fit_pb.impulse_ratio,
+        "ground_drag": fit_pb.ground_drag,
+    }
+    sheet_runs["refit, x_L from P_B, momentum"] = runs["refit, x_L from P_B"]
+    sheet_runs["refit, x_L from P_B, sheet convention"] = sheet_values(
+        throw(**refit_pb_inputs, vehicle_convention="sheet")
+    )
+compare_sheet = comparison(sheet_a, sheet_runs).drop(
+    columns="documented difference (printed inputs)"
+)
+compare_sheet
+
+# %%
+speed_after = {
+    convention: float(
+        vehicle_speed_after(
+            printed_inputs["vehicle_speed"],
+            printed_inputs["vehicle_mass"],
+            printed_inputs["pedestrian_mass"],
+            printed_inputs["impact_angle"],
+            printed_inputs["restitution"],
+            printed_inputs["impulse_ratio"],
+            printed_a["braking_impulse"],
+            vehicle_convention=convention,
+        )
+    )
+    for convention in ("momentum", "sheet")
+}
+momentum_error = speed_after["sheet"] - speed_after["momentum"]
+surplus = printed_inputs["vehicle_mass"] * momentum_error  # N·s
+display(
+    Markdown(
+        f"With the sheet's printed inputs and its printed P_B = {printed_a['braking_impulse']:.2f}"
+        f" N·s, the sheet's convention gives **v'c0 = {speed_after['sheet']:.3f} m/s** (printed "
+        f"{printed_a['vehicle_speed_after']:.2f}) and the momentum-consistent impact "
+        f"{speed_after['momentum']:.3f} m/s. The sheet's convention leaves the vehicle "
+        f"**{momentum_error:+.3f} m/s** too fast: a momentum surplus of "
+        f"{surplus:+.1f} N·s, {100 * surplus / -printed_a['braking_impulse']:.1f} % of |P_B|, "
+        "that no force supplies."
+    )
+)
+
+# %% [markdown]
+# **Reading the table.** Under the sheet's convention the refit with $x_L$ from $P_B$
+# reproduces every row of Appendix A, $v'_{c0}$ 9.95, $s_2$ 6.31, $s_{veh}$ 7.42, $t_c$ 1.38 and
+# $d = -4.98$ included. From the printed (rounded) inputs, $d$ still differs because $s_p$ does
+# (12.39: the rounded $f_{pc}$ and $f_p$). The checks below give these rows their own status,
+# "reproduced under the sheet's convention (inferred)".
 
 # %% [markdown]
 # ## The trajectory (the quantities of the paper's Figure 1)
@@ -263,21 +346,57 @@ if paper_case and fit is not None:
         ),
         checks.claim("fitted μ at or below the critical impulse ratio", fit.below_critical, ""),
     ]
-    rows += checks.sheet_checks(sheet_a, runs["printed inputs"], "Appendix A", "printed inputs")
-    why_vehicle = "the vehicle's speed after contact: 9.93 m/s from momentum balance, 9.95 printed"
+    why_sheet = (
+        "momentum balance gives v'c0 = 9.93 m/s; the sheet's convention V_cx(P_B = 0) + "
+        "P_B/(m_c + m_p), inferred from the numbers (not printed), gives 9.95 and this row; it "
+        f"is not momentum-consistent ({momentum_error:+.3f} m/s)"
+    )
+    vehicle_rows = ("vehicle_speed_after", "vehicle_braking_distance", "vehicle_travel")
+    by_key = {r["key"]: r for r in sheet_a if r["section"] == "output"}
+    printed_sheet = sheet_runs["printed inputs, sheet convention"]
+    rows += checks.sheet_checks(
+        sheet_a, runs["printed inputs"], "Appendix A", "printed inputs", skip=vehicle_rows
+    )
+    rows += [
+        checks.check_conventions(
+            f"Appendix A {by_key[k]['symbol']} (printed inputs)",
+            by_key[k]["printed"],
+            runs["printed inputs"][k],
+            printed_sheet[k],
+            unit=by_key[k]["unit"],
+            pinned=by_key[k]["reproduced"],
+            why=why_sheet,
+        )
+        for k in vehicle_rows
+    ]
+    refit_momentum = runs["refit, x_L from P_B"]
+    refit_sheet = sheet_runs["refit, x_L from P_B, sheet convention"]
+    pinned_momentum = {
+        "vehicle_speed_after": "9.93",
+        "vehicle_braking_distance": "6.29",
+        "vehicle_travel": "7.40",
+        "rest_gap": "-5.00",
+    }
     rows += checks.sheet_checks(
         sheet_a,
-        runs["refit, x_L from P_B"],
+        refit_momentum,
         "Appendix A",
         "refit, x_L from P_B",
-        documented={
-            "vehicle_speed_after": ("9.93", why_vehicle),
-            "vehicle_braking_distance": ("6.29", why_vehicle),
-            "vehicle_travel": ("7.40", why_vehicle),
-            "rest_gap": ("-5.00", why_vehicle),
-        },
-        skip=("braking_impulse",),  # P_B matches by construction once x_L comes from it
+        documented={},  # every other row must reproduce
+        skip=("braking_impulse", *pinned_momentum),  # P_B matches by construction
     )
+    rows += [
+        checks.check_conventions(
+            f"Appendix A {by_key[k]['symbol']} (refit, x_L from P_B)",
+            by_key[k]["printed"],
+            refit_momentum[k],
+            refit_sheet[k],
+            unit=by_key[k]["unit"],
+            pinned=pinned,
+            why=why_sheet,
+        )
+        for k, pinned in pinned_momentum.items()
+    ]
     text = {
         r["quantity"]: r
         for r in data.read_csv(paths.PUBLISHED / "text_values.csv")
@@ -294,14 +413,14 @@ if paper_case and fit is not None:
             pinned="4.1",
             why="the text's 4.2 m disagrees with the sheet's own 4.13 m, which rounds to 4.1",
         ),
-        checks.check(
+        checks.check_conventions(
             "text: rest gap d",
             text["rest_gap"]["printed"],
-            fit_pb.result.rest_gap,
+            refit_momentum["rest_gap"],
+            refit_sheet["rest_gap"],
             unit="m",
-            expect="differs",
             pinned="-5.00",
-            why="follows from the vehicle's speed after contact (see v'c0)",
+            why=why_sheet,
         ),
     ]
 else:

@@ -162,7 +162,7 @@ def status_markdown(checks_dir: Path) -> str:
     """The reproduction status table, built from the notebooks' saved checks."""
     import pandas as pd
 
-    from .checks import summary
+    from .checks import SHEET_CONVENTION, summary
 
     frames = {
         p.stem: pd.read_csv(p, dtype=str, keep_default_na=False)
@@ -170,22 +170,41 @@ def status_markdown(checks_dir: Path) -> str:
     }
     counts = summary(frames)
     lines = [
-        "| notebook | checks | reproduced | differs (explained) | no data |",
-        "|---|---:|---:|---:|---:|",
+        "| notebook | checks | reproduced | reproduced under the sheet's convention (inferred) "
+        "| differs (explained) | no data |",
+        "|---|---:|---:|---:|---:|---:|",
     ]
     for _, r in counts.iterrows():
         nb = r["notebook"]
         name = nb if nb == "all" else f"[{nb}](notebooks/{nb}.ipynb)"
         lines.append(
-            f"| {name} | {r['checks']} | {r['reproduced']} | {r['differs']} | {r['no data']} |"
+            f"| {name} | {r['checks']} | {r['reproduced']} | {r[SHEET_CONVENTION]} "
+            f"| {r['differs']} | {r['no data']} |"
         )
     total = counts.iloc[-1] if len(counts) else None
     if total is not None:
         lines += [
             "",
             f"**{total['reproduced']} of {total['checks']} checks reproduced; "
+            f"{total[SHEET_CONVENTION]} more reproduced under the sheet's vehicle convention, "
+            f"which is inferred from the numbers (not printed) and not momentum-consistent; "
             f"{total['differs']} differ, each with its reason; {total['no data']} "
             "wait for data.**",
+        ]
+    sheet_rows = [
+        f"| {name[:2]} | {r.quantity} | {r.printed} | {r.reproduced} | {r.why} |"
+        for name, df in frames.items()
+        for r in df[df.status == SHEET_CONVENTION].itertuples()
+    ]
+    if sheet_rows:
+        lines += [
+            "",
+            "Reproduced under the sheet's convention (inferred), and why (reproduced column: "
+            "momentum-consistent model, then the sheet's convention):",
+            "",
+            "| notebook | quantity | printed | reproduced | why |",
+            "|---|---|---|---|---|",
+            *sheet_rows,
         ]
     lines += [
         "",

@@ -17,10 +17,12 @@ import pandas as pd
 from .data import decimals_of, round_printed
 
 __all__ = [
+    "SHEET_CONVENTION",
     "Check",
     "agreement",
     "assert_expected",
     "check",
+    "check_conventions",
     "check_within",
     "claim",
     "madymo_claims",
@@ -34,6 +36,10 @@ __all__ = [
 ]
 
 COLUMNS = ["quantity", "unit", "printed", "reproduced", "status", "why"]
+# The status of a printed value that pedthrow's momentum-consistent model does not give but the
+# vehicle convention inferred from the sheet's numbers does (pedthrow.throw.vehicle_speed_after).
+SHEET_CONVENTION = "reproduced under the sheet's convention (inferred)"
+STATUSES = ("reproduced", SHEET_CONVENTION, "differs", "no data")
 
 
 @dataclass(frozen=True)
@@ -42,7 +48,7 @@ class Check:
     unit: str
     printed: str
     reproduced: str
-    outcome: str  # "reproduced", "differs" or "no data"
+    outcome: str  # "reproduced", SHEET_CONVENTION, "differs" or "no data"
     expected: str
     why: str
 
@@ -79,6 +85,52 @@ def check(
         raise ValueError(f"{quantity}: an expected difference needs why= and pinned=")
     return Check(
         quantity, unit, printed, shown, outcome, expect, why if outcome != "reproduced" else ""
+    )
+
+
+def check_conventions(
+    quantity: str,
+    printed: str,
+    momentum_value: float,
+    sheet_value: float,
+    *,
+    unit: str = "",
+    pinned: str,
+    why: str,
+) -> Check:
+    """A printed value checked under both vehicle conventions (``vehicle_convention``).
+
+    Expected outcome :data:`SHEET_CONVENTION`: the momentum-consistent model gives
+    ``pinned`` (not the printed value) and the sheet's inferred convention gives the printed
+    value. Any other combination is reported as it is ("reproduced" if the momentum model
+    reproduces, "changed" if it no longer rounds to ``pinned``, else "differs"), so
+    :func:`assert_expected` catches it. ``why`` says what each convention gives and that the
+    sheet's is an inference.
+    """
+    if not (why and pinned):
+        raise ValueError(f"{quantity}: a sheet-convention check needs why= and pinned=")
+    printed = str(printed).strip()
+    dec = decimals_of(printed)
+    momentum, sheet = (
+        round_printed(float(momentum_value), dec),
+        round_printed(float(sheet_value), dec),
+    )
+    if momentum == printed:
+        outcome = "reproduced"
+    elif momentum != pinned:
+        outcome = "changed"
+    elif sheet == printed:
+        outcome = SHEET_CONVENTION
+    else:
+        outcome = "differs"
+    return Check(
+        quantity,
+        unit,
+        printed,
+        f"{momentum} (sheet: {sheet})",
+        outcome,
+        SHEET_CONVENTION,
+        why if outcome != "reproduced" else "",
     )
 
 
@@ -173,7 +225,8 @@ def save_checks(df: pd.DataFrame, notebook: str, directory: str | Path) -> Path:
 
 
 def summary(frames: dict[str, pd.DataFrame]) -> pd.DataFrame:
-    """Counts per notebook: reproduced / differs / no data, and in all."""
+    """Counts per notebook: reproduced / under the sheet's convention / differs / no data,
+    and in all."""
     rows = []
     for name, df in frames.items():
         counts = df["status"].value_counts()
@@ -181,9 +234,7 @@ def summary(frames: dict[str, pd.DataFrame]) -> pd.DataFrame:
             {
                 "notebook": name,
                 "checks": len(df),
-                "reproduced": int(counts.get("reproduced", 0)),
-                "differs": int(counts.get("differs", 0)),
-                "no data": int(counts.get("no data", 0)),
+                **{status: int(counts.get(status, 0)) for status in STATUSES},
             }
         )
     out = pd.DataFrame(rows)
