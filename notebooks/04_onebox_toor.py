@@ -54,10 +54,13 @@ import pandas as pd
 from IPython.display import Markdown, display
 
 from pedthrow import checks, data, paths, plotting
+from pedthrow.energy import ke_loss_percent_frictionless, normal_energy
 from pedthrow.fit import restitution_series, solve_restitution
-from pedthrow.formulas import toor_araszewski_distance
+from pedthrow.formulas import TOOR_B, toor_araszewski_distance
+from pedthrow.impact import ke_loss
 from pedthrow.sheet import comparison, inputs_from_sheet, sheet_values
 from pedthrow.throw import throw
+from pedthrow.trends import local_speed_exponent, parameter_for_restitution, restitution_for
 
 veh, ped = data.vehicle(vehicle), data.pedestrian(pedestrian)
 out_dir = plotting.figures_dir(figures_dir)
@@ -104,6 +107,111 @@ straight = pd.concat({k: v for k, v in series.items()}, names=["series"]).reset_
 straight[
     ["series", "speed_kmh", "restitution", "physical", "ke_loss_percent", "launch_angle_deg"]
 ].round(4)
+
+# %% [markdown]
+# ## Why the matched $e$ must fall with speed, and why the loss levels off
+#
+# **The exponent.** Eq 8 is a power law, $v_c = 2.29\,s_p^{0.6147}$, so its local exponent
+# $d\ln v_c / d\ln s_p$ is 0.6147 at every speed. The throw model's own exponent at a
+# *constant* $e$ (`pedthrow.trends.local_speed_exponent`, the model's throw distance
+# differentiated in $\ln v_c$) is smaller over 20–50 km/h, for every $e$: the model's throw
+# distance grows faster with speed than Eq 8's. A match to Eq 8 at every speed therefore needs
+# $e$ to fall as the speed rises. The paper's falling $e$ is a property of the two curves, not
+# a finding about the collisions.
+
+# %%
+exponent_speeds = np.linspace(20.0, 50.0, 7) / 3.6  # m/s
+exponent_restitutions = [0.0, 0.069, 0.22, 0.5, 1.0]
+exponent = pd.DataFrame(
+    {
+        f"e = {e:g}, {angle:g}°": local_speed_exponent(
+            exponent_speeds,
+            restitution=e,
+            impact_angle=np.radians(angle),
+            contact_distance=0.0,
+            **fixed,
+        )
+        for angle in grille_angles_deg
+        for e in exponent_restitutions
+    },
+    index=pd.Index((exponent_speeds * 3.6).round(1), name="speed, km/h"),
+)
+display(
+    Markdown(
+        f"Model exponent at constant e over {exponent.index.min():g}–{exponent.index.max():g} "
+        f"km/h: **{exponent.to_numpy().min():.3f} to {exponent.to_numpy().max():.3f}**, all below "
+        f"Eq 8's **{TOOR_B}**."
+    )
+)
+assert (exponent.to_numpy() < TOOR_B).all()
+exponent.round(4)
+
+# %% [markdown]
+# **The loss in closed form.** With $\mu = 0$ the bracket of Eq 5 is $1 - e$, so
+# $KE_{loss} = \tfrac12 \bar m v_c^2 \cos^2\gamma\,(1+e)(1-e)$ and, divided by the vehicle's
+# $\tfrac12 m_c v_c^2$,
+#
+# $$\frac{KE_{loss}}{KE_0} = \frac{\bar m}{m_c}\cos^2\gamma\,(1 - e^2)
+#   = \frac{m_p}{m_c + m_p}\cos^2\gamma\,(1 - e^2),$$
+#
+# independent of the speed (`pedthrow.energy.ke_loss_percent_frictionless`). It can never
+# exceed its value at $e = 0$, $100\,m_p\cos^2\gamma / (m_c + m_p)$ percent: as $e$ falls
+# toward 0 with speed, the percentage rises toward that cap, which is why it "levels off".
+# As a fraction of the energy available in the normal direction,
+# $\tfrac12 \bar m v_n^2$ with $v_n = v_c\cos\gamma$ (`pedthrow.energy.normal_energy`), the
+# loss is exactly $1 - e^2$: the tiny percentages of the vehicle's energy are almost all of
+# what a frictionless impact could take.
+
+# %%
+loss_rows = []
+for name, s in series.items():
+    angle = 10.0 if name.startswith("10") else 0.0
+    gamma = np.radians(angle)
+    v = s.speed_kmh.to_numpy() / 3.6
+    e = s.restitution.to_numpy()
+    eq5 = ke_loss(v, fixed["vehicle_mass"], fixed["pedestrian_mass"], gamma, e, impulse_ratio)
+    closed = ke_loss_percent_frictionless(fixed["vehicle_mass"], fixed["pedestrian_mass"], gamma, e)
+    loss_rows.append(
+        pd.DataFrame(
+            {
+                "series": name,
+                "speed_kmh": s.speed_kmh,
+                "e": e,
+                "KE loss % (model)": s.ke_loss_percent,
+                "KE loss % (closed form)": closed,
+                "cap at e = 0, %": ke_loss_percent_frictionless(
+                    fixed["vehicle_mass"], fixed["pedestrian_mass"], gamma, 0.0
+                ),
+                "loss / ½ m̄ v_n²": eq5
+                / normal_energy(v, fixed["vehicle_mass"], fixed["pedestrian_mass"], gamma),
+                "1 - e²": 1.0 - e**2,
+            }
+        )
+    )
+loss = pd.concat(loss_rows, ignore_index=True)
+physical_rows = loss["e"] >= 0
+if impulse_ratio == 0.0:  # the closed form is for μ = 0
+    assert np.allclose(
+        loss["KE loss % (model)"][physical_rows],
+        loss["KE loss % (closed form)"][physical_rows],
+        rtol=1e-12,
+    )
+    assert np.allclose(loss["loss / ½ m̄ v_n²"], loss["1 - e²"], rtol=1e-12)
+cap = {
+    angle: float(
+        ke_loss_percent_frictionless(
+            fixed["vehicle_mass"], fixed["pedestrian_mass"], np.radians(angle), 0.0
+        )
+    )
+    for angle in (0.0, 10.0)
+}
+display(
+    Markdown(
+        f"The closed form equals the model's Eq 5 percentage to 1e-12 (asserted). The cap at "
+        f"10° is **{cap[10.0]:.3f} %** (0°: {cap[0.0]:.3f} %)."
+    )
+)
+loss.round(4)
 
 # %% [markdown]
 # ## The 10° case: braking during a contact of fixed duration
@@ -173,7 +281,8 @@ scan.iloc[::10].round(4)
 recon = restitution_series(
     speeds, toor, impact_angle=angle10, contact_time=reconstruction_contact_time_s, **fixed
 )
-series[f"10 deg, braking over t_0 = {reconstruction_contact_time_s:g} s"] = recon
+recon_label = f"10 deg, braking over t_0 = {reconstruction_contact_time_s:g} s (inferred)"
+series[recon_label] = recon
 recon.round(4)
 
 # %% [markdown]
@@ -193,6 +302,186 @@ same_t0_for_0deg = restitution_series(
     **fixed,
 )
 same_t0_for_0deg[["speed_kmh", "restitution", "ke_loss_percent"]].round(4)
+
+# %% [markdown]
+# ## The 10° case as a hypothesis test
+#
+# The four printed 10° values are only two constraints: with $\mu = 0$ the KE percentage is a
+# function of $e$ alone (closed form above), so matching $e$ at 20 and 50 km/h matches the KE
+# values too. The straightforward reading ($x_L = 0$, no braking) gives too small an $e$ at
+# both ends; anything that shortens the model's throw raises the matched $e$. Each alternative
+# below changes one input; `pedthrow.trends.parameter_for_restitution` finds the value that
+# gives the printed $e$ at 20 km/h and, separately, at 50 km/h (Brent's method, NaN where no
+# value in the searched range does). A reading that is one convention must give both ends
+# with **one** value: the last columns use the midpoint of the two values at both speeds.
+
+# %%
+printed_e = {20: printed("restitution", 20, 10), 50: printed("restitution", 50, 10)}
+madymo_angle_min = float(
+    pd.read_csv(paths.PUBLISHED / "text_values.csv", comment="#")
+    .set_index("quantity")
+    .loc["launch_angle_min", "printed"]
+)
+end_speeds = {20: 20.0 / 3.6, 50: 50.0 / 3.6}  # m/s
+end_targets = {k: float(toor_araszewski_distance(v)) for k, v in end_speeds.items()}
+# (alternative, parameter, unit, searched range, why else it is rejected or kept)
+alternatives = [
+    ("fixed x_L, braking during contact", "contact_distance", "m", (0.0, 3.0), ""),
+    (
+        "braking over a contact of fixed duration t_0 (x_L = v_c t_0)",
+        "contact_time",
+        "s",
+        (0.0, 0.3),
+        "close to Appendix A's t_0 = x_L / v_c",
+    ),
+    (
+        "lower launch height h",
+        "launch_height",
+        "m",
+        (0.0, fixed["launch_height"]),
+        f"Appendix B's cg height of the child is {fixed['launch_height']:g} m",
+    ),
+    (
+        "higher ground drag f_p",
+        "ground_drag",
+        "-",
+        (ground_drag, 2.0),
+        f"the text and Appendix B give f_p = {ground_drag:g}",
+    ),
+    (
+        "impulse ratio μ > 0",
+        "impulse_ratio",
+        "-",
+        (0.0, 0.17),
+        "the text: μ approximately zero; the launch angle 10° - atan μ falls below MADYMO's "
+        f"{madymo_angle_min:g}° once μ > {np.tan(angle10 - np.radians(madymo_angle_min)):.4f}",
+    ),
+]
+alt_rows = []
+for label, parameter, unit, bracket, note in alternatives:
+    base = {**fixed, "impact_angle": angle10, "contact_distance": 0.0}
+    if parameter in base:
+        base.pop(parameter)
+    if parameter == "contact_time":
+        base.pop("contact_distance")
+    needed = {
+        k: parameter_for_restitution(
+            parameter, float(printed_e[k]), end_targets[k], end_speeds[k], bracket, **base
+        )
+        for k in (20, 50)
+    }
+    one_value = (
+        np.nanmean([needed[20], needed[50]]) if np.isfinite(list(needed.values())).any() else np.nan
+    )
+    e_one = {
+        k: restitution_for(end_targets[k], end_speeds[k], parameter, one_value, **base)
+        if np.isfinite(one_value)
+        else np.nan
+        for k in (20, 50)
+    }
+    both = all(
+        np.isfinite(e_one[k]) and data.round_printed(e_one[k], 3) == printed_e[k] for k in (20, 50)
+    )
+    alt_rows.append(
+        {
+            "alternative": label,
+            "parameter": f"{parameter}, {unit}",
+            "searched": f"{bracket[0]:g} to {bracket[1]:g}",
+            "needed for e_20 = " + printed_e[20]: needed[20],
+            "needed for e_50 = " + printed_e[50]: needed[50],
+            "one value (midpoint)": one_value,
+            "e_20 with it": e_one[20],
+            "e_50 with it": e_one[50],
+            "one value gives both": both,
+            "verdict": ("consistent" if both else "rejected") + (f"; {note}" if note else ""),
+        }
+    )
+alternatives_table = pd.DataFrame(alt_rows)
+alternatives_table.round(4)
+
+# %% [markdown]
+# Only braking over a contact of about 0.1 s gives both printed $e$ with one value; every other
+# single change needs a different value at each end (or none in range), and each of them
+# also contradicts a value the paper prints. (μ > 0 *raises* the matched $e$ here, because it
+# tilts the launch down, $\theta = \gamma - \arctan\mu$.) That the 10° runs braked during a
+# contact of about 0.1 s remains an inference from the numbers.
+#
+# **Rounding or truncation?** With $t_0 = 0.1$ s exactly, are the eight printed endpoints
+# (0° and 10°, $e$ and KE loss, 20 and 50 km/h) the model's values rounded, truncated, or
+# truncated to three decimals and then rounded to the printed precision?
+
+# %%
+at_01 = restitution_series(
+    ends, toor_araszewski_distance(ends), impact_angle=angle10, contact_time=0.1, **fixed
+).set_index("speed_kmh")
+zero_ends = straight[straight.series == "0 deg, x_L = 0"].set_index("speed_kmh")
+reading_rows = []
+for slope, frame in ((0, zero_ends), (10, at_01)):
+    for quantity in ("restitution", "ke_loss_percent"):
+        for speed in (20, 50):
+            p = printed(quantity, speed, slope)
+            dec = data.decimals_of(p)
+            value = float(frame[quantity][float(speed)])
+            reading_rows.append(
+                {
+                    "series": f"{slope}°" + (", t_0 = 0.1 s" if slope else ", x_L = 0"),
+                    "quantity": quantity,
+                    "speed_kmh": speed,
+                    "model": value,
+                    "printed": p,
+                    "rounded": data.round_printed(value, dec),
+                    "truncated": data.truncate_printed(value, dec),
+                    "truncated to 3, then rounded": data.round_printed(
+                        float(data.truncate_printed(value, 3)), dec
+                    ),
+                }
+            )
+readings = pd.DataFrame(reading_rows)
+reading_names = ("rounded", "truncated", "truncated to 3, then rounded")
+matches = {name: int((readings[name] == readings["printed"]).sum()) for name in reading_names}
+display(
+    Markdown(
+        "Printed endpoints reproduced with t_0 = 0.1 s: "
+        + "; ".join(f"**{name}: {n} of {len(readings)}**" for name, n in matches.items())
+        + "."
+    )
+)
+readings
+
+# %%
+missed = {
+    name: ", ".join(
+        f"{r.series} {r.quantity} at {r.speed_kmh} km/h ({r.model:.5f} → {r[name]}, printed "
+        f"{r.printed})"
+        for _, r in readings[readings[name] != readings["printed"]].iterrows()
+    )
+    or "none"
+    for name in reading_names
+}
+scan["all four, truncated to 3 then rounded"] = [
+    all(
+        data.round_printed(float(data.truncate_printed(x, 3)), data.decimals_of(p)) == p
+        for x, p in ((row[c], targets[c]) for c in targets)
+    )
+    for _, row in scan.iterrows()
+]
+window_t3 = scan[scan["all four, truncated to 3 then rounded"]]
+display(
+    Markdown(
+        "Missed: "
+        + "; ".join(f"*{name}*: {m}" for name, m in missed.items())
+        + ". Window of t_0 in the scan that reproduces all four 10° values: rounded "
+        + (f"{t_lo:.4f}–{t_hi:.4f} s" if len(window) else "none")
+        + "; truncated to 3 then rounded "
+        + (f"{window_t3.t0_s.min():.4f}–{window_t3.t0_s.max():.4f} s" if len(window_t3) else "none")
+        + f" (scan {scan.t0_s.min():.4f}–{scan.t0_s.max():.4f} s)."
+    )
+)
+
+# %% [markdown]
+# Under the third reading $t_0 = 0.1$ s itself fits and the "narrow window" of the scan is
+# replaced by a wider one: the window is a property of reading the printed values as rounded.
+# Which reading the paper used is not stated; this, too, is an inference from the numbers.
 
 # %% [markdown]
 # ## Figure 8
@@ -262,7 +551,7 @@ comparison(sheet_b, runs)
 # %%
 by = {name: s.set_index("speed_kmh") for name, s in series.items()}
 zero, ten = by["0 deg, x_L = 0"], by["10 deg, x_L = 0"]
-rec = by[f"10 deg, braking over t_0 = {reconstruction_contact_time_s:g} s"]
+rec = by[recon_label]
 t0_label = f"10°, t_0 = {reconstruction_contact_time_s:g} s"
 # (label, series, grille slope, quantity, speed, documented difference or None)
 endpoint_checks = [
@@ -292,7 +581,13 @@ endpoint_checks = [
         10,
         "restitution",
         20,
-        ("0.176", "t_0 = 0.1 s is just above the window that gives 0.175"),
+        (
+            "0.176",
+            "reconstruction inferred from the numbers; t_0 = 0.1 s gives "
+            f"{at_01.restitution[20.0]:.5f}, which rounds to 0.176 and truncated to three "
+            "decimals is 0.175 (that reading reproduces all eight endpoints at t_0 = 0.1 s; "
+            f"the rounding window is {t_lo:.4f}-{t_hi:.4f} s)",
+        ),
     ),
     (t0_label, rec, 10, "restitution", 50, None),
     (t0_label, rec, 10, "ke_loss_percent", 20, None),
@@ -334,6 +629,20 @@ rows += [
     ),
 ]
 rows += checks.sheet_checks(sheet_b, runs["printed inputs"], "Appendix B", "printed inputs")
+sheet_b_values = sheet_values(throw(**b_inputs, vehicle_convention="sheet"))
+rows.append(
+    checks.agreement(
+        "Appendix B under the sheet's vehicle convention equals the momentum run (P_B = 0)",
+        sheet_b_values == runs["printed inputs"],
+    )
+)
+rows.append(
+    checks.claim(
+        "t_0 = 0.1 s reproduces all eight endpoints, truncated to 3 decimals then rounded",
+        matches["truncated to 3, then rounded"] == len(readings),
+        "",
+    )
+)
 rows.append(checks.check("Appendix B e (solved at 50 km/h, 0°)", "0.069", solved_50.restitution))
 check_table = checks.table(rows)
 checks.save_checks(check_table, "04_onebox_toor", out_dir)
