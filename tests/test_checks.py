@@ -47,6 +47,7 @@ def test_agreement_and_no_data_and_summary():
         "notebook": "all",
         "checks": 3,
         "reproduced": 1,
+        checks.SHEET_CONVENTION: 0,
         "differs": 1,
         "no data": 1,
     }
@@ -62,3 +63,17 @@ def test_waiting_for_data_names_cases():
         {"pedestrian": ["male95"], "speed_kmh": [20.0], "status": ["missing: MADYMO values"]}
     )
     assert "male95 20 km/h (MADYMO values)" in checks.waiting_for_data(res)
+
+
+def test_sheet_convention_status():
+    c = checks.check_conventions("v", "9.95", 9.933, 9.952, pinned="9.93", why="inferred")
+    assert (c.outcome, c.expected) == (checks.SHEET_CONVENTION, checks.SHEET_CONVENTION)
+    assert c.reproduced == "9.93 (sheet: 9.95)"
+    moved = checks.check_conventions("v", "9.95", 9.941, 9.952, pinned="9.93", why="inferred")
+    assert moved.outcome == "changed"
+    neither = checks.check_conventions("v", "9.95", 9.933, 9.97, pinned="9.93", why="inferred")
+    assert neither.outcome == "differs"
+    with pytest.raises(ValueError, match="needs why= and pinned="):
+        checks.check_conventions("v", "9.95", 9.933, 9.952, pinned="", why="")
+    counts = checks.summary({"nb": checks.table([c, neither])}).iloc[-1].to_dict()
+    assert counts[checks.SHEET_CONVENTION] == 1 and counts["differs"] == 1

@@ -199,3 +199,20 @@ def test_console_script_exit_status_and_no_traceback():
         [str(exe), "case", "--sheet", "B"], capture_output=True, text=True, check=True
     )
     assert "18.76" in ok.stdout
+
+
+def test_case_vehicle_convention_sheet_gives_appendix_a_vehicle_rows(capsys):
+    code, out, _ = run(capsys, "case", "--sheet", "A", "--vehicle-convention", "sheet", "--json")
+    assert code == 0
+    data = json.loads(out)
+    assert data["vehicle_convention"] == "sheet"
+    assert round(data["vehicle_speed_after"], 2) == 9.95
+    assert round(data["vehicle_braking_distance"], 2) == 6.31
+    code, out, _ = run(capsys, "case", "--sheet", "A", "--json")
+    assert round(json.loads(out)["vehicle_speed_after"], 2) == 9.93
+
+
+def test_case_bad_vehicle_convention_exits_2(capsys):
+    code, out, err = run(capsys, "case", "--sheet", "A", "--vehicle-convention", "x")
+    assert code == 2 and out == ""
+    assert err.count("\n") == 1 and "--vehicle-convention" in err

@@ -34,8 +34,9 @@ the phases happen:
 
 Under the sheet's vehicle convention (``vehicle_convention="sheet"``, see
 :func:`pedthrow.throw.vehicle_speed_after`) the vehicle leaves the contact faster than
-momentum allows; the kinetic energy that creates, ``½ m_c (v'²_sheet - V_cx²)``, is booked as
-a third source so that the account shows it rather than hides it.
+momentum allows (for ``μ < tan γ``, as in Appendix A; slower above); the kinetic energy that
+adds, ``½ m_c (v'²_sheet - V_cx²)``, is booked as a third source (negative when it removes
+energy) so that the account shows it rather than hides it.
 
 Each term is computed from the model's own quantities (impulses, velocities, distances),
 not as a remainder, except (1c); the account closes (sources = sinks) to rounding error.
@@ -64,7 +65,7 @@ __all__ = [
 SOURCES = (
     ("vehicle_ke", "vehicle's initial kinetic energy ½ m_c v_c²"),
     ("pedestrian_pe", "pedestrian's cg falling from h to the ground, m_p g h"),
-    ("sheet_excess", "vehicle KE created by the sheet's convention (not momentum-consistent)"),
+    ("sheet_excess", "vehicle KE added by the sheet's convention (not momentum-consistent)"),
 )
 SINKS = (
     ("impact_loss", "contact: impact loss, Eq 5 (braking-free)"),
@@ -80,7 +81,7 @@ LABELS = dict(SOURCES + SINKS)
 SHORT = {
     "vehicle_ke": "vehicle's initial KE",
     "pedestrian_pe": "pedestrian's cg falls h",
-    "sheet_excess": "created by the sheet's convention",
+    "sheet_excess": "added by the sheet's convention",
     "impact_loss": "contact: Eq 5 impact loss",
     "braking_work_contact": "contact: braking work",
     "impact_loss_change": "contact: braking's change to impact loss",
@@ -199,8 +200,9 @@ def energy_account(result, vehicle_mass, pedestrian_mass) -> EnergyAccount:
     imp = result.impact
     g = _one(result, "gravity")
     h = _one(result, "launch_height")
-    v_c = np.sqrt(2.0 * _one(imp, "ke_initial") / m_c)
-    ke0 = 0.5 * m_c * v_c**2
+    ke0 = _one(imp, "ke_initial")  # ½ m_c v_c²
+    t_0, x_l = _one(result, "contact_time"), _one(result, "contact_distance")
+    v_c = x_l / t_0 if t_0 else np.sqrt(2.0 * ke0 / m_c)  # exact when there is a contact
     vpx = _one(imp, "pedestrian_vx")
     vcx, vcy = _one(imp, "vehicle_vx"), _one(imp, "vehicle_vy")
     p_b = _one(imp, "braking_impulse")

@@ -239,9 +239,10 @@ def vehicle_speed_after(
     momentum-consistent: it exceeds the momentum result by
 
     .. math:: v'_{sheet} - v'_{momentum} = -rac{P_B\,m_p}{m_c (m_c + m_p)}
-              [1 - \cos\gamma(\cos\gamma + \mu \sin\gamma)] \ge 0,
+              [1 - \cos\gamma(\cos\gamma + \mu \sin\gamma)],
 
-    about +0.019 m/s in Appendix A. The pedestrian's launch is the same in both.
+    positive (the sheet's vehicle too fast) for ``μ < tan γ``, as in Appendix A (+0.019 m/s),
+    and zero for a vertical front (``γ = 0``). The pedestrian's launch is the same in both.
 
     Arguments as in :func:`pedthrow.impact.impact` (SI units, ``impact_angle`` in radians,
     ``braking_impulse`` <= 0 in N·s); ``vehicle_convention`` is ``"momentum"`` or ``"sheet"``.
