@@ -32,7 +32,8 @@
 # **Produces.** Table 1 reproduced; Appendix A row by row, three ways, and under the sheet's
 # vehicle convention (inferred from its numbers); the trajectory figure
 # `figures/fig1_suv_trajectory.{png,pdf,csv}` (the quantities of the paper's Figure 1); the
-# checks table `figures/checks/01_single_suv_case.csv`. Runs in a few seconds.
+# energy account `figures/ext_suv_energy_account.{png,pdf,csv}`; the checks table
+# `figures/checks/01_single_suv_case.csv`. Runs in a few seconds.
 
 # %% tags=["parameters"]
 vehicle: str = "SUV"  # vehicle preset from data/vehicles.csv
@@ -47,6 +48,7 @@ import pandas as pd
 from IPython.display import Markdown, display
 
 from pedthrow import checks, data, paths, plotting
+from pedthrow.energy import energy_account
 from pedthrow.fit import fit_throw
 from pedthrow.impact import vehicle_speed_from_momentum
 from pedthrow.sheet import comparison, inputs_from_sheet, sheet_values
@@ -309,6 +311,42 @@ if ahead.any():
             "contact after launch."
         )
     )
+
+# %% [markdown]
+# ## Where the energy goes (the paper's kinetic-energy accounting)
+#
+# `pedthrow.energy.energy_account` books the fitted case from first contact to rest: the
+# vehicle's initial kinetic energy and the potential energy of the pedestrian's cg falling
+# from $h$, against the contact (Eq 5's braking-free impact loss, the braking work
+# $f_c m_c g x_L = -P_B v_c$ over the contact at constant speed, and the remainder: braking's
+# change to the impact loss, an assumption stated in the module), the vehicle's small vertical
+# velocity taken by the road, the pedestrian's ground impact and slide, and the vehicle's
+# braking to rest. Every term comes from the model's own impulses, velocities and distances;
+# the account closes (sources minus sinks below). Percentages of the vehicle's initial energy
+# make the pedestrian's share and the impact loss slivers, so the bars also show them as
+# percentages of $\tfrac12 \bar m v_c^2$, the most a plastic head-on impact of the two masses
+# could dissipate. Under the sheet's vehicle convention a third source appears: the kinetic
+# energy its too-fast vehicle gains.
+
+# %%
+with plotting.style():
+    fig, ax = plt.subplots(figsize=(8.0, 4.4), constrained_layout=True)
+    account_table = plotting.plot_energy_split(ax, case, veh.get("mass_kg"), ped.get("mass_kg"))
+    fig.suptitle(f"{vehicle}, {pedestrian}, {speed_kmh:g} km/h: energy from first contact to rest")
+    plotting.save_figure(fig, "ext_suv_energy_account", account_table, out_dir)
+    plt.show()
+accounts = {"fitted case (momentum)": energy_account(case, veh.get("mass_kg"), ped.get("mass_kg"))}
+if paper_case and fit is not None:
+    accounts["refit, x_L from P_B, sheet convention"] = energy_account(
+        throw(**refit_pb_inputs, vehicle_convention="sheet"), veh.get("mass_kg"), ped.get("mass_kg")
+    )
+energy_table = pd.concat(
+    {name: a.table().set_index("description")["energy_J"] for name, a in accounts.items()}, axis=1
+)
+energy_table.loc["sources - sinks"] = [a.residual for a in accounts.values()]
+for a in accounts.values():
+    assert abs(a.residual) < 1e-9 * a.vehicle_ke
+energy_table.round(1)
 
 # %% [markdown]
 # ## Checks against the paper

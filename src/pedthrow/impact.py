@@ -141,11 +141,13 @@ class ImpactResult:
         return {f.name: getattr(self, f.name) for f in fields(self)}
 
     def energy_split(self, vehicle_mass, pedestrian_mass) -> dict[str, np.ndarray]:
-        """Where the vehicle's initial kinetic energy goes, J (the parts add up to it).
+        """The vehicle's initial kinetic energy across the contact, J (the parts add up to it).
 
         ``kept by the vehicle`` (½ m_c |V_c|²), ``given to the pedestrian`` (½ m_p |V_p|²),
-        ``lost in the impact`` (Eq 5) and ``taken by braking during contact`` (the rest;
-        zero when ``P_B = 0``).
+        ``lost in the impact (Eq 5, braking-free)`` and ``added to the contact's loss by the
+        braking impulse`` (the rest, ``ke_drop - ke_loss``; zero when ``P_B = 0``). The last is
+        not the braking work alone: see :func:`pedthrow.energy.energy_account`, which splits
+        it, and books the whole case from first contact to rest.
         """
         m_c, m_p = np.asarray(vehicle_mass, float), np.asarray(pedestrian_mass, float)
         kept = 0.5 * m_c * (self.vehicle_vx**2 + self.vehicle_vy**2)
@@ -153,8 +155,11 @@ class ImpactResult:
         return {
             "kept by the vehicle": kept,
             "given to the pedestrian": given,
-            "lost in the impact (Eq 5)": self.ke_loss,
-            "taken by braking during contact": self.ke_initial - kept - given - self.ke_loss,
+            "lost in the impact (Eq 5, braking-free)": self.ke_loss,
+            "added to the contact's loss by the braking impulse": self.ke_initial
+            - kept
+            - given
+            - self.ke_loss,
         }
 
 
