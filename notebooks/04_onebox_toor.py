@@ -28,9 +28,13 @@
 # method).
 #
 # **The 10° case.** Appendix B (0°) has $x_L = 0$ and no braking during contact. Read that
-# way, 0° reproduces the paper, but 10° does not. This notebook tests a reconstruction:
-# for 10°, the vehicle brakes during a contact of fixed duration $t_0$ ($x_L = v_c t_0$), as
-# Appendix A's sheet does ($t_0 = x_L/v_c \approx 0.1$ s there).
+# way, 0° reproduces the paper, but 10° does not. This notebook tests a reconstruction,
+# **inferred** from the numbers (the paper does not state it): for 10°, the vehicle brakes
+# during a contact of fixed duration $t_0$ ($x_L = v_c t_0$), as Appendix A's sheet does
+# ($t_0 = x_L/v_c \approx 0.1$ s there), and the alternatives that fail.
+#
+# **Why.** The model's own exponent $d\ln v_c/d\ln s_p$ at constant $e$ against Eq 8's 0.6147;
+# the KE loss in closed form at $\mu = 0$ and its cap.
 #
 # **Produces.** `figures/fig8_onebox_toor.{png,pdf,csv}`; Appendix B row by row; the checks
 # table `figures/checks/04_onebox_toor.csv`. Runs in a few seconds.
@@ -288,7 +292,8 @@ recon.round(4)
 # %% [markdown]
 # **Evidence and limits of the reconstruction.** The printed 0° values need $x_L = 0$ (as
 # Appendix B shows); the printed 10° values need braking during a contact whose duration lies
-# in the narrow window found above, close to Appendix A's. No single convention gives both
+# in the narrow window found above if they were rounded, or that includes $t_0 = 0.1$ s itself if
+# they were truncated (the hypothesis test below). No single convention gives both
 # series: with the same contact time, 0° would need a larger $e$ than printed (the table
 # below). That Brach's 10° runs braked during a contact of about 0.1 s is an inference from
 # his numbers, not something the paper states.
