@@ -105,3 +105,34 @@ def test_momentum_convention_balances_and_sheet_excess_is_closed_form(v, mc, mp,
 def test_bad_convention_is_named():
     with pytest.raises(ValueError, match="vehicle_convention='bogus'.*'momentum' or 'sheet'"):
         throw(**A, vehicle_convention="bogus")
+
+
+def test_lean_kernel_and_reconstruction_follow_the_convention():
+    """pedthrow.reconstruct's vehicle travel uses the same v'c0 as throw under each convention."""
+    from pedthrow.reconstruct import reconstruct
+    from pedthrow.throw import _throw_distance
+
+    g = A["impact_angle"]
+    args = (A["vehicle_speed"], A["vehicle_mass"], A["pedestrian_mass"], np.cos(g), np.sin(g))
+    args += (A["restitution"], A["impulse_ratio"], A["ground_drag"], A["launch_height"])
+    args += (A["contact_distance"], A["gravity"], A["vehicle_decel"])
+    for convention in ("momentum", "sheet"):
+        _, _, v_cx = _throw_distance(*args, vehicle_convention=convention)
+        want = throw(**A, vehicle_convention=convention).vehicle_speed_after
+        assert float(v_cx) == pytest.approx(float(want), rel=1e-13)
+    kw = {k: v for k, v in A.items() if k not in ("vehicle_speed",)}
+    runs = {
+        c: reconstruct(
+            12.39,
+            **kw,
+            vehicle_travel=7.42,
+            vehicle_travel_tolerance=0.01,
+            samples=1,
+            vehicle_convention=c,
+        )
+        for c in ("momentum", "sheet")
+    }
+    assert runs["momentum"].samples_without_solution == 1  # 7.397 m is 0.023 m short
+    assert runs["sheet"].samples_without_solution == 0
+    with pytest.raises(ValueError, match="vehicle_convention"):
+        reconstruct(12.39, **kw, vehicle_convention="x", samples=1)

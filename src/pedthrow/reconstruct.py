@@ -31,7 +31,7 @@ from scipy.special import ndtr, ndtri
 from ._validate import check
 from .formulas import searle_speed_limits, toor_araszewski_speed
 from .impact import GRAVITY, _ke_bracket
-from .throw import _throw_distance
+from .throw import _throw_distance, check_vehicle_convention
 
 __all__ = [
     "Distribution",
@@ -319,6 +319,7 @@ def reconstruct(
     launch_angle=None,
     vehicle_travel=None,
     vehicle_travel_tolerance=0.5,
+    vehicle_convention="momentum",
     samples=100_000,
     seed=0,
     percentiles=(5, 50, 95),
@@ -346,6 +347,9 @@ def reconstruct(
         Measured vehicle travel from first contact to rest, m: samples whose model
         vehicle travel is further than ``vehicle_travel_tolerance`` (m) from it are
         counted without solution.
+    vehicle_convention : {"momentum", "sheet"}
+        How the vehicle's speed after contact, and so its travel, is computed (see
+        :func:`pedthrow.throw.vehicle_speed_after`); used only with ``vehicle_travel``.
     samples : int
         Number of Monte Carlo samples, >= 1.
     seed : int
@@ -385,6 +389,7 @@ def reconstruct(
     g = float(check("gravity", gravity, 0, lower_closed=False, unit="m/s²"))
     if contact_decel is not None:
         check("contact_decel", contact_decel, 0, unit="g")
+    check_vehicle_convention(vehicle_convention)
     if vehicle_travel is not None:
         check("vehicle_travel", vehicle_travel, 0, lower_closed=False, unit="m")
         check("vehicle_travel_tolerance", vehicle_travel_tolerance, 0, lower_closed=False, unit="m")
@@ -428,7 +433,7 @@ def reconstruct(
         masks["the launch angle is above the surface angle (μ would be < 0)"] = steep
         speed[steep] = np.nan
     if vehicle_travel is not None:
-        s_veh = _vehicle_travel(speed, draws, g, contact_decel)
+        s_veh = _vehicle_travel(speed, draws, g, contact_decel, vehicle_convention)
         off = np.isfinite(speed) & (np.abs(s_veh - vehicle_travel) > vehicle_travel_tolerance)
         masks[
             f"the vehicle's travel is more than {vehicle_travel_tolerance:g} m from the "
@@ -475,10 +480,12 @@ def reconstruct(
     )
 
 
-def _vehicle_travel(speed, draws, g, contact_decel):
+def _vehicle_travel(speed, draws, g, contact_decel, vehicle_convention="momentum"):
     f_c = draws["vehicle_decel"] if contact_decel is None else contact_decel
     v = np.where(np.isfinite(speed), speed, 1.0)
-    _, _, v_cx = _throw_distance(v, *_kernel_args(draws, g, f_c))
+    _, _, v_cx = _throw_distance(
+        v, *_kernel_args(draws, g, f_c), vehicle_convention=vehicle_convention
+    )
     return (
         draws["contact_distance"]
         + draws["uniform_distance"]

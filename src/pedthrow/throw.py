@@ -128,12 +128,18 @@ def _flight_and_slide(vpx, vpy, f_p, h, g):
     return v_y, t_f, vpx * t_f, v_g, v_g**2 / (2.0 * f_p * g), v_g / (f_p * g)
 
 
-def _throw_distance(v_c, m_c, m_p, cos_g, sin_g, e, mu, f_p, h, x_l, g, f_c):
-    """Lean kernel for sweeps: ``(s_p, P_n, V_cx)`` without the full sheet (unchecked).
+def _throw_distance(
+    v_c, m_c, m_p, cos_g, sin_g, e, mu, f_p, h, x_l, g, f_c, *, vehicle_convention="momentum"
+):
+    """Lean kernel for sweeps: ``(s_p, P_n, v'_c0)`` without the full sheet (unchecked).
 
-    Takes ``cos γ`` and ``sin γ`` (computed once per sweep) instead of ``γ``.
+    Takes ``cos γ`` and ``sin γ`` (computed once per sweep) instead of ``γ``; ``v'_c0`` under
+    ``vehicle_convention`` (see :func:`vehicle_speed_after`).
     """
-    p_n, vpx, vpy, vcx = _launch(v_c, m_c, m_p, cos_g, sin_g, e, mu, -f_c * m_c * g * x_l / v_c)
+    p_b = -f_c * m_c * g * x_l / v_c
+    p_n, vpx, vpy, vcx = _launch(v_c, m_c, m_p, cos_g, sin_g, e, mu, p_b)
+    if vehicle_convention == "sheet":
+        vcx = _sheet_vehicle_speed(v_c, m_c, m_p, cos_g, sin_g, e, mu, p_b)
     _, _, rng, _, s, _ = _flight_and_slide(vpx, vpy, f_p, h, g)
     return x_l + rng + s, p_n, vcx
 
@@ -206,13 +212,17 @@ def check_vehicle_convention(vehicle_convention) -> str:
     return vehicle_convention
 
 
+def _sheet_vehicle_speed(v_c, m_c, m_p, c, s, e, mu, p_b):
+    """The sheet's ``v'_c0 = V_cx(P_B = 0) + P_B/(m_c + m_p)`` from ``cos γ, sin γ`` (unchecked)."""
+    free = _normal_impulse(v_c, m_c, m_p, c, e, 0.0)  # P_n of the braking-free impact
+    return v_c - free * (c + mu * s) / m_c + p_b / (m_c + m_p)
+
+
 def _vehicle_speed_after(imp, v_c, m_c, m_p, gamma, e, mu, p_b, vehicle_convention):
     """``v'_c0`` under a vehicle convention (unchecked; see :func:`throw`)."""
     if vehicle_convention == "momentum":
         return imp.vehicle_vx
-    c, s = np.cos(gamma), np.sin(gamma)
-    free = _normal_impulse(v_c, m_c, m_p, c, e, 0.0)  # P_n of the braking-free impact
-    return v_c - free * (c + mu * s) / m_c + p_b / (m_c + m_p)
+    return _sheet_vehicle_speed(v_c, m_c, m_p, np.cos(gamma), np.sin(gamma), e, mu, p_b)
 
 
 def vehicle_speed_after(

@@ -5,21 +5,20 @@ from __future__ import annotations
 import json
 
 from ..sheet import sheet_values
-from ..throw import VEHICLE_CONVENTIONS, throw
-from .common import add_case_options, input_values, print_sheet, resolve_case
+from ..throw import throw
+from .common import (
+    add_case_options,
+    add_vehicle_convention_option,
+    input_values,
+    print_sheet,
+    resolve_case,
+)
 
 
 def register(sub) -> None:
     p = sub.add_parser("case", help="run one case and print the Appendix-style sheet")
     add_case_options(p)
-    p.add_argument(
-        "--vehicle-convention",
-        choices=VEHICLE_CONVENTIONS,
-        default="momentum",
-        help="vehicle speed after contact: 'momentum' (default, momentum-consistent) or "
-        "'sheet' (V_cx without braking + P_B/(m_c + m_p), inferred from Appendix A's numbers; "
-        "not momentum-consistent)",
-    )
+    add_vehicle_convention_option(p)
     p.set_defaults(func=run)
 
 

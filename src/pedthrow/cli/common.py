@@ -134,6 +134,20 @@ def add_case_options(
     p.add_argument("--json", action="store_true", help="print one JSON object (SI units)")
 
 
+def add_vehicle_convention_option(p: argparse.ArgumentParser) -> None:
+    """``--vehicle-convention``: how the vehicle's speed after contact is computed."""
+    from ..throw import VEHICLE_CONVENTIONS
+
+    p.add_argument(
+        "--vehicle-convention",
+        choices=VEHICLE_CONVENTIONS,
+        default="momentum",
+        help="vehicle speed after contact: 'momentum' (default, momentum-consistent) or "
+        "'sheet' (V_cx without braking + P_B/(m_c + m_p), inferred from Appendix A's numbers; "
+        "not momentum-consistent)",
+    )
+
+
 def resolve_case(args, *, not_needed: Sequence[str] = ()) -> dict[str, float]:
     """Merge sheet, presets and explicit options into :func:`throw` keyword arguments.
 

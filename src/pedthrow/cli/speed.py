@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 import math
 
-from .common import add_case_options, distribution, resolve_case
+from .common import add_case_options, add_vehicle_convention_option, distribution, resolve_case
 
 
 def register(sub) -> None:
@@ -47,6 +47,7 @@ def register(sub) -> None:
     )
     p.add_argument("--seed", type=int, default=0, metavar="S", help="random seed (default 0)")
     add_case_options(p, skip=("speed_kmh",), uncertain=True)
+    add_vehicle_convention_option(p)  # used with --vehicle-travel
     p.set_defaults(func=run)
 
 
@@ -63,6 +64,7 @@ def run(args) -> int:
         **kw,
         vehicle_travel=args.vehicle_travel,
         vehicle_travel_tolerance=args.vehicle_travel_tolerance,
+        vehicle_convention=args.vehicle_convention,
         samples=args.samples,
         seed=args.seed,
     )
