@@ -41,6 +41,9 @@ energy) so that the account shows it rather than hides it.
 Each term is computed from the model's own quantities (impulses, velocities, distances),
 not as a remainder, except (1c); the account closes (sources = sinks) to rounding error.
 
+Not handled: a road grade (the height changes along a graded road would be further sources
+and sinks); the account is for the level road of the paper's sheets.
+
 Two scales: the vehicle's initial kinetic energy (the pedestrian's share and the impact loss
 are slivers of it) and ``½ m̄ v_c²``, the most a perfectly plastic head-on impact of the two
 masses can dissipate (``m̄`` of Eq 6). Notebook 04 uses a third, the energy available in the
@@ -100,7 +103,8 @@ class EnergyAccount:
     ----------
     sources, sinks : dict of str to float
         Keyed as in ``SOURCES`` and ``SINKS``. A sink is ``None`` when the model has no
-        value for it (the vehicle's braking when neither ``a_2`` nor ``v'_c0`` is known).
+        value for it (the vehicle's braking when neither ``a_2`` nor ``v'_c0`` is known; the
+        braking terms of the contact when ``P_B`` is not known).
     vehicle_ke : float
         ``½ m_c v_c²``, J (a normalisation).
     reduced_ke : float
@@ -116,16 +120,18 @@ class EnergyAccount:
     vehicle_convention: str
 
     @property
-    def contact(self) -> float:
+    def contact(self) -> float | None:
         """The contact's kinetic-energy drop, braking impulse included (sum of 1a-1c), J."""
-        return sum(
+        parts = [
             self.sinks[k] for k in ("impact_loss", "braking_work_contact", "impact_loss_change")
-        )
+        ]
+        return None if None in parts else sum(parts)
 
     @property
-    def braking_adds(self) -> float:
+    def braking_adds(self) -> float | None:
         """What the braking impulse adds to the contact's loss beyond Eq 5 (1b + 1c), J."""
-        return self.sinks["braking_work_contact"] + self.sinks["impact_loss_change"]
+        parts = [self.sinks["braking_work_contact"], self.sinks["impact_loss_change"]]
+        return None if None in parts else sum(parts)
 
     @property
     def complete(self) -> bool:
@@ -209,7 +215,7 @@ def energy_account(result, vehicle_mass, pedestrian_mass) -> EnergyAccount:
     v_after = _one(result, "vehicle_speed_after")
     eq5 = _one(imp, "ke_loss")
     drop = _one(imp, "ke_drop")
-    w_b = -p_b * v_c  # = f_c m_c g x_L with t_0 = x_L / v_c
+    w_b = None if p_b is None else -p_b * v_c  # = f_c m_c g x_L with t_0 = x_L / v_c
     v_y = _one(result, "landing_vertical_speed")
     v_g = _one(result, "ground_speed_after_landing")
     f_p, s = _one(result, "ground_drag"), _one(result, "slide_distance")
@@ -226,7 +232,7 @@ def energy_account(result, vehicle_mass, pedestrian_mass) -> EnergyAccount:
     sinks = {
         "impact_loss": eq5,
         "braking_work_contact": w_b,
-        "impact_loss_change": drop - eq5 - w_b,
+        "impact_loss_change": None if w_b is None or drop is None else drop - eq5 - w_b,
         "vehicle_vertical": 0.5 * m_c * vcy**2,
         "ground_impact": 0.5 * m_p * (vpx**2 + v_y**2) - 0.5 * m_p * v_g**2,
         "slide": f_p * m_p * g * s,
