@@ -115,3 +115,35 @@ def test_frictionless_cap_onebox_child_10_degrees():
     assert (
         round(float(ke_loss_percent_frictionless(2350.0, 23.0, np.radians(10.0), 0.0)), 2) == 0.94
     )
+
+
+def test_plot_energy_split_draws_the_account_and_names_missing_terms():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from pedthrow.plotting import plot_energy_split
+
+    kw = inputs_from_sheet(sheet("appendix_a"))
+    r = throw(**kw)
+    fig, ax = plt.subplots()
+    table = plot_energy_split(ax, r, kw["vehicle_mass"], kw["pedestrian_mass"])
+    assert set(table.term) >= {"impact_loss", "braking_work_contact", "vehicle_braking"}
+    assert abs(table.attrs["relative_residual"]) < 1e-12
+    labels = [t.get_text() for t in ax.get_yticklabels()]
+    assert "sink: contact: braking work" in labels
+    plt.close(fig)
+
+    class NoVehicle:
+        def __getattr__(self, name):
+            if name in ("vehicle_decel", "vehicle_braking_distance", "vehicle_speed_after"):
+                return None
+            return getattr(r, name)
+
+    fig, ax = plt.subplots()
+    table = plot_energy_split(ax, NoVehicle(), kw["vehicle_mass"], kw["pedestrian_mass"])
+    assert table.attrs["relative_residual"] is None
+    assert "incomplete" in ax.get_xlabel()
+    assert any(t.get_text() == "not known" for t in ax.texts)
+    plt.close(fig)
