@@ -56,6 +56,16 @@ class Preset:
     def get(self, key: str) -> float | None:
         return self.values[key]
 
+    @property
+    def provided(self) -> dict[str, float]:
+        """The values the paper prints for this preset (empty: a name without values)."""
+        return {k: v for k, v in self.values.items() if v is not None}
+
+    @property
+    def has_values(self) -> bool:
+        """False for a preset the paper only names (every value cell empty)."""
+        return bool(self.provided)
+
 
 @cache
 def _presets(filename: str) -> dict[str, Preset]:
@@ -63,6 +73,9 @@ def _presets(filename: str) -> dict[str, Preset]:
     for row in read_csv(DATA / filename):
         name, desc, source = row.pop("name"), row.pop("description"), row.pop("source")
         out[name] = Preset(name, desc, {k: _number(v) for k, v in row.items()}, source)
+    folded = [name.casefold() for name in out]
+    if len(set(folded)) != len(folded):  # the lookup ignores case, so names must differ in more
+        raise ValueError(f"{filename}: preset names differ only in case: {sorted(out)}")
     return out
 
 
@@ -77,18 +90,25 @@ def pedestrians() -> dict[str, Preset]:
 
 
 def _lookup(kind: str, table: dict[str, Preset], name: str) -> Preset:
-    if name not in table:
-        raise PresetError(f"unknown {kind} {name!r}; choose one of: {', '.join(table)}")
-    return table[name]
+    """The preset ``name``, ignoring case (``"suv"`` is ``"SUV"``); the canonical name is kept."""
+    found = {key.casefold(): preset for key, preset in table.items()}.get(str(name).casefold())
+    if found is None:
+        usable = [p.name for p in table.values() if p.has_values]
+        named = [p.name for p in table.values() if not p.has_values]
+        text = f"unknown {kind} {name!r}; presets with values: {', '.join(usable)}"
+        if named:
+            text += f" ({', '.join(named)}: named in the paper, no values printed)"
+        raise PresetError(text)
+    return found
 
 
 def vehicle(name: str) -> Preset:
-    """The vehicle preset ``name`` (see ``data/vehicles.csv``)."""
+    """The vehicle preset ``name``, case-insensitive (see ``data/vehicles.csv``)."""
     return _lookup("vehicle", vehicles(), name)
 
 
 def pedestrian(name: str) -> Preset:
-    """The pedestrian preset ``name`` (see ``data/pedestrians.csv``)."""
+    """The pedestrian preset ``name``, case-insensitive (see ``data/pedestrians.csv``)."""
     return _lookup("pedestrian", pedestrians(), name)
 
 

@@ -332,13 +332,27 @@ def check_representable(res: ImpactResult, gamma, e, mu) -> None:
             "(-(1+e) m_c v_c, 0] N·s",
             "braking during contact would stop the vehicle before it pushes the pedestrian",
         )
-    bad = np.broadcast_to(_ke_bracket(e, mu, np.tan(gamma)), res.ke_loss.shape) < -1e-12
+    check_energy(gamma, e, mu, res.ke_loss.shape)
+
+
+def check_energy(gamma, e, mu, shape=()) -> None:
+    """Raise where ``μ`` makes Eq 5 negative (the contact would create energy).
+
+    Depends on ``γ``, ``e`` and ``μ`` only, so it can run before any arithmetic that a
+    huge ``μ`` would overflow. Where Eq 5's bracket overflows (``μ`` near the float
+    limit), ``μ`` is compared with the bound directly.
+    """
+    with np.errstate(over="ignore", invalid="ignore"):
+        bracket = _ke_bracket(e, mu, np.tan(gamma))
+        mu_max = max_energy_impulse_ratio(gamma, e)
+        bad = np.where(np.isfinite(bracket), bracket < -1e-12, mu > mu_max)
+    shape = np.broadcast_shapes(np.shape(bad), shape)
+    bad = np.broadcast_to(bad, shape)
     if np.any(bad):
-        mu_max = _at_first(max_energy_impulse_ratio(gamma, e), bad)
         raise ParameterError(
             "impulse_ratio",
             _at_first(mu, bad),
-            f"[0, {mu_max:.4g}]",
+            f"[0, {_at_first(mu_max, bad):.4g}]",
             "a larger impulse ratio makes Eq 5 negative: the contact would create energy",
         )
 

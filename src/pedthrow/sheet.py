@@ -18,6 +18,7 @@ __all__ = [
     "EXTRA_ROWS",
     "OUTPUT_ROWS",
     "Row",
+    "VEHICLE_DECEL_ROWS",
     "comparison",
     "inputs_from_sheet",
     "outputs",
@@ -54,6 +55,11 @@ OUTPUT_ROWS = (
     Row("vehicle_time", "tc", "s", "vehicle travel time, initial contact to rest"),
     Row("rest_gap", "d", "m", "distance between rest positions of vehicle and pedestrian"),
 )
+
+# Rows that depend on the vehicle deceleration a_2 after contact (phase 6 of pedthrow.throw:
+# s_2 = v'_c² / (2 a_2 g), and s_veh, t_c, d built on it). With x_L = 0 (no braking during
+# contact) every other row is independent of a_2 (tests/test_cli.py checks this).
+VEHICLE_DECEL_ROWS = ("vehicle_braking_distance", "vehicle_travel", "vehicle_time", "rest_gap")
 
 # Rows the sheets do not print but the paper's text uses (Eq 5, critical impulse ratio).
 EXTRA_ROWS = (

@@ -42,6 +42,7 @@ from .impact import (
     _impact,
     _launch,
     check_impact_inputs,
+    check_energy,
     check_representable,
 )
 
@@ -276,6 +277,7 @@ def throw(
         gravity,
         contact_decel,
     )
+    check_energy(gamma, e, mu)  # first: a huge μ would overflow below and blame x_L
     res = _throw(v_c, m_c, m_p, gamma, e, mu, f_p, h, a_2, x_l, s_1, g, f_c)
     stopped = (res.impact.normal_impulse <= 0) | (res.vehicle_speed_after <= 0)
     if np.any(stopped):

@@ -2,11 +2,18 @@
 
 from __future__ import annotations
 
-import json
+import sys
 
-from ..sheet import sheet_values
-from ..throw import throw
-from .common import add_case_options, input_values, print_sheet, resolve_case
+from ..sheet import VEHICLE_DECEL_ROWS, sheet_values
+from .common import (
+    add_case_options,
+    critical_warning,
+    dump_json,
+    input_values,
+    print_sheet,
+    resolve,
+    run_case,
+)
 
 
 def register(sub) -> None:
@@ -16,12 +23,25 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    kw = resolve_case(args)
-    result = throw(**kw)
+    case = resolve(args)
+    omit = () if case.has_vehicle_decel else VEHICLE_DECEL_ROWS
+    result = run_case(case.model_kwargs(), omit)
+    warnings = critical_warning(case.kw["impulse_ratio"], float(result.critical_impulse_ratio))
+    notes = case.notes()
     if args.json:
-        out = sheet_values(result)
-        out["inputs"] = input_values(kw)
-        print(json.dumps(out, indent=2))
+        out = {k: (None if k in omit else v) for k, v in sheet_values(result).items()}
+        out["inputs"] = input_values(case.kw)
+        out["warnings"] = warnings
+        out["notes"] = notes
+        text = dump_json(out)
+    for w in warnings:
+        print(f"pedthrow: warning: {w}", file=sys.stderr)
+    if args.json:
+        print(text)
     else:
-        print_sheet(kw, result)
+        print_sheet(case.kw, result, sources=case.sources, omit=omit)
+        for line in warnings:
+            print(f"  warning: {line}")
+        for line in notes:
+            print(f"  note: {line}")
     return 0

@@ -4,17 +4,24 @@ and the one-line error that bad input gets (exit status 2, no traceback)."""
 from __future__ import annotations
 
 import argparse
+import json
 import math
+from dataclasses import dataclass
 from collections.abc import Sequence
+
+import numpy as np
 
 from .._validate import ParameterError, check
 from ..data import pedestrian, sheet, vehicle
-from ..sheet import inputs_from_sheet, outputs
+from ..sheet import EXTRA_ROWS, OUTPUT_ROWS, inputs_from_sheet, outputs
+from ..throw import throw
 
 KMH = 3.6  # km/h per m/s
 
 # Model parameter -> CLI option, for error messages.
 OPTION_OF = {
+    "speed_kmh": "--speed-kmh",
+    "bonnet_angle": "--bonnet-angle",
     "vehicle_speed": "--speed-kmh",
     "vehicle_mass": "--vehicle-mass",
     "pedestrian_mass": "--pedestrian-mass",
@@ -134,42 +141,113 @@ def add_case_options(
     p.add_argument("--json", action="store_true", help="print one JSON object (SI units)")
 
 
-def resolve_case(args, *, not_needed: Sequence[str] = ()) -> dict[str, float]:
-    """Merge sheet, presets and explicit options into :func:`throw` keyword arguments.
+# Options that default to 0 when neither a sheet, a preset nor the command line gives them.
+DEFAULTS = {"contact_distance": 0.0, "uniform_distance": 0.0}
 
-    Later sources win: a ``--sheet`` first, then the presets, then explicit options.
-    Options listed in ``not_needed`` may stay unset (e.g. the parameters a fit finds).
+# A stand-in a_2 for a case with x_L = 0 and no --vehicle-decel: with no contact distance there
+# is no braking during contact (P_B = 0, contact_decel 0), so a_2 changes only the vehicle's
+# rows (pedthrow.sheet.VEHICLE_DECEL_ROWS), which are then never shown. tests/test_cli.py checks
+# that the pedestrian's rows do not depend on it.
+STAND_IN_DECEL = 1.0
+
+
+@dataclass
+class Resolved:
+    """A case from the command line: ``kw`` for :func:`throw`, where each value came from.
+
+    ``sources`` maps each option's destination to ``"user"``, ``"sheet A"``,
+    ``"preset SUV"`` or ``"default"``. ``vehicle_decel`` is absent from ``kw`` when it was
+    not given and the result asked for does not need it (see :func:`model_kwargs`).
     """
-    values: dict[str, float | None] = {dest: None for dest, *_ in CASE_OPTIONS}
+
+    kw: dict
+    sources: dict[str, str]
+
+    @property
+    def has_vehicle_decel(self) -> bool:
+        return "vehicle_decel" in self.kw
+
+    def model_kwargs(self) -> dict:
+        """``kw`` with the stand-in a_2 (and no braking during contact) when a_2 is absent."""
+        if self.has_vehicle_decel:
+            return dict(self.kw)
+        return {**self.kw, "vehicle_decel": STAND_IN_DECEL, "contact_decel": 0.0}
+
+    def notes(self) -> list[str]:
+        """What the output should say about values the user did not give."""
+        out = [
+            f"{OPTION_OF[d]} not given: {self.kw[KWARG_OF[d]]:g} m assumed (the default)"
+            for d, src in self.sources.items()
+            if src == "default"
+        ]
+        if not self.has_vehicle_decel:
+            out.append(
+                "--vehicle-decel not given: the vehicle's travel to rest (s2, sveh, tc, d) is "
+                "not computed (x_L = 0, so there is no braking during contact)"
+            )
+        return out
+
+
+def _may_be_positive(value) -> bool:
+    """True if a value (a number or an uncertain Distribution) can exceed zero."""
+    if hasattr(value, "kind"):  # a Distribution of pedthrow speed
+        return value.kind == "normal" or value.params[-1] > 0
+    return value > 0
+
+
+def resolve(
+    args, *, not_needed: Sequence[str] = (), need_vehicle_decel: bool = False
+) -> Resolved:
+    """Merge sheet, presets, defaults and explicit options into :func:`throw` keywords.
+
+    Later sources win: defaults (x_L = s_1 = 0), a ``--sheet``, the presets, then explicit
+    options. Only the options the command offers are taken (``pedthrow speed`` has no
+    ``--speed-kmh``: the sheet's speed is what it solves for). ``not_needed`` may stay unset
+    (e.g. the parameters a fit finds). ``--vehicle-decel`` is required only where it changes
+    the result: braking during contact (``f_c = a_2``) when ``x_L > 0``, or when the caller
+    says so (``need_vehicle_decel``, e.g. a measured vehicle travel). Every missing option is
+    reported in one line.
+    """
+    offered = [d for d, *_ in CASE_OPTIONS if hasattr(args, d)]
+    values: dict = {dest: None for dest, *_ in CASE_OPTIONS}
+    sources: dict[str, str] = {}
+    for dest, value in DEFAULTS.items():
+        if dest in offered:
+            values[dest], sources[dest] = value, "default"
     values["gravity"] = 9.81
     if args.sheet:
         kw = inputs_from_sheet(sheet(SHEETS[args.sheet]))
-        values.update({dest: kw[KWARG_OF[dest]] for dest in KWARG_OF if KWARG_OF[dest] in kw})
-        values["speed_kmh"] = kw["vehicle_speed"] * KMH
-        values["bonnet_angle"] = math.degrees(kw["impact_angle"])
+        from_sheet = {dest: kw[KWARG_OF[dest]] for dest in KWARG_OF}
+        from_sheet["speed_kmh"] = kw["vehicle_speed"] * KMH
+        from_sheet["bonnet_angle"] = math.degrees(kw["impact_angle"])
+        for dest in offered:
+            values[dest], sources[dest] = from_sheet[dest], f"sheet {args.sheet}"
         values["gravity"] = kw["gravity"]
     presets = {
         "vehicle": vehicle(args.vehicle) if args.vehicle else None,
         "pedestrian": pedestrian(args.pedestrian) if args.pedestrian else None,
     }
     for dest, _, source, column, _, _ in CASE_OPTIONS:
-        preset = presets.get(source)
-        if preset is not None and preset.get(column) is not None:
-            values[dest] = preset.get(column)
-        if getattr(args, dest, None) is not None:
-            values[dest] = getattr(args, dest)
-    if args.gravity is not None:
-        values["gravity"] = args.gravity
-    for dest, opt, source, column, _, _ in CASE_OPTIONS:
-        if values[dest] is not None or dest in not_needed:
+        if dest not in offered:
             continue
         preset = presets.get(source)
-        if preset is not None:
-            raise UsageError(
-                f"pedthrow: error: {opt} is required: {source} preset {preset.name!r} has no "
-                f"{column} (the paper does not print it)"
-            )
-        raise UsageError(f"pedthrow: error: {opt} is required (or a preset that provides it)")
+        if preset is not None and preset.get(column) is not None:
+            values[dest], sources[dest] = preset.get(column), f"preset {preset.name}"
+        if getattr(args, dest) is not None:
+            values[dest], sources[dest] = getattr(args, dest), "user"
+    if args.gravity is not None:
+        values["gravity"] = args.gravity
+    x_l = values["contact_distance"]
+    decel_needed = need_vehicle_decel or (x_l is not None and _may_be_positive(x_l))
+    missing = [
+        dest
+        for dest in offered
+        if values[dest] is None
+        and dest not in not_needed
+        and (dest != "vehicle_decel" or decel_needed)
+    ]
+    if missing:
+        raise UsageError(_missing_message(missing, presets, need_vehicle_decel))
     kw = {KWARG_OF[d]: values[d] for d in KWARG_OF if values[d] is not None}
     if values["speed_kmh"] is not None:
         check("--speed-kmh", values["speed_kmh"], 0, lower_closed=False, unit="km/h")
@@ -177,11 +255,49 @@ def resolve_case(args, *, not_needed: Sequence[str] = ()) -> dict[str, float]:
     angle = values["bonnet_angle"]
     if hasattr(angle, "scaled"):  # an uncertain angle (pedthrow speed), checked by reconstruct
         kw["impact_angle"] = angle.scaled(math.pi / 180)
-    else:
+    elif angle is not None:
         check("--bonnet-angle", angle, 0, 90, upper_closed=False, unit="deg")
         kw["impact_angle"] = math.radians(angle)
     kw["gravity"] = values["gravity"]
-    return kw
+    return Resolved(kw, sources)
+
+
+def _missing_message(missing, presets, need_vehicle_decel) -> str:
+    """One line naming every missing option, and why a given preset did not supply it."""
+    shown = []
+    for dest in missing:
+        opt = OPTION_OF[dest]
+        if dest == "vehicle_decel":
+            opt += (
+                " (a measured vehicle travel needs a_2)"
+                if need_vehicle_decel
+                else " (braking during contact, f_c = a_2, since --contact-distance > 0)"
+            )
+        shown.append(opt)
+    hints = []
+    columns = {dest: (source, column) for dest, _, source, column, _, _ in CASE_OPTIONS}
+    for kind, preset in presets.items():
+        lacking = [OPTION_OF[d] for d in missing if columns[d][0] == kind]
+        if preset is None or not lacking:
+            continue
+        if not preset.has_values:
+            hints.append(f"{kind} preset {preset.name!r} is named in the paper without values")
+        else:
+            hints.append(f"{kind} preset {preset.name!r} has no {', '.join(lacking)}")
+    from_presets = any(columns[d][0] for d in missing)
+    if from_presets and not all(presets.values()):
+        hints.append("a --vehicle/--pedestrian preset can supply some")
+    text = f"pedthrow: error: missing {', '.join(shown)}"
+    if hints:
+        text += "; " + "; ".join(hints)
+    if from_presets:
+        text += " (pedthrow presets lists what each preset provides)"
+    return text
+
+
+def resolve_case(args, *, not_needed: Sequence[str] = ()) -> dict:
+    """:func:`resolve`'s keyword arguments, with the stand-in a_2 where a_2 is not needed."""
+    return resolve(args, not_needed=not_needed).model_kwargs()
 
 
 # CLI destination -> keyword of pedthrow.throw.throw (speed and angle are converted).
@@ -215,26 +331,167 @@ INPUT_ROWS = (
 )
 
 
-def input_values(kw: dict[str, float]) -> dict[str, float]:
-    shown = dict(kw)
+def input_values(kw: dict) -> dict:
+    """The inputs of a case as the JSON shows them (SI, plus km/h and degrees).
+
+    ``kw`` is :attr:`Resolved.kw` (no stand-in): an a_2 that was not given is ``None``.
+    """
+    shown = {"vehicle_decel": None, **kw}
     shown["speed_kmh"] = kw["vehicle_speed"] * KMH
     shown["impact_angle_deg"] = math.degrees(kw["impact_angle"])
     return shown
 
 
-def print_sheet(kw: dict[str, float], result) -> None:
+def print_sheet(kw: dict, result, *, sources=None, omit: Sequence[str] = ()) -> None:
+    """The Appendix-style sheet; rows in ``omit`` are left out and the output says so."""
     from ..data import round_printed
 
+    sources = sources or {}
     shown = input_values(kw)
     print(
         "Analysis of Pedestrian Throw Distance from Initial Conditions (enhanced Han-Brach model)"
     )
     print("INPUT INFORMATION (KNOWNS):")
     for key, sym, unit, desc, dec in INPUT_ROWS:
-        print(f"  {sym:<9}{round_printed(shown[key], dec):>10}  {unit:<5} {desc}")
+        if shown[key] is None:
+            print(f"  {sym:<9}{'—':>10}  {unit:<5} {desc} (not given)")
+            continue
+        flag = " (default)" if sources.get(key) == "default" else ""
+        print(f"  {sym:<9}{round_printed(shown[key], dec):>10}  {unit:<5} {desc}{flag}")
     print("OUTPUT INFORMATION (UNKNOWNS):")
     for row, text in outputs(result):
-        print(f"  {row.symbol:<9}{text:>10}  {row.unit:<5} {row.description}")
+        if row.key not in omit:
+            print(f"  {row.symbol:<9}{text:>10}  {row.unit:<5} {row.description}")
+
+
+def not_finite(values: dict) -> list[str]:
+    """Keys of ``values`` whose value is a number that is not finite (NaN or ±inf)."""
+    return [
+        k
+        for k, v in values.items()
+        if isinstance(v, float | int) and not isinstance(v, bool) and not math.isfinite(v)
+    ]
+
+
+def dump_json(obj) -> str:
+    """``obj`` as JSON; a NaN or infinity (not valid JSON) is an error, never printed."""
+    try:
+        return json.dumps(obj, indent=2, allow_nan=False)
+    except ValueError:
+        raise UsageError(
+            "pedthrow: error: a result is not a finite number for these inputs"
+        ) from None
+
+
+# Inputs of throw(): (keyword, option, option unit, factor from SI to the option's unit).
+_BLAMED = (
+    ("vehicle_speed", "--speed-kmh", "km/h", KMH),
+    ("vehicle_mass", "--vehicle-mass", "kg", 1.0),
+    ("pedestrian_mass", "--pedestrian-mass", "kg", 1.0),
+    ("impact_angle", "--bonnet-angle", "deg", 180 / math.pi),
+    ("restitution", "--restitution", "", 1.0),
+    ("impulse_ratio", "--impulse-ratio", "", 1.0),
+    ("ground_drag", "--ground-drag", "", 1.0),
+    ("launch_height", "--launch-height", "m", 1.0),
+    ("vehicle_decel", "--vehicle-decel", "g", 1.0),
+    ("contact_distance", "--contact-distance", "m", 1.0),
+    ("uniform_distance", "--uniform-distance", "m", 1.0),
+    ("gravity", "--gravity", "m/s²", 1.0),
+)
+
+
+def computes(model, kw: dict) -> bool:
+    """True if ``model(**kw)`` is accepted and every number it returns is finite.
+
+    Overflow, 0/0 and ∞-∞ in the arithmetic count as not computing (underflow to 0 is fine).
+    """
+    try:
+        with np.errstate(over="raise", invalid="raise", divide="raise", under="ignore"):
+            values = model(**kw)
+    except (FloatingPointError, ParameterError, OverflowError, ZeroDivisionError):
+        return False
+    return all(np.all(np.isfinite(np.asarray(v, dtype=float))) for v in values)
+
+
+def overflow_error(model, kw: dict, what: str) -> UsageError:
+    """The one-line error for inputs the arithmetic cannot carry, blaming the right option.
+
+    Each given input in turn is replaced by its Appendix A value: the input whose
+    replacement alone makes ``model`` compute (the most extreme, if several do) is blamed,
+    and the value up to (or down to) which the case computes with the other inputs as
+    given is found by bisection (geometric: the values span hundreds of decades).
+    """
+    reference = inputs_from_sheet(sheet("appendix_a"))
+    fixes = []
+    for key, opt, unit, factor in _BLAMED:
+        value = kw.get(key)
+        ref = reference[key]
+        if value is None or np.ndim(value) or value == ref:
+            continue
+        if computes(model, {**kw, key: ref}):
+            spread = abs(math.log(value / ref)) if value > 0 and ref > 0 else math.inf
+            fixes.append((spread, key, opt, unit, factor, float(value), ref))
+    if not fixes:
+        return UsageError(
+            f"pedthrow: error: these inputs are beyond what floating-point arithmetic can "
+            f"carry ({what}); no single option is to blame"
+        )
+    _, key, opt, unit, factor, bad, good = max(fixes, key=lambda f: f[0])
+    u = f" {unit}" if unit else ""
+    text = f"pedthrow: error: {opt}={bad * factor:g}{u} is too {'large' if bad > good else 'small'}"
+    text += f" to compute ({what})"
+    if good > 0 and bad > 0:
+        lo, hi = math.log(good), math.log(bad)  # lo computes, hi does not
+        for _ in range(80):
+            mid = 0.5 * (lo + hi)
+            if computes(model, {**kw, key: math.exp(mid)}):
+                lo = mid
+            else:
+                hi = mid
+        limit = math.exp(lo) * factor
+        text += (
+            f"; with the other inputs as given it computes "
+            f"{'up to' if bad > good else 'down to'} about {limit:.3g}{u}"
+        )
+    return UsageError(text)
+
+
+def case_model(omit: Sequence[str] = ()):
+    """The sheet rows of :func:`throw` (less ``omit``), for :func:`computes`."""
+
+    def model(**kw):
+        r = throw(**kw)
+        return [getattr(r, row.key) for row in OUTPUT_ROWS + EXTRA_ROWS if row.key not in omit]
+
+    return model
+
+
+def run_case(kw: dict, omit: Sequence[str] = ()):
+    """:func:`throw` for one case, refusing (one line) inputs whose results are not finite.
+
+    A model refusal (:class:`ParameterError`) passes through as it is; overflow in the
+    arithmetic (checked, so a NaN never reaches a range check and blames the wrong input)
+    becomes :func:`overflow_error`.
+    """
+    model = case_model(omit)
+    try:
+        with np.errstate(over="raise", invalid="raise", divide="raise", under="ignore"):
+            values = model(**kw)
+    except FloatingPointError:
+        raise overflow_error(model, kw, "the arithmetic overflows") from None
+    if not all(np.all(np.isfinite(v)) for v in values):
+        raise overflow_error(model, kw, "a result is not a finite number")
+    return throw(**kw)
+
+
+def critical_warning(mu: float, mu_c: float) -> list[str]:
+    """The μ > μ_c warning of ``pedthrow case``, as ``fit`` reports it (empty if μ <= μ_c)."""
+    if mu <= mu_c + 1e-12:  # the tolerance of pedthrow.fit's below_critical
+        return []
+    return [
+        f"impulse ratio μ = {mu:.3g} is above the critical ratio μ_c = {mu_c:.3g}: tangential "
+        "sliding reverses before separation (every MADYMO fit in the paper has μ <= μ_c)"
+    ]
 
 
 def one_line(exc: Exception) -> str:

@@ -2,10 +2,14 @@
 
 from __future__ import annotations
 
-import json
+import numpy as np
 
-from ..formulas import toor_araszewski_distance, toor_araszewski_speed
-from .common import KMH, check
+from ..formulas import TOOR_A, TOOR_B, toor_araszewski_distance, toor_araszewski_speed
+from .common import KMH, UsageError, check, dump_json, not_finite
+
+# Largest speed whose Eq 8 throw distance is a finite float: (v / a)^(1/b) <= the float maximum.
+# The formula's statistical basis is far narrower; this bound only keeps the output a number.
+MAX_SPEED_KMH = float(np.nextafter(TOOR_A * np.finfo(float).max ** TOOR_B, 0)) * KMH
 
 
 def register(sub) -> None:
@@ -22,11 +26,16 @@ def run(args) -> int:
         v = float(toor_araszewski_speed(args.throw_distance))
         out = {"throw_distance": args.throw_distance, "vehicle_speed": v, "speed_kmh": v * KMH}
     else:
-        v_kmh = float(check("--speed-kmh", args.speed_kmh, 0, lower_closed=False, unit="km/h"))
-        s = float(toor_araszewski_distance(v_kmh / KMH))
+        v_kmh = float(
+            check("--speed-kmh", args.speed_kmh, 0, MAX_SPEED_KMH, lower_closed=False, unit="km/h")
+        )
+        with np.errstate(over="ignore"):
+            s = float(toor_araszewski_distance(v_kmh / KMH))
         out = {"throw_distance": s, "vehicle_speed": v_kmh / KMH, "speed_kmh": v_kmh}
+    if not_finite(out):  # at the very edge of the ranges above; never printed
+        raise UsageError(f"pedthrow: error: {', '.join(not_finite(out))} is not a finite number")
     if args.json:
-        print(json.dumps(out, indent=2))
+        print(dump_json(out))
     else:
         print("Toor-Araszewski forward projection (Brach 2016 Eq 8): v_c = 2.29 s_p^0.6147")
         print(f"  throw distance s_p  {out['throw_distance']:10.2f} m")
