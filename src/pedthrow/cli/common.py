@@ -195,9 +195,7 @@ def _may_be_positive(value) -> bool:
     return value > 0
 
 
-def resolve(
-    args, *, not_needed: Sequence[str] = (), need_vehicle_decel: bool = False
-) -> Resolved:
+def resolve(args, *, not_needed: Sequence[str] = (), need_vehicle_decel: bool = False) -> Resolved:
     """Merge sheet, presets, defaults and explicit options into :func:`throw` keywords.
 
     Later sources win: defaults (x_L = s_1 = 0), a ``--sheet``, the presets, then explicit
@@ -482,6 +480,82 @@ def run_case(kw: dict, omit: Sequence[str] = ()):
     if not all(np.all(np.isfinite(v)) for v in values):
         raise overflow_error(model, kw, "a result is not a finite number")
     return throw(**kw)
+
+
+def fit_probe(**kw):
+    """The forward model over the corners of a fit's search box (e in {0, 1}, μ = 0, f_p in
+    {1e-3, 1}), for :func:`computes`: inputs that overflow here make the fit's residuals
+    non-finite."""
+    r = throw(
+        **kw,
+        restitution=np.array([0.0, 1.0, 0.0, 1.0]),
+        impulse_ratio=0.0,
+        ground_drag=np.array([1e-3, 1e-3, 1.0, 1.0]),
+    )
+    return [r.launch_speed, r.launch_angle, r.throw_distance, r.critical_impulse_ratio]
+
+
+def run_fit(launch_speed, launch_angle_deg, throw_distance, kw: dict):
+    """:func:`pedthrow.fit.fit_throw`, refusing (one line) inputs it cannot compute.
+
+    Inputs that overflow the forward model are blamed up front (:func:`overflow_error`); a
+    fit whose outputs are still not finite is refused rather than printed.
+    """
+    from ..fit import fit_throw
+
+    for name, value in (
+        ("--launch-speed", launch_speed),
+        ("--launch-angle", launch_angle_deg),
+        ("--throw-distance", throw_distance),
+    ):
+        if not math.isfinite(value):
+            raise UsageError(f"pedthrow: error: {name}={value:g} is not a finite number")
+    try:
+        with np.errstate(over="raise", invalid="raise", divide="raise", under="ignore"):
+            values = fit_probe(**kw)
+        finite = all(np.all(np.isfinite(v)) for v in values)
+    except FloatingPointError:
+        finite = False
+    except ParameterError:
+        finite = True  # a refusal: fit_throw reports it with its own reason
+    if not finite:
+        raise overflow_error(fit_probe, kw, "the fit's residuals would not be finite")
+    try:
+        with np.errstate(all="ignore"):
+            fit = fit_throw(launch_speed, launch_angle_deg, throw_distance, **kw)
+    except ParameterError:
+        raise
+    except (ValueError, FloatingPointError) as exc:  # scipy: residuals not finite, no bracket
+        raise UsageError(_far_target(launch_speed, throw_distance, values, one_line(exc))) from None
+    out = fit.as_dict()
+    if not_finite(out) or not all(math.isfinite(r) for r in out["residuals"]):
+        raise UsageError(_far_target(launch_speed, throw_distance, values, "residuals overflow"))
+    return fit
+
+
+def _far_target(launch_speed, throw_distance, probe, detail) -> str:
+    """The one-line refusal of a fit that failed: the target furthest from the model's reach.
+
+    ``probe`` is :func:`fit_probe`'s output for the case: the launch speed and throw distance
+    at corners of the search box, a rough measure (μ > 0 reaches further) of the model's
+    scale; a target a thousand times outside it is blamed, otherwise nothing is.
+    """
+    text = "pedthrow: error: the fit cannot be computed for these inputs"
+    far = []
+    for name, unit, target, got in (
+        ("--launch-speed", "m/s", launch_speed, probe[0]),
+        ("--throw-distance", "m", throw_distance, probe[2]),
+    ):
+        lo, hi = float(np.min(got)), float(np.max(got))
+        if target > 0 and lo > 0:
+            far.append((max(target / hi, lo / target), name, unit, target, lo, hi))
+    if far and max(far)[0] > 1e3:  # orders of magnitude away: that target is the cause
+        _, name, unit, target, lo, hi = max(far)
+        text = (
+            f"pedthrow: error: {name}={target:g} {unit} is far beyond what the model gives for "
+            f"these inputs (order {lo:.1g} to {hi:.1g} {unit}), so the fit cannot be computed"
+        )
+    return f"{text} ({detail})"
 
 
 def critical_warning(mu: float, mu_c: float) -> list[str]:

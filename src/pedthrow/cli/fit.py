@@ -2,9 +2,7 @@
 
 from __future__ import annotations
 
-import json
-
-from .common import add_case_options, resolve_case
+from .common import add_case_options, dump_json, resolve_case, run_fit
 
 FITTED = ("restitution", "impulse_ratio", "ground_drag")
 
@@ -40,12 +38,11 @@ def register(sub) -> None:
 
 def run(args) -> int:
     from ..data import round_printed
-    from ..fit import fit_throw
 
     kw = {k: v for k, v in resolve_case(args, not_needed=FITTED).items() if k not in FITTED}
-    fit = fit_throw(args.launch_speed, args.launch_angle, args.throw_distance, **kw)
+    fit = run_fit(args.launch_speed, args.launch_angle, args.throw_distance, kw)
     if args.json:
-        print(json.dumps(fit.as_dict(), indent=2))
+        print(dump_json(fit.as_dict()))
         return 0
     print("Least-squares fit of the enhanced Han-Brach model to a multibody result")
     print(f"  e    = {round_printed(fit.restitution, 3)}   (bounds [0, 1])")
