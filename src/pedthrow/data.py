@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import csv
 from dataclasses import dataclass
-from decimal import ROUND_HALF_UP, Decimal
+from decimal import ROUND_HALF_UP, Decimal, localcontext
 from functools import cache
 from pathlib import Path
 
@@ -129,7 +129,9 @@ def round_printed(value: float, decimals: int) -> str:
     Negative zero prints as ``0.00``.
     """
     q = Decimal(1).scaleb(-decimals)
-    text = str(Decimal(repr(float(value))).quantize(q, rounding=ROUND_HALF_UP))
+    with localcontext() as ctx:  # enough digits for any finite float (up to 1.8e308)
+        ctx.prec = 330 + decimals
+        text = str(Decimal(repr(float(value))).quantize(q, rounding=ROUND_HALF_UP))
     if text.startswith("-") and Decimal(text) == 0:
         text = text[1:]
     return text

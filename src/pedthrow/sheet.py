@@ -17,8 +17,8 @@ from .throw import ThrowResult
 __all__ = [
     "EXTRA_ROWS",
     "OUTPUT_ROWS",
-    "Row",
     "VEHICLE_DECEL_ROWS",
+    "Row",
     "comparison",
     "inputs_from_sheet",
     "outputs",

@@ -41,8 +41,8 @@ from .impact import (
     _at_first,
     _impact,
     _launch,
-    check_impact_inputs,
     check_energy,
+    check_impact_inputs,
     check_representable,
 )
 

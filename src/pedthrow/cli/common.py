@@ -6,8 +6,8 @@ from __future__ import annotations
 import argparse
 import json
 import math
-from dataclasses import dataclass
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -399,19 +399,23 @@ _BLAMED = (
 
 
 def computes(model, kw: dict) -> bool:
-    """True if ``model(**kw)`` is accepted and every number it returns is finite.
+    """True unless ``model(**kw)``'s arithmetic overflows or it returns a non-finite number.
 
-    Overflow, 0/0 and ∞-∞ in the arithmetic count as not computing (underflow to 0 is fine).
+    Overflow, 0/0 and ∞-∞ count as not computing (underflow to 0 is fine). A refusal by the
+    model (:class:`ParameterError`, raised after the arithmetic) counts as computing: it is
+    a statement about the case, not an overflow.
     """
     try:
         with np.errstate(over="raise", invalid="raise", divide="raise", under="ignore"):
             values = model(**kw)
-    except (FloatingPointError, ParameterError, OverflowError, ZeroDivisionError):
+    except (FloatingPointError, OverflowError, ZeroDivisionError):
         return False
+    except ParameterError:
+        return True
     return all(np.all(np.isfinite(np.asarray(v, dtype=float))) for v in values)
 
 
-def overflow_error(model, kw: dict, what: str) -> UsageError:
+def overflow_error(model, kw: dict, what: str, exclude: Sequence[str] = ()) -> UsageError:
     """The one-line error for inputs the arithmetic cannot carry, blaming the right option.
 
     Each given input in turn is replaced by its Appendix A value: the input whose
@@ -424,7 +428,7 @@ def overflow_error(model, kw: dict, what: str) -> UsageError:
     for key, opt, unit, factor in _BLAMED:
         value = kw.get(key)
         ref = reference[key]
-        if value is None or np.ndim(value) or value == ref:
+        if key in exclude or value is None or np.ndim(value) or value == ref:
             continue
         if computes(model, {**kw, key: ref}):
             spread = abs(math.log(value / ref)) if value > 0 and ref > 0 else math.inf
@@ -510,15 +514,7 @@ def run_fit(launch_speed, launch_angle_deg, throw_distance, kw: dict):
     ):
         if not math.isfinite(value):
             raise UsageError(f"pedthrow: error: {name}={value:g} is not a finite number")
-    try:
-        with np.errstate(over="raise", invalid="raise", divide="raise", under="ignore"):
-            values = fit_probe(**kw)
-        finite = all(np.all(np.isfinite(v)) for v in values)
-    except FloatingPointError:
-        finite = False
-    except ParameterError:
-        finite = True  # a refusal: fit_throw reports it with its own reason
-    if not finite:
+    if not computes(fit_probe, kw):
         raise overflow_error(fit_probe, kw, "the fit's residuals would not be finite")
     try:
         with np.errstate(all="ignore"):
@@ -526,36 +522,108 @@ def run_fit(launch_speed, launch_angle_deg, throw_distance, kw: dict):
     except ParameterError:
         raise
     except (ValueError, FloatingPointError) as exc:  # scipy: residuals not finite, no bracket
-        raise UsageError(_far_target(launch_speed, throw_distance, values, one_line(exc))) from None
+        raise UsageError(_far_target(launch_speed, throw_distance, kw, one_line(exc))) from None
     out = fit.as_dict()
     if not_finite(out) or not all(math.isfinite(r) for r in out["residuals"]):
-        raise UsageError(_far_target(launch_speed, throw_distance, values, "residuals overflow"))
+        raise UsageError(_far_target(launch_speed, throw_distance, kw, "residuals overflow"))
     return fit
 
 
-def _far_target(launch_speed, throw_distance, probe, detail) -> str:
-    """The one-line refusal of a fit that failed: the target furthest from the model's reach.
+def _far_target(launch_speed, throw_distance, kw, detail) -> str:
+    """The one-line refusal of a fit that failed, naming the most likely cause.
 
-    ``probe`` is :func:`fit_probe`'s output for the case: the launch speed and throw distance
-    at corners of the search box, a rough measure (μ > 0 reaches further) of the model's
-    scale; a target a thousand times outside it is blamed, otherwise nothing is.
+    :func:`fit_probe` gives the launch speed and throw distance at corners of the search
+    box, a rough measure of the model's scale (μ > 0 reaches further). When a target is a
+    thousand times outside it, the input whose Appendix A value alone brings the target
+    within that factor is blamed (e.g. a tiny ``--gravity``); if none does, the target is.
     """
+
+    def gap(trial) -> float:  # how far (as a factor) the targets lie outside the probe's scale
+        try:
+            with np.errstate(all="ignore"):
+                probe = fit_probe(**trial)
+        except ParameterError:
+            return math.inf
+        far = 1.0
+        for target, got in ((launch_speed, probe[0]), (throw_distance, probe[2])):
+            lo, hi = float(np.min(got)), float(np.max(got))
+            if not (target > 0 and lo > 0 and math.isfinite(hi)):
+                return math.inf
+            far = max(far, target / hi, lo / target)
+        return far
+
     text = "pedthrow: error: the fit cannot be computed for these inputs"
-    far = []
-    for name, unit, target, got in (
-        ("--launch-speed", "m/s", launch_speed, probe[0]),
-        ("--throw-distance", "m", throw_distance, probe[2]),
-    ):
-        lo, hi = float(np.min(got)), float(np.max(got))
-        if target > 0 and lo > 0:
-            far.append((max(target / hi, lo / target), name, unit, target, lo, hi))
-    if far and max(far)[0] > 1e3:  # orders of magnitude away: that target is the cause
-        _, name, unit, target, lo, hi = max(far)
-        text = (
-            f"pedthrow: error: {name}={target:g} {unit} is far beyond what the model gives for "
-            f"these inputs (order {lo:.1g} to {hi:.1g} {unit}), so the fit cannot be computed"
-        )
+    if gap(kw) > 1e3:
+        reference = inputs_from_sheet(sheet("appendix_a"))
+        fixes = [
+            (gap({**kw, key: reference[key]}), opt, unit, factor, kw[key])
+            for key, opt, unit, factor in _BLAMED
+            if key in kw and not np.ndim(kw[key]) and kw[key] != reference[key]
+        ]
+        best = min(fixes, default=None)
+        if best is not None and best[0] <= 1e3:
+            _, opt, unit, factor, value = best
+            u = f" {unit}" if unit else ""
+            text = (
+                f"pedthrow: error: {opt}={value * factor:g}{u} puts the model's results orders "
+                "of magnitude away from the targets, so the fit cannot be computed"
+            )
+        else:
+            text = (
+                "pedthrow: error: --launch-speed or --throw-distance is orders of magnitude "
+                "beyond what the model gives for these inputs, so the fit cannot be computed"
+            )
+            for name, unit, target, idx in (
+                ("--launch-speed", "m/s", launch_speed, 0),
+                ("--throw-distance", "m", throw_distance, 2),
+            ):
+                with np.errstate(all="ignore"):
+                    try:
+                        got = fit_probe(**kw)[idx]
+                    except ParameterError:
+                        break
+                lo, hi = float(np.min(got)), float(np.max(got))
+                if target > 0 and lo > 0 and max(target / hi, lo / target) > 1e3:
+                    text = (
+                        f"pedthrow: error: {name}={target:g} {unit} is orders of magnitude beyond "
+                        f"what the model gives for these inputs (about {lo:.1g} to {hi:.1g} "
+                        f"{unit}), so the fit cannot be computed"
+                    )
+                    break
     return f"{text} ({detail})"
+
+
+def nonnegative_int(text: str) -> int:
+    """argparse type of a count or seed: an integer >= 0."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"invalid integer value: {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"{value} is negative; give an integer >= 0")
+    return value
+
+
+def check_speed_inputs(kw: dict, speeds, omit: Sequence[str] = ()) -> None:
+    """Refuse (one line, the option blamed) ``pedthrow speed`` inputs that overflow the model.
+
+    The forward model is run at each end of the speed search (``speeds``, m/s) with every
+    uncertain input at the low ends of its distribution, then at the high ends (a normal at
+    its mean). A refusal by the model itself is left to the reconstruction, which counts it.
+    """
+    model = case_model(omit)
+    fixed = {k: v for k, v in kw.items() if k != "launch_angle"}
+    for end in (0, -1):
+        trial = {
+            k: (v.params[0] if v.kind == "normal" else v.params[end]) if hasattr(v, "kind") else v
+            for k, v in fixed.items()
+        }
+        for v_c in speeds:
+            trial["vehicle_speed"] = v_c
+            if not computes(model, trial):
+                raise overflow_error(
+                    model, trial, "the model overflows", exclude=("vehicle_speed",)
+                )
 
 
 def critical_warning(mu: float, mu_c: float) -> list[str]:
