@@ -173,7 +173,224 @@ def test_missing_preset_value_says_what_is_missing(capsys):
         "--ground-drag",
         "0.5",
     )
-    assert code == 2 and "--vehicle-mass is required" in err and "'compact'" in err
+    assert code == 2 and err.count("\n") == 1
+    assert "missing --vehicle-mass, --bonnet-angle;" in err
+    assert "'compact' is named in the paper without values" in err
+
+
+def test_every_missing_option_in_one_line(capsys):
+    """`--vehicle sedan` alone names all eight missing options at once (issue 8 item 10)."""
+    code, out, err = run(capsys, "case", "--vehicle", "sedan")
+    assert code == 2 and out == "" and err.count("\n") == 1
+    for opt in (
+        "--speed-kmh",
+        "--vehicle-mass",
+        "--pedestrian-mass",
+        "--bonnet-angle",
+        "--launch-height",
+        "--restitution",
+        "--impulse-ratio",
+        "--ground-drag",
+    ):
+        assert opt in err
+    # x_L and s_1 default to 0, and a_2 is not needed with x_L = 0
+    for opt in ("--contact-distance", "--uniform-distance", "--vehicle-decel"):
+        assert opt not in err
+
+
+def test_unknown_preset_offers_only_presets_with_values(capsys):
+    code, _, err = run(capsys, "case", *APPENDIX_B, "--vehicle", "bus")
+    assert code == 2
+    usable = err.split("presets with values: ")[1].split(" (")[0]
+    assert usable.split(", ") == ["SUV", "SUV-text", "OneBox", "average"]
+    assert "sedan" in err.split(" (")[1] and "no values printed" in err
+
+
+@pytest.mark.parametrize(("vehicle", "pedestrian"), [("suv", "MALE50"), ("Suv", "Male50")])
+def test_preset_names_are_case_insensitive(capsys, vehicle, pedestrian):
+    args = list(APPENDIX_A)
+    args[1], args[3] = vehicle, pedestrian
+    _, a, _ = run(capsys, "case", *args, "--json")
+    _, b, _ = run(capsys, "case", *APPENDIX_A, "--json")
+    assert json.loads(a) == json.loads(b)
+
+
+def test_presets_command_lists_values_and_marks_empty_presets(capsys):
+    code, out, _ = run(capsys, "presets", "--json")
+    assert code == 0
+    data = json.loads(out)
+    by_name = {p["name"]: p for p in data["vehicles"]}
+    assert by_name["SUV"]["options"]["--vehicle-mass"] == 1700.0
+    assert by_name["SUV"]["options"]["--contact-distance"] == 1.11
+    assert by_name["sedan"]["has_values"] is False and by_name["sedan"]["options"] == {}
+    assert by_name["average"]["other_values"] == {"ble_height_m": 0.804, "bonnet_angle_deg": 71.3}
+    peds = {p["name"]: p for p in data["pedestrians"]}
+    assert peds["child6"]["options"] == {"--pedestrian-mass": 23.0, "--launch-height": 0.666}
+    assert not peds["male95"]["has_values"]
+    code, out, _ = run(capsys, "presets")
+    assert code == 0
+    assert "provides --vehicle-mass 1700, --bonnet-angle 76.6" in out
+    sedan = out.split("  sedan")[1].splitlines()[1]
+    assert "no values" in sedan
+
+
+PEDESTRIAN_ONLY = [
+    "--vehicle",
+    "average",
+    "--pedestrian",
+    "male50",
+    "--speed-kmh",
+    "40",
+    "--restitution",
+    "0.5",
+    "--impulse-ratio",
+    "0.3",
+    "--ground-drag",
+    "0.5",
+]
+
+
+def test_vehicle_rows_left_out_without_vehicle_decel(capsys):
+    """No a_2 and x_L = 0: the vehicle's rows are null in JSON, absent in text, and said so."""
+    from pedthrow.sheet import VEHICLE_DECEL_ROWS
+
+    code, out, _ = run(capsys, "case", *PEDESTRIAN_ONLY, "--json")
+    assert code == 0
+    data = json.loads(out)
+    assert all(data[k] is None for k in VEHICLE_DECEL_ROWS)
+    assert data["inputs"]["vehicle_decel"] is None
+    assert data["inputs"]["contact_distance"] == 0.0 and data["inputs"]["uniform_distance"] == 0.0
+    assert any("--vehicle-decel not given" in n for n in data["notes"])
+    assert any("--contact-distance not given: 0 m assumed" in n for n in data["notes"])
+    code, out, _ = run(capsys, "case", *PEDESTRIAN_ONLY)
+    rows = [ln.split()[0] for ln in out.split("OUTPUT INFORMATION")[1].splitlines()[1:]]
+    assert "sp" in rows and not {"s2", "sveh", "tc", "d"} & set(rows)
+    assert "note: --vehicle-decel not given" in out
+
+
+@pytest.mark.parametrize("a2", ["0.3", "1.0", "2.5"])
+def test_pedestrian_rows_do_not_depend_on_a2_when_x_l_is_zero(capsys, a2):
+    """The stand-in a_2 is harmless: with x_L = 0 only VEHICLE_DECEL_ROWS change with a_2."""
+    from pedthrow.sheet import VEHICLE_DECEL_ROWS
+
+    _, without, _ = run(capsys, "case", *PEDESTRIAN_ONLY, "--json")
+    _, given, _ = run(capsys, "case", *PEDESTRIAN_ONLY, "--vehicle-decel", a2, "--json")
+    without, given = json.loads(without), json.loads(given)
+    assert all(given[k] is not None for k in VEHICLE_DECEL_ROWS)
+    for key, value in without.items():
+        if key not in VEHICLE_DECEL_ROWS + ("inputs", "notes"):
+            assert value == given[key], key
+
+
+def test_vehicle_decel_required_when_contact_distance_is_positive(capsys):
+    code, _, err = run(capsys, "case", *PEDESTRIAN_ONLY, "--contact-distance", "0.5")
+    assert code == 2 and err.count("\n") == 1
+    assert "missing --vehicle-decel (braking during contact" in err
+
+
+def test_case_warns_above_critical_impulse_ratio(capsys):
+    # Appendix A's case at μ = 2.05 > μ_c (2.022 at μ = 1.67; μ_c does not depend on μ)
+    code, out, err = run(capsys, "case", "--sheet", "A", "--impulse-ratio", "2.05", "--json")
+    assert code == 0
+    data = json.loads(out)
+    assert (
+        len(data["warnings"]) == 1 and "above the critical ratio μ_c = 2.02" in data["warnings"][0]
+    )
+    assert err.startswith("pedthrow: warning: impulse ratio μ = 2.05") and err.count("\n") == 1
+    code, out, err = run(capsys, "case", "--sheet", "A", "--json")
+    assert json.loads(out)["warnings"] == [] and err == ""
+
+
+def _strict_json(text):
+    def refuse(name):
+        raise ValueError(f"not JSON: {name}")
+
+    return json.loads(text, parse_constant=refuse)
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (
+            ["case", *APPENDIX_B, "--impulse-ratio", "1e308"],
+            "--impulse-ratio=1e+308 is outside the allowed range [0, 0.9332]",
+        ),
+        (
+            ["case", "--sheet", "B", "--launch-height", "1e308"],
+            "--launch-height=1e+308 m is too large to compute",
+        ),
+        (
+            ["case", "--sheet", "A", "--ground-drag", "1e-310"],
+            "--ground-drag=1e-310 is too small to compute",
+        ),
+        (
+            ["fit", "--sheet", "A", "--launch-speed", "9.4", "--launch-angle", "17.5"]
+            + ["--throw-distance", "12.4", "--launch-height", "1e308"],
+            "--launch-height=1e+308 m is too large to compute",
+        ),
+        (
+            ["fit", "--sheet", "A", "--launch-speed", "9.4", "--launch-angle", "17.5"]
+            + ["--throw-distance", "1e308"],
+            "--throw-distance=1e+308 m is orders of magnitude beyond",
+        ),
+        (
+            ["fit", "--sheet", "A", "--launch-speed", "9.4", "--launch-angle", "17.5"]
+            + ["--throw-distance", "12.4", "--gravity", "1e-300"],
+            "--gravity=1e-300 m/s² puts the model's results orders of magnitude away",
+        ),
+        (
+            ["toor", "--speed-kmh", "1e308"],
+            "--speed-kmh=1e+308 is outside the allowed range (0, 2.5",
+        ),
+        (
+            ["speed", "--sheet", "A", "--throw-distance", "12", "--vehicle-mass", "1e308"]
+            + ["--samples", "100"],
+            "--vehicle-mass=1e+308 kg is too large to compute",
+        ),
+        (["speed", "--sheet", "A", "--throw-distance", "12", "--seed", "-1"], "--seed: -1 is neg"),
+    ],
+)
+def test_extreme_values_are_refused_naming_the_option(capsys, args, message):
+    """Issue 8 item 12: the option that causes the overflow is named, in one line."""
+    code, out, err = run(capsys, *args)
+    assert code == 2 and out == "" and err.count("\n") == 1
+    assert message in err, err
+
+
+def test_sheet_works_with_every_command_that_offers_it(capsys):
+    code, out, _ = run(
+        capsys, "speed", "--sheet", "B", "--throw-distance", "18.76", "--samples", "200", "--json"
+    )
+    assert code == 0
+    assert _strict_json(out)["speed_kmh_p50"] == pytest.approx(50.0, abs=0.05)
+    code, out, _ = run(
+        capsys,
+        "fit",
+        "--sheet",
+        "A",
+        "--launch-speed",
+        "9.26",
+        "--launch-angle",
+        "17.51",
+        "--throw-distance",
+        "12.39",
+        "--json",
+    )
+    assert code == 0
+    assert _strict_json(out)["impulse_ratio"] == pytest.approx(1.67, abs=0.01)
+
+
+def test_speed_without_any_solution_says_so(capsys):
+    args = ["speed", "--sheet", "A", "--throw-distance", "1000", "--samples", "300"]
+    code, out, _ = run(capsys, *args, "--json")
+    assert code == 0
+    data = _strict_json(out)
+    assert data["speed_kmh_p05"] is None and data["speed_kmh_p50"] is None
+    assert data["samples_without_solution"] == 300
+    assert sum(data["reasons_without_solution"].values()) == 300
+    code, out, _ = run(capsys, *args)
+    assert code == 0 and "nan" not in out.lower() and "inf" not in out.lower().replace("info", "")
+    assert "none (no sample has a physical solution" in out
 
 
 def test_toor_bad_input(capsys):

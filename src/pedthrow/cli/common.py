@@ -398,12 +398,13 @@ _BLAMED = (
 )
 
 
-def computes(model, kw: dict) -> bool:
+def computes(model, kw: dict, *, refusal: bool = True) -> bool:
     """True unless ``model(**kw)``'s arithmetic overflows or it returns a non-finite number.
 
     Overflow, 0/0 and ∞-∞ count as not computing (underflow to 0 is fine). A refusal by the
-    model (:class:`ParameterError`, raised after the arithmetic) counts as computing: it is
-    a statement about the case, not an overflow.
+    model (:class:`ParameterError`) returns ``refusal``: True where a refusal is a statement
+    about the case that the command reports itself, False where only a case that computes
+    will do (a trial value in :func:`overflow_error`).
     """
     try:
         with np.errstate(over="raise", invalid="raise", divide="raise", under="ignore"):
@@ -411,7 +412,7 @@ def computes(model, kw: dict) -> bool:
     except (FloatingPointError, OverflowError, ZeroDivisionError):
         return False
     except ParameterError:
-        return True
+        return refusal
     return all(np.all(np.isfinite(np.asarray(v, dtype=float))) for v in values)
 
 
@@ -430,7 +431,7 @@ def overflow_error(model, kw: dict, what: str, exclude: Sequence[str] = ()) -> U
         ref = reference[key]
         if key in exclude or value is None or np.ndim(value) or value == ref:
             continue
-        if computes(model, {**kw, key: ref}):
+        if computes(model, {**kw, key: ref}, refusal=False):
             spread = abs(math.log(value / ref)) if value > 0 and ref > 0 else math.inf
             fixes.append((spread, key, opt, unit, factor, float(value), ref))
     if not fixes:
@@ -446,7 +447,7 @@ def overflow_error(model, kw: dict, what: str, exclude: Sequence[str] = ()) -> U
         lo, hi = math.log(good), math.log(bad)  # lo computes, hi does not
         for _ in range(80):
             mid = 0.5 * (lo + hi)
-            if computes(model, {**kw, key: math.exp(mid)}):
+            if computes(model, {**kw, key: math.exp(mid)}, refusal=False):
                 lo = mid
             else:
                 hi = mid
@@ -618,7 +619,7 @@ def check_speed_inputs(kw: dict, speeds, omit: Sequence[str] = ()) -> None:
             k: (v.params[0] if v.kind == "normal" else v.params[end]) if hasattr(v, "kind") else v
             for k, v in fixed.items()
         }
-        for v_c in speeds:
+        for v_c in sorted(speeds, reverse=True):  # fastest first: no stop during contact
             trial["vehicle_speed"] = v_c
             if not computes(model, trial):
                 raise overflow_error(
