@@ -432,7 +432,7 @@ def overflow_error(model, kw: dict, what: str, exclude: Sequence[str] = ()) -> U
         if key in exclude or value is None or np.ndim(value) or value == ref:
             continue
         if computes(model, {**kw, key: ref}, refusal=False):
-            spread = abs(math.log(value / ref)) if value > 0 and ref > 0 else math.inf
+            spread = abs(math.log(value) - math.log(ref)) if value > 0 and ref > 0 else math.inf
             fixes.append((spread, key, opt, unit, factor, float(value), ref))
     if not fixes:
         return UsageError(
