@@ -278,7 +278,7 @@ def test_pedestrian_rows_do_not_depend_on_a2_when_x_l_is_zero(capsys, a2):
     without, given = json.loads(without), json.loads(given)
     assert all(given[k] is not None for k in VEHICLE_DECEL_ROWS)
     for key, value in without.items():
-        if key not in VEHICLE_DECEL_ROWS + ("inputs", "notes"):
+        if key not in (*VEHICLE_DECEL_ROWS, "inputs", "notes"):
             assert value == given[key], key
 
 
@@ -299,6 +299,10 @@ def test_case_warns_above_critical_impulse_ratio(capsys):
     assert err.startswith("pedthrow: warning: impulse ratio μ = 2.05") and err.count("\n") == 1
     code, out, err = run(capsys, "case", "--sheet", "A", "--json")
     assert json.loads(out)["warnings"] == [] and err == ""
+
+
+FIT_A = ["fit", "--sheet", "A", "--launch-speed", "9.4", "--launch-angle", "17.5"]
+SPEED_A = ["speed", "--sheet", "A", "--throw-distance", "12"]
 
 
 def _strict_json(text):
@@ -324,18 +328,15 @@ def _strict_json(text):
             "--ground-drag=1e-310 is too small to compute",
         ),
         (
-            ["fit", "--sheet", "A", "--launch-speed", "9.4", "--launch-angle", "17.5"]
-            + ["--throw-distance", "12.4", "--launch-height", "1e308"],
+            [*FIT_A, "--throw-distance", "12.4", "--launch-height", "1e308"],
             "--launch-height=1e+308 m is too large to compute",
         ),
         (
-            ["fit", "--sheet", "A", "--launch-speed", "9.4", "--launch-angle", "17.5"]
-            + ["--throw-distance", "1e308"],
+            [*FIT_A, "--throw-distance", "1e308"],
             "--throw-distance=1e+308 m is orders of magnitude beyond",
         ),
         (
-            ["fit", "--sheet", "A", "--launch-speed", "9.4", "--launch-angle", "17.5"]
-            + ["--throw-distance", "12.4", "--gravity", "1e-300"],
+            [*FIT_A, "--throw-distance", "12.4", "--gravity", "1e-300"],
             "--gravity=1e-300 m/s² puts the model's results orders of magnitude away",
         ),
         (
@@ -343,8 +344,7 @@ def _strict_json(text):
             "--speed-kmh=1e+308 is outside the allowed range (0, 2.5",
         ),
         (
-            ["speed", "--sheet", "A", "--throw-distance", "12", "--vehicle-mass", "1e308"]
-            + ["--samples", "100"],
+            [*SPEED_A, "--vehicle-mass", "1e308", "--samples", "100"],
             "--vehicle-mass=1e+308 kg is too large to compute",
         ),
         (["speed", "--sheet", "A", "--throw-distance", "12", "--seed", "-1"], "--seed: -1 is neg"),

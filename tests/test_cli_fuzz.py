@@ -74,10 +74,10 @@ BASES = (
     [],
     ["--sheet", "A"],
     ["--sheet", "B"],
-    ["--vehicle", "OneBox", "--pedestrian", "child6", "--speed-kmh", "50"]
-    + ["--restitution", "0.069", "--impulse-ratio", "0", "--ground-drag", "0.6"],
-    ["--vehicle", "average", "--pedestrian", "male50", "--speed-kmh", "40"]
-    + ["--restitution", "0.5", "--impulse-ratio", "0.3", "--ground-drag", "0.5"],
+    "--vehicle OneBox --pedestrian child6 --speed-kmh 50 --restitution 0.069 "
+    "--impulse-ratio 0 --ground-drag 0.6".split(),
+    "--vehicle average --pedestrian male50 --speed-kmh 40 --restitution 0.5 "
+    "--impulse-ratio 0.3 --ground-drag 0.5".split(),
 )
 SPEED_BASE = ["--vehicle", "average", "--pedestrian", "male50", "--restitution", "0:1"]
 SPEED_BASE += ["--impulse-ratio", "0.3", "--ground-drag", "0.4:0.6"]
@@ -129,8 +129,7 @@ def fit_argv():
 
 def speed_argv():
     extra = options(
-        tuple(o for o in CASE_OPTIONS if o not in ("--speed-kmh", "--gravity"))
-        + ("--launch-angle",),
+        (*(o for o in CASE_OPTIONS if o not in ("--speed-kmh", "--gravity")), "--launch-angle"),
         uncertain,
         max_size=2,
     )
