@@ -96,6 +96,9 @@ CASE_OPTIONS = (
 
 SHEETS = {"A": "appendix_a", "B": "appendix_b"}
 
+# Options that default to 0 when neither a sheet, a preset nor the command line gives them.
+DEFAULTS = {"contact_distance": 0.0, "uniform_distance": 0.0}
+
 
 class UsageError(Exception):
     """A bad command line; printed as one line, exit status 2."""
@@ -120,17 +123,33 @@ def add_case_options(
     p: argparse.ArgumentParser, *, skip: Sequence[str] = (), uncertain: bool = False
 ) -> None:
     g = p.add_argument_group("case (presets from data/; explicit options override them)")
-    g.add_argument("--vehicle", metavar="NAME", help="vehicle preset from data/vehicles.csv")
     g.add_argument(
-        "--pedestrian", metavar="NAME", help="pedestrian preset from data/pedestrians.csv"
+        "--vehicle",
+        metavar="NAME",
+        help="vehicle preset from data/vehicles.csv (case-insensitive; see pedthrow presets)",
+    )
+    g.add_argument(
+        "--pedestrian",
+        metavar="NAME",
+        help="pedestrian preset from data/pedestrians.csv (case-insensitive)",
     )
     g.add_argument(
         "--sheet", choices=sorted(SHEETS), help="all inputs of the paper's Appendix A or B"
     )
     kind, metavar = (distribution, "X|LOW:HIGH|...") if uncertain else (float, "X")
+    notes = {
+        **{dest: f" (default {value:g})" for dest, value in DEFAULTS.items()},
+        "vehicle_decel": " (needed only with x_L > 0 or for the vehicle's path to rest)",
+    }
     for dest, opt, _, _, unit, desc in CASE_OPTIONS:
         if dest not in skip:
-            g.add_argument(opt, dest=dest, type=kind, metavar=metavar, help=f"{desc} [{unit}]")
+            g.add_argument(
+                opt,
+                dest=dest,
+                type=kind,
+                metavar=metavar,
+                help=f"{desc} [{unit}]{notes.get(dest, '')}",
+            )
     g.add_argument(
         "--gravity",
         type=float,
@@ -140,9 +159,6 @@ def add_case_options(
     )
     p.add_argument("--json", action="store_true", help="print one JSON object (SI units)")
 
-
-# Options that default to 0 when neither a sheet, a preset nor the command line gives them.
-DEFAULTS = {"contact_distance": 0.0, "uniform_distance": 0.0}
 
 # A stand-in a_2 for a case with x_L = 0 and no --vehicle-decel: with no contact distance there
 # is no braking during contact (P_B = 0, contact_decel 0), so a_2 changes only the vehicle's
