@@ -56,3 +56,19 @@ def test_madymo_file_holds_only_the_one_published_triple():
         full[0]["launch_angle_deg"],
         full[0]["throw_distance_m"],
     ) == (table1["launch_speed_m_per_s"], table1["launch_angle_deg"], table1["throw_distance_m"])
+
+
+def test_preset_lookup_ignores_case_and_keeps_the_canonical_name():
+    assert vehicle("suv") is vehicle("SUV") and vehicle("onebox").name == "OneBox"
+    assert pedestrian("MALE50-TEXT").name == "male50-text"
+    assert vehicle("SUV-text") is not vehicle("SUV")
+
+
+def test_presets_without_values_are_marked_and_not_offered():
+    assert not vehicle("sedan").has_values and vehicle("sedan").provided == {}
+    assert vehicle("average").has_values
+    with pytest.raises(PresetError) as exc:
+        vehicle("bus")
+    usable = str(exc.value).split("presets with values: ")[1].split(" (")[0].split(", ")
+    assert usable == [n for n, p in vehicles().items() if p.has_values]
+    assert "sedan" not in usable
