@@ -416,3 +416,15 @@ def test_console_script_exit_status_and_no_traceback():
         [str(exe), "case", "--sheet", "B"], capture_output=True, text=True, check=True
     )
     assert "18.76" in ok.stdout
+
+
+def test_fit_needs_no_vehicle_decel_without_contact_distance(capsys):
+    """x_L = 0 (the default): a_2 changes nothing a fit reports, so it is not asked for."""
+    args = ["fit", "--vehicle", "average", "--pedestrian", "male50", "--speed-kmh", "40"]
+    args += ["--launch-speed", "9.0", "--launch-angle", "20", "--throw-distance", "12", "--json"]
+    code, without, err = run(capsys, *args)
+    assert code == 0, err
+    _, given, _ = run(capsys, *args, "--vehicle-decel", "0.3")
+    assert _strict_json(without) == _strict_json(given)
+    code, _, err = run(capsys, *args, "--contact-distance", "0.5")
+    assert code == 2 and "missing --vehicle-decel" in err
