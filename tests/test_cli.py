@@ -1,6 +1,7 @@
 """The pedthrow command line: sheets, JSON, presets and exit status 2 on bad input."""
 
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -389,7 +390,7 @@ def test_speed_without_any_solution_says_so(capsys):
     assert data["samples_without_solution"] == 300
     assert sum(data["reasons_without_solution"].values()) == 300
     code, out, _ = run(capsys, *args)
-    assert code == 0 and "nan" not in out.lower() and "inf" not in out.lower().replace("info", "")
+    assert code == 0 and not re.search(r"\b(nan|inf|infinity)\b", out, re.IGNORECASE)
     assert "none (no sample has a physical solution" in out
 
 
