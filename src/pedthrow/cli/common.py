@@ -536,7 +536,13 @@ def run_fit(launch_speed, launch_angle_deg, throw_distance, kw: dict):
     try:
         with np.errstate(all="ignore"):
             fit = fit_throw(launch_speed, launch_angle_deg, throw_distance, **kw)
-    except ParameterError:
+    except ParameterError as exc:
+        if exc.parameter in ("restitution", "impulse_ratio", "ground_drag"):  # found, not given
+            raise UsageError(
+                f"pedthrow: error: the targets are outside the model: the best fit needs "
+                f"{exc.parameter} = {exc.value:.4g}, outside {exc.allowed}"
+                + (f" ({exc.reason})" if exc.reason else "")
+            ) from None
         raise
     except (ValueError, FloatingPointError) as exc:  # scipy: residuals not finite, no bracket
         raise UsageError(_far_target(launch_speed, throw_distance, kw, one_line(exc))) from None

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import warnings
 
 import numpy as np
 
@@ -117,20 +118,24 @@ def run(args) -> int:
         print("  speed, km/h: none (no sample has a physical solution; reasons above)")
     f = result.formulas
     searle = (f["searle_min_kmh"], f["searle_max_kmh"])
+    friction = f["searle_friction"]
     print(
         f"  Type I, same throw distance: Toor-Araszewski {_kmh(f['toor_araszewski_kmh'])}; "
         + (
-            f"Searle {searle[0]:.1f} to {searle[1]:.1f} km/h "
+            f"Searle {_num(searle[0], 1)} to {_kmh(searle[1])} "
             if all(math.isfinite(x) for x in searle)
             else "Searle too large to compute "
         )
-        + f"(friction {f['searle_friction'][0]:.2f} to {f['searle_friction'][1]:.2f})"
+        + f"(friction {_num(friction[0], 2)} to {_num(friction[1], 2)})"
     )
     if result.draws and result.valid.sum() > 2:
         print(
             "  sensitivity (speed with each input at its 5th / 95th percentile, others at median):"
         )
-        for r in sensitivity(result).itertuples():
+        with warnings.catch_warnings():  # a constant input has no rank correlation (NaN, unused)
+            warnings.simplefilter("ignore", RuntimeWarning)
+            table = sensitivity(result)
+        for r in table.itertuples():
             if math.isfinite(r.swing_kmh):
                 print(
                     f"    {r.input:<18} {r.speed_kmh_at_low:7.1f} {r.speed_kmh_at_high:7.1f}  "
@@ -141,7 +146,10 @@ def run(args) -> int:
     return 0
 
 
+def _num(value: float, decimals: int) -> str:
+    """Fixed decimals for ordinary magnitudes, three significant digits for extreme ones."""
+    return f"{value:.{decimals}f}" if abs(value) < 1e7 else f"{value:.3g}"
+
+
 def _kmh(value: float) -> str:
-    if not math.isfinite(value):
-        return "too large to compute"
-    return f"{value:.1f} km/h" if abs(value) < 1e7 else f"{value:.3g} km/h"
+    return f"{_num(value, 1)} km/h" if math.isfinite(value) else "too large to compute"
