@@ -1,5 +1,12 @@
 """What every ``pedthrow`` command shares: the parser, the case options and their presets,
-and the one-line error that bad input gets (exit status 2, no traceback)."""
+and the one-line error that bad input gets (exit status 2, no traceback).
+
+A case is resolved from defaults, a sheet, presets and options (:func:`resolve`; every missing
+option in one line). Inputs the model accepts but floating-point arithmetic cannot carry
+(e.g. ``--launch-height 1e308``) are refused by :func:`run_case`, :func:`run_fit` and
+:func:`check_speed_inputs`, naming the option (:func:`overflow_error`); JSON goes out through
+:func:`dump_json`, which never writes NaN or Infinity.
+"""
 
 from __future__ import annotations
 
