@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import csv
 from dataclasses import dataclass
-from decimal import ROUND_DOWN, ROUND_HALF_UP, Decimal
+from decimal import ROUND_DOWN, ROUND_HALF_UP, Decimal, localcontext
 from functools import cache
 from pathlib import Path
 
@@ -57,6 +57,16 @@ class Preset:
     def get(self, key: str) -> float | None:
         return self.values[key]
 
+    @property
+    def provided(self) -> dict[str, float]:
+        """The values the paper prints for this preset (empty: a name without values)."""
+        return {k: v for k, v in self.values.items() if v is not None}
+
+    @property
+    def has_values(self) -> bool:
+        """False for a preset the paper only names (every value cell empty)."""
+        return bool(self.provided)
+
 
 @cache
 def _presets(filename: str) -> dict[str, Preset]:
@@ -64,6 +74,9 @@ def _presets(filename: str) -> dict[str, Preset]:
     for row in read_csv(DATA / filename):
         name, desc, source = row.pop("name"), row.pop("description"), row.pop("source")
         out[name] = Preset(name, desc, {k: _number(v) for k, v in row.items()}, source)
+    folded = [name.casefold() for name in out]
+    if len(set(folded)) != len(folded):  # the lookup ignores case, so names must differ in more
+        raise ValueError(f"{filename}: preset names differ only in case: {sorted(out)}")
     return out
 
 
@@ -78,18 +91,25 @@ def pedestrians() -> dict[str, Preset]:
 
 
 def _lookup(kind: str, table: dict[str, Preset], name: str) -> Preset:
-    if name not in table:
-        raise PresetError(f"unknown {kind} {name!r}; choose one of: {', '.join(table)}")
-    return table[name]
+    """The preset ``name``, ignoring case (``"suv"`` is ``"SUV"``); the canonical name is kept."""
+    found = {key.casefold(): preset for key, preset in table.items()}.get(str(name).casefold())
+    if found is None:
+        usable = [p.name for p in table.values() if p.has_values]
+        named = [p.name for p in table.values() if not p.has_values]
+        text = f"unknown {kind} {name!r}; presets with values: {', '.join(usable)}"
+        if named:
+            text += f" ({', '.join(named)}: named in the paper, no values printed)"
+        raise PresetError(text)
+    return found
 
 
 def vehicle(name: str) -> Preset:
-    """The vehicle preset ``name`` (see ``data/vehicles.csv``)."""
+    """The vehicle preset ``name``, case-insensitive (see ``data/vehicles.csv``)."""
     return _lookup("vehicle", vehicles(), name)
 
 
 def pedestrian(name: str) -> Preset:
-    """The pedestrian preset ``name`` (see ``data/pedestrians.csv``)."""
+    """The pedestrian preset ``name``, case-insensitive (see ``data/pedestrians.csv``)."""
     return _lookup("pedestrian", pedestrians(), name)
 
 
@@ -110,7 +130,9 @@ def round_printed(value: float, decimals: int) -> str:
     Negative zero prints as ``0.00``.
     """
     q = Decimal(1).scaleb(-decimals)
-    text = str(Decimal(repr(float(value))).quantize(q, rounding=ROUND_HALF_UP))
+    with localcontext() as ctx:  # enough digits for any finite float (up to 1.8e308)
+        ctx.prec = 330 + decimals
+        text = str(Decimal(repr(float(value))).quantize(q, rounding=ROUND_HALF_UP))
     if text.startswith("-") and Decimal(text) == 0:
         text = text[1:]
     return text

@@ -42,6 +42,7 @@ from .impact import (
     _impact,
     _launch,
     _normal_impulse,
+    check_energy,
     check_impact_inputs,
     check_representable,
 )
@@ -363,6 +364,7 @@ def throw(
         gravity,
         contact_decel,
     )
+    check_energy(gamma, e, mu)  # first: a huge μ would overflow below and blame x_L
     conv = check_vehicle_convention(vehicle_convention)
     res = _throw(
         v_c, m_c, m_p, gamma, e, mu, f_p, h, a_2, x_l, s_1, g, f_c, vehicle_convention=conv

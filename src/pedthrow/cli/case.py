@@ -2,16 +2,18 @@
 
 from __future__ import annotations
 
-import json
+import sys
 
-from ..sheet import sheet_values
-from ..throw import throw
+from ..sheet import VEHICLE_DECEL_ROWS, sheet_values
 from .common import (
     add_case_options,
     add_vehicle_convention_option,
+    critical_warning,
+    dump_json,
     input_values,
     print_sheet,
-    resolve_case,
+    resolve,
+    run_case,
 )
 
 
@@ -23,15 +25,28 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    kw = resolve_case(args)
-    result = throw(**kw, vehicle_convention=args.vehicle_convention)
+    case = resolve(args)
+    omit = () if case.has_vehicle_decel else VEHICLE_DECEL_ROWS
+    result = run_case(case.model_kwargs(), omit, vehicle_convention=args.vehicle_convention)
+    warnings = critical_warning(case.kw["impulse_ratio"], float(result.critical_impulse_ratio))
+    notes = case.notes()
     if args.json:
-        out = sheet_values(result)
-        out["inputs"] = input_values(kw)
+        out = {k: (None if k in omit else v) for k, v in sheet_values(result).items()}
+        out["inputs"] = input_values(case.kw)
+        out["warnings"] = warnings
+        out["notes"] = notes
         out["vehicle_convention"] = args.vehicle_convention
-        print(json.dumps(out, indent=2))
+        text = dump_json(out)
+    for w in warnings:
+        print(f"pedthrow: warning: {w}", file=sys.stderr)
+    if args.json:
+        print(text)
     else:
-        print_sheet(kw, result)
+        print_sheet(case.kw, result, sources=case.sources, omit=omit)
+        for line in warnings:
+            print(f"  warning: {line}")
+        for line in notes:
+            print(f"  note: {line}")
         if args.vehicle_convention == "sheet":
             print(
                 "  (vehicle rows v'c0, s2, sveh, tc1, tc, d under the sheet's convention, "

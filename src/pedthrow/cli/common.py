@@ -1,20 +1,34 @@
 """What every ``pedthrow`` command shares: the parser, the case options and their presets,
-and the one-line error that bad input gets (exit status 2, no traceback)."""
+and the one-line error that bad input gets (exit status 2, no traceback).
+
+A case is resolved from defaults, a sheet, presets and options (:func:`resolve`; every missing
+option in one line). Inputs the model accepts but floating-point arithmetic cannot carry
+(e.g. ``--launch-height 1e308``) are refused by :func:`run_case`, :func:`run_fit` and
+:func:`check_speed_inputs`, naming the option (:func:`overflow_error`); JSON goes out through
+:func:`dump_json`, which never writes NaN or Infinity.
+"""
 
 from __future__ import annotations
 
 import argparse
+import json
 import math
 from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
 
 from .._validate import ParameterError, check
 from ..data import pedestrian, sheet, vehicle
-from ..sheet import inputs_from_sheet, outputs
+from ..sheet import EXTRA_ROWS, OUTPUT_ROWS, inputs_from_sheet, outputs
+from ..throw import throw
 
 KMH = 3.6  # km/h per m/s
 
 # Model parameter -> CLI option, for error messages.
 OPTION_OF = {
+    "speed_kmh": "--speed-kmh",
+    "bonnet_angle": "--bonnet-angle",
     "vehicle_speed": "--speed-kmh",
     "vehicle_mass": "--vehicle-mass",
     "pedestrian_mass": "--pedestrian-mass",
@@ -89,6 +103,9 @@ CASE_OPTIONS = (
 
 SHEETS = {"A": "appendix_a", "B": "appendix_b"}
 
+# Options that default to 0 when neither a sheet, a preset nor the command line gives them.
+DEFAULTS = {"contact_distance": 0.0, "uniform_distance": 0.0}
+
 
 class UsageError(Exception):
     """A bad command line; printed as one line, exit status 2."""
@@ -113,17 +130,33 @@ def add_case_options(
     p: argparse.ArgumentParser, *, skip: Sequence[str] = (), uncertain: bool = False
 ) -> None:
     g = p.add_argument_group("case (presets from data/; explicit options override them)")
-    g.add_argument("--vehicle", metavar="NAME", help="vehicle preset from data/vehicles.csv")
     g.add_argument(
-        "--pedestrian", metavar="NAME", help="pedestrian preset from data/pedestrians.csv"
+        "--vehicle",
+        metavar="NAME",
+        help="vehicle preset from data/vehicles.csv (case-insensitive; see pedthrow presets)",
+    )
+    g.add_argument(
+        "--pedestrian",
+        metavar="NAME",
+        help="pedestrian preset from data/pedestrians.csv (case-insensitive)",
     )
     g.add_argument(
         "--sheet", choices=sorted(SHEETS), help="all inputs of the paper's Appendix A or B"
     )
     kind, metavar = (distribution, "X|LOW:HIGH|...") if uncertain else (float, "X")
+    notes = {
+        **{dest: f" (default {value:g})" for dest, value in DEFAULTS.items()},
+        "vehicle_decel": " (needed only with x_L > 0 or for the vehicle's path to rest)",
+    }
     for dest, opt, _, _, unit, desc in CASE_OPTIONS:
         if dest not in skip:
-            g.add_argument(opt, dest=dest, type=kind, metavar=metavar, help=f"{desc} [{unit}]")
+            g.add_argument(
+                opt,
+                dest=dest,
+                type=kind,
+                metavar=metavar,
+                help=f"{desc} [{unit}]{notes.get(dest, '')}",
+            )
     g.add_argument(
         "--gravity",
         type=float,
@@ -148,42 +181,108 @@ def add_vehicle_convention_option(p: argparse.ArgumentParser) -> None:
     )
 
 
-def resolve_case(args, *, not_needed: Sequence[str] = ()) -> dict[str, float]:
-    """Merge sheet, presets and explicit options into :func:`throw` keyword arguments.
+# A stand-in a_2 for a case with x_L = 0 and no --vehicle-decel: with no contact distance there
+# is no braking during contact (P_B = 0, contact_decel 0), so a_2 changes only the vehicle's
+# rows (pedthrow.sheet.VEHICLE_DECEL_ROWS), which are then never shown. tests/test_cli.py checks
+# that the pedestrian's rows do not depend on it.
+STAND_IN_DECEL = 1.0
 
-    Later sources win: a ``--sheet`` first, then the presets, then explicit options.
-    Options listed in ``not_needed`` may stay unset (e.g. the parameters a fit finds).
+
+@dataclass
+class Resolved:
+    """A case from the command line: ``kw`` for :func:`throw`, where each value came from.
+
+    ``sources`` maps each option's destination to ``"user"``, ``"sheet A"``,
+    ``"preset SUV"`` or ``"default"``. ``vehicle_decel`` is absent from ``kw`` when it was
+    not given and the result asked for does not need it (see :func:`model_kwargs`).
     """
-    values: dict[str, float | None] = {dest: None for dest, *_ in CASE_OPTIONS}
+
+    kw: dict
+    sources: dict[str, str]
+
+    @property
+    def has_vehicle_decel(self) -> bool:
+        return "vehicle_decel" in self.kw
+
+    def model_kwargs(self) -> dict:
+        """``kw`` with the stand-in a_2 (and no braking during contact) when a_2 is absent."""
+        if self.has_vehicle_decel:
+            return dict(self.kw)
+        return {**self.kw, "vehicle_decel": STAND_IN_DECEL, "contact_decel": 0.0}
+
+    def notes(self) -> list[str]:
+        """What the output should say about values the user did not give."""
+        out = [
+            f"{OPTION_OF[d]} not given: {self.kw[KWARG_OF[d]]:g} m assumed (the default)"
+            for d, src in self.sources.items()
+            if src == "default"
+        ]
+        if not self.has_vehicle_decel:
+            out.append(
+                "--vehicle-decel not given: the vehicle's travel to rest (s2, sveh, tc, d) is "
+                "not computed (x_L = 0, so there is no braking during contact)"
+            )
+        return out
+
+
+def _may_be_positive(value) -> bool:
+    """True if a value (a number or an uncertain Distribution) can exceed zero."""
+    if hasattr(value, "kind"):  # a Distribution of pedthrow speed
+        return value.kind == "normal" or value.params[-1] > 0
+    return value > 0
+
+
+def resolve(args, *, not_needed: Sequence[str] = (), need_vehicle_decel: bool = False) -> Resolved:
+    """Merge sheet, presets, defaults and explicit options into :func:`throw` keywords.
+
+    Later sources win: defaults (x_L = s_1 = 0), a ``--sheet``, the presets, then explicit
+    options. Only the options the command offers are taken (``pedthrow speed`` has no
+    ``--speed-kmh``: the sheet's speed is what it solves for). ``not_needed`` may stay unset
+    (e.g. the parameters a fit finds). ``--vehicle-decel`` is required only where it changes
+    the result: braking during contact (``f_c = a_2``) when ``x_L > 0``, or when the caller
+    says so (``need_vehicle_decel``, e.g. a measured vehicle travel). Every missing option is
+    reported in one line.
+    """
+    offered = [d for d, *_ in CASE_OPTIONS if hasattr(args, d)]
+    values: dict = {dest: None for dest, *_ in CASE_OPTIONS}
+    sources: dict[str, str] = {}
+    for dest, value in DEFAULTS.items():
+        if dest in offered:
+            values[dest], sources[dest] = value, "default"
     values["gravity"] = 9.81
     if args.sheet:
         kw = inputs_from_sheet(sheet(SHEETS[args.sheet]))
-        values.update({dest: kw[KWARG_OF[dest]] for dest in KWARG_OF if KWARG_OF[dest] in kw})
-        values["speed_kmh"] = kw["vehicle_speed"] * KMH
-        values["bonnet_angle"] = math.degrees(kw["impact_angle"])
+        from_sheet = {dest: kw[KWARG_OF[dest]] for dest in KWARG_OF}
+        from_sheet["speed_kmh"] = kw["vehicle_speed"] * KMH
+        from_sheet["bonnet_angle"] = math.degrees(kw["impact_angle"])
+        for dest in offered:
+            values[dest], sources[dest] = from_sheet[dest], f"sheet {args.sheet}"
         values["gravity"] = kw["gravity"]
     presets = {
         "vehicle": vehicle(args.vehicle) if args.vehicle else None,
         "pedestrian": pedestrian(args.pedestrian) if args.pedestrian else None,
     }
     for dest, _, source, column, _, _ in CASE_OPTIONS:
-        preset = presets.get(source)
-        if preset is not None and preset.get(column) is not None:
-            values[dest] = preset.get(column)
-        if getattr(args, dest, None) is not None:
-            values[dest] = getattr(args, dest)
-    if args.gravity is not None:
-        values["gravity"] = args.gravity
-    for dest, opt, source, column, _, _ in CASE_OPTIONS:
-        if values[dest] is not None or dest in not_needed:
+        if dest not in offered:
             continue
         preset = presets.get(source)
-        if preset is not None:
-            raise UsageError(
-                f"pedthrow: error: {opt} is required: {source} preset {preset.name!r} has no "
-                f"{column} (the paper does not print it)"
-            )
-        raise UsageError(f"pedthrow: error: {opt} is required (or a preset that provides it)")
+        if preset is not None and preset.get(column) is not None:
+            values[dest], sources[dest] = preset.get(column), f"preset {preset.name}"
+        if getattr(args, dest) is not None:
+            values[dest], sources[dest] = getattr(args, dest), "user"
+    if args.gravity is not None:
+        values["gravity"] = args.gravity
+    x_l = values["contact_distance"]
+    decel_needed = need_vehicle_decel or (x_l is not None and _may_be_positive(x_l))
+    missing = [
+        dest
+        for dest in offered
+        if values[dest] is None
+        and dest not in not_needed
+        and (dest != "vehicle_decel" or decel_needed)
+    ]
+    if missing:
+        raise UsageError(_missing_message(missing, presets, need_vehicle_decel))
     kw = {KWARG_OF[d]: values[d] for d in KWARG_OF if values[d] is not None}
     if values["speed_kmh"] is not None:
         check("--speed-kmh", values["speed_kmh"], 0, lower_closed=False, unit="km/h")
@@ -191,11 +290,49 @@ def resolve_case(args, *, not_needed: Sequence[str] = ()) -> dict[str, float]:
     angle = values["bonnet_angle"]
     if hasattr(angle, "scaled"):  # an uncertain angle (pedthrow speed), checked by reconstruct
         kw["impact_angle"] = angle.scaled(math.pi / 180)
-    else:
+    elif angle is not None:
         check("--bonnet-angle", angle, 0, 90, upper_closed=False, unit="deg")
         kw["impact_angle"] = math.radians(angle)
     kw["gravity"] = values["gravity"]
-    return kw
+    return Resolved(kw, sources)
+
+
+def _missing_message(missing, presets, need_vehicle_decel) -> str:
+    """One line naming every missing option, and why a given preset did not supply it."""
+    shown = []
+    for dest in missing:
+        opt = OPTION_OF[dest]
+        if dest == "vehicle_decel":
+            opt += (
+                " (a measured vehicle travel needs a_2)"
+                if need_vehicle_decel
+                else " (braking during contact, f_c = a_2, since --contact-distance > 0)"
+            )
+        shown.append(opt)
+    hints = []
+    columns = {dest: (source, column) for dest, _, source, column, _, _ in CASE_OPTIONS}
+    for kind, preset in presets.items():
+        lacking = [OPTION_OF[d] for d in missing if columns[d][0] == kind]
+        if preset is None or not lacking:
+            continue
+        if not preset.has_values:
+            hints.append(f"{kind} preset {preset.name!r} is named in the paper without values")
+        else:
+            hints.append(f"{kind} preset {preset.name!r} has no {', '.join(lacking)}")
+    from_presets = any(columns[d][0] for d in missing)
+    if from_presets and not all(presets.values()):
+        hints.append("a --vehicle/--pedestrian preset can supply some")
+    text = f"pedthrow: error: missing {', '.join(shown)}"
+    if hints:
+        text += "; " + "; ".join(hints)
+    if from_presets:
+        text += " (pedthrow presets lists what each preset provides)"
+    return text
+
+
+def resolve_case(args, *, not_needed: Sequence[str] = ()) -> dict:
+    """:func:`resolve`'s keyword arguments, with the stand-in a_2 where a_2 is not needed."""
+    return resolve(args, not_needed=not_needed).model_kwargs()
 
 
 # CLI destination -> keyword of pedthrow.throw.throw (speed and angle are converted).
@@ -229,26 +366,319 @@ INPUT_ROWS = (
 )
 
 
-def input_values(kw: dict[str, float]) -> dict[str, float]:
-    shown = dict(kw)
+def input_values(kw: dict) -> dict:
+    """The inputs of a case as the JSON shows them (SI, plus km/h and degrees).
+
+    ``kw`` is :attr:`Resolved.kw` (no stand-in): an a_2 that was not given is ``None``.
+    """
+    shown = {"vehicle_decel": None, **kw}
     shown["speed_kmh"] = kw["vehicle_speed"] * KMH
     shown["impact_angle_deg"] = math.degrees(kw["impact_angle"])
     return shown
 
 
-def print_sheet(kw: dict[str, float], result) -> None:
+def print_sheet(kw: dict, result, *, sources=None, omit: Sequence[str] = ()) -> None:
+    """The Appendix-style sheet; rows in ``omit`` are left out and the output says so."""
     from ..data import round_printed
 
+    sources = sources or {}
     shown = input_values(kw)
     print(
         "Analysis of Pedestrian Throw Distance from Initial Conditions (enhanced Han-Brach model)"
     )
     print("INPUT INFORMATION (KNOWNS):")
     for key, sym, unit, desc, dec in INPUT_ROWS:
-        print(f"  {sym:<9}{round_printed(shown[key], dec):>10}  {unit:<5} {desc}")
+        if shown[key] is None:
+            print(f"  {sym:<9}{'—':>10}  {unit:<5} {desc} (not given)")
+            continue
+        flag = " (default)" if sources.get(key) == "default" else ""
+        print(f"  {sym:<9}{round_printed(shown[key], dec):>10}  {unit:<5} {desc}{flag}")
     print("OUTPUT INFORMATION (UNKNOWNS):")
     for row, text in outputs(result):
-        print(f"  {row.symbol:<9}{text:>10}  {row.unit:<5} {row.description}")
+        if row.key not in omit:
+            print(f"  {row.symbol:<9}{text:>10}  {row.unit:<5} {row.description}")
+
+
+def not_finite(values: dict) -> list[str]:
+    """Keys of ``values`` whose value is a number that is not finite (NaN or ±inf)."""
+    return [
+        k
+        for k, v in values.items()
+        if isinstance(v, float | int) and not isinstance(v, bool) and not math.isfinite(v)
+    ]
+
+
+def dump_json(obj) -> str:
+    """``obj`` as JSON; a NaN or infinity (not valid JSON) is an error, never printed."""
+    try:
+        return json.dumps(obj, indent=2, allow_nan=False)
+    except ValueError:
+        raise UsageError(
+            "pedthrow: error: a result is not a finite number for these inputs"
+        ) from None
+
+
+# Inputs of throw(): (keyword, option, option unit, factor from SI to the option's unit).
+_BLAMED = (
+    ("vehicle_speed", "--speed-kmh", "km/h", KMH),
+    ("vehicle_mass", "--vehicle-mass", "kg", 1.0),
+    ("pedestrian_mass", "--pedestrian-mass", "kg", 1.0),
+    ("impact_angle", "--bonnet-angle", "deg", 180 / math.pi),
+    ("restitution", "--restitution", "", 1.0),
+    ("impulse_ratio", "--impulse-ratio", "", 1.0),
+    ("ground_drag", "--ground-drag", "", 1.0),
+    ("launch_height", "--launch-height", "m", 1.0),
+    ("vehicle_decel", "--vehicle-decel", "g", 1.0),
+    ("contact_distance", "--contact-distance", "m", 1.0),
+    ("uniform_distance", "--uniform-distance", "m", 1.0),
+    ("gravity", "--gravity", "m/s²", 1.0),
+)
+
+
+def computes(model, kw: dict, *, refusal: bool = True) -> bool:
+    """True unless ``model(**kw)``'s arithmetic overflows or it returns a non-finite number.
+
+    Overflow, 0/0 and ∞-∞ count as not computing (underflow to 0 is fine). A refusal by the
+    model (:class:`ParameterError`) returns ``refusal``: True where a refusal is a statement
+    about the case that the command reports itself, False where only a case that computes
+    will do (a trial value in :func:`overflow_error`).
+    """
+    try:
+        with np.errstate(over="raise", invalid="raise", divide="raise", under="ignore"):
+            values = model(**kw)
+    except (FloatingPointError, OverflowError, ZeroDivisionError):
+        return False
+    except ParameterError:
+        return refusal
+    return all(np.all(np.isfinite(np.asarray(v, dtype=float))) for v in values)
+
+
+def overflow_error(model, kw: dict, what: str, exclude: Sequence[str] = ()) -> UsageError:
+    """The one-line error for inputs the arithmetic cannot carry, blaming the right option.
+
+    Each given input in turn is replaced by its Appendix A value: the input whose
+    replacement alone makes ``model`` compute (the most extreme, if several do) is blamed,
+    and the value up to (or down to) which the case computes with the other inputs as
+    given is found by bisection (geometric: the values span hundreds of decades).
+    """
+    reference = inputs_from_sheet(sheet("appendix_a"))
+    fixes = []
+    for key, opt, unit, factor in _BLAMED:
+        value = kw.get(key)
+        ref = reference[key]
+        if key in exclude or value is None or np.ndim(value) or value == ref:
+            continue
+        if computes(model, {**kw, key: ref}, refusal=False):
+            spread = abs(math.log(value) - math.log(ref)) if value > 0 and ref > 0 else math.inf
+            fixes.append((spread, key, opt, unit, factor, float(value), ref))
+    if not fixes:
+        return UsageError(
+            f"pedthrow: error: these inputs are beyond what floating-point arithmetic can "
+            f"carry ({what}); no single option is to blame"
+        )
+    _, key, opt, unit, factor, bad, good = max(fixes, key=lambda f: f[0])
+    u = f" {unit}" if unit else ""
+    text = f"pedthrow: error: {opt}={bad * factor:g}{u} is too {'large' if bad > good else 'small'}"
+    text += f" to compute ({what})"
+    if good > 0 and bad > 0:
+        lo, hi = math.log(good), math.log(bad)  # lo computes, hi does not
+        for _ in range(80):
+            mid = 0.5 * (lo + hi)
+            if computes(model, {**kw, key: math.exp(mid)}, refusal=False):
+                lo = mid
+            else:
+                hi = mid
+        limit = math.exp(lo) * factor
+        text += (
+            f"; with the other inputs as given it computes "
+            f"{'up to' if bad > good else 'down to'} about {limit:.3g}{u}"
+        )
+    return UsageError(text)
+
+
+def case_model(omit: Sequence[str] = (), **fixed):
+    """The sheet rows of :func:`throw` (less ``omit``), for :func:`computes`; ``fixed`` are
+    further keywords of :func:`throw` that are not numbers (``vehicle_convention``)."""
+
+    def model(**kw):
+        r = throw(**kw, **fixed)
+        return [getattr(r, row.key) for row in OUTPUT_ROWS + EXTRA_ROWS if row.key not in omit]
+
+    return model
+
+
+def run_case(kw: dict, omit: Sequence[str] = (), **fixed):
+    """:func:`throw` for one case, refusing (one line) inputs whose results are not finite.
+
+    A model refusal (:class:`ParameterError`) passes through as it is; overflow in the
+    arithmetic (checked, so a NaN never reaches a range check and blames the wrong input)
+    becomes :func:`overflow_error`.
+    """
+    model = case_model(omit, **fixed)
+    try:
+        with np.errstate(over="raise", invalid="raise", divide="raise", under="ignore"):
+            values = model(**kw)
+    except FloatingPointError:
+        raise overflow_error(model, kw, "the arithmetic overflows") from None
+    if not all(np.all(np.isfinite(v)) for v in values):
+        raise overflow_error(model, kw, "a result is not a finite number")
+    return throw(**kw, **fixed)
+
+
+def fit_probe(**kw):
+    """The forward model over the corners of a fit's search box (e in {0, 1}, μ = 0, f_p in
+    {1e-3, 1}), for :func:`computes`: inputs that overflow here make the fit's residuals
+    non-finite."""
+    r = throw(
+        **kw,
+        restitution=np.array([0.0, 1.0, 0.0, 1.0]),
+        impulse_ratio=0.0,
+        ground_drag=np.array([1e-3, 1e-3, 1.0, 1.0]),
+    )
+    return [r.launch_speed, r.launch_angle, r.throw_distance, r.critical_impulse_ratio]
+
+
+def run_fit(launch_speed, launch_angle_deg, throw_distance, kw: dict):
+    """:func:`pedthrow.fit.fit_throw`, refusing (one line) inputs it cannot compute.
+
+    Inputs that overflow the forward model are blamed up front (:func:`overflow_error`); a
+    fit whose outputs are still not finite is refused rather than printed.
+    """
+    from ..fit import fit_throw
+
+    for name, value in (
+        ("--launch-speed", launch_speed),
+        ("--launch-angle", launch_angle_deg),
+        ("--throw-distance", throw_distance),
+    ):
+        if not math.isfinite(value):
+            raise UsageError(f"pedthrow: error: {name}={value:g} is not a finite number")
+    if not computes(fit_probe, kw):
+        raise overflow_error(fit_probe, kw, "the fit's residuals would not be finite")
+    try:
+        with np.errstate(all="ignore"):
+            fit = fit_throw(launch_speed, launch_angle_deg, throw_distance, **kw)
+    except ParameterError as exc:
+        if exc.parameter in ("restitution", "impulse_ratio", "ground_drag"):  # found, not given
+            raise UsageError(
+                f"pedthrow: error: the targets are outside the model: the best fit needs "
+                f"{exc.parameter} = {exc.value:.4g}, outside {exc.allowed}"
+                + (f" ({exc.reason})" if exc.reason else "")
+            ) from None
+        raise
+    except (ValueError, FloatingPointError) as exc:  # scipy: residuals not finite, no bracket
+        raise UsageError(_far_target(launch_speed, throw_distance, kw, one_line(exc))) from None
+    out = fit.as_dict()
+    if not_finite(out) or not all(math.isfinite(r) for r in out["residuals"]):
+        raise UsageError(_far_target(launch_speed, throw_distance, kw, "residuals overflow"))
+    return fit
+
+
+def _far_target(launch_speed, throw_distance, kw, detail) -> str:
+    """The one-line refusal of a fit that failed, naming the most likely cause.
+
+    :func:`fit_probe` gives the launch speed and throw distance at corners of the search
+    box, a rough measure of the model's scale (μ > 0 reaches further). When a target is a
+    thousand times outside it, the input whose Appendix A value alone brings the target
+    within that factor is blamed (e.g. a tiny ``--gravity``); if none does, the target is.
+    """
+
+    def gap(trial) -> float:  # how far (as a factor) the targets lie outside the probe's scale
+        try:
+            with np.errstate(all="ignore"):
+                probe = fit_probe(**trial)
+        except ParameterError:
+            return math.inf
+        far = 1.0
+        for target, got in ((launch_speed, probe[0]), (throw_distance, probe[2])):
+            lo, hi = float(np.min(got)), float(np.max(got))
+            if not (target > 0 and lo > 0 and math.isfinite(hi)):
+                return math.inf
+            far = max(far, target / hi, lo / target)
+        return far
+
+    text = "pedthrow: error: the fit cannot be computed for these inputs"
+    if gap(kw) > 1e3:
+        reference = inputs_from_sheet(sheet("appendix_a"))
+        fixes = [
+            (gap({**kw, key: reference[key]}), opt, unit, factor, kw[key])
+            for key, opt, unit, factor in _BLAMED
+            if key in kw and not np.ndim(kw[key]) and kw[key] != reference[key]
+        ]
+        best = min(fixes, default=None)
+        if best is not None and best[0] <= 1e3:
+            _, opt, unit, factor, value = best
+            u = f" {unit}" if unit else ""
+            text = (
+                f"pedthrow: error: {opt}={value * factor:g}{u} puts the model's results orders "
+                "of magnitude away from the targets, so the fit cannot be computed"
+            )
+        else:
+            text = (
+                "pedthrow: error: --launch-speed or --throw-distance is orders of magnitude "
+                "beyond what the model gives for these inputs, so the fit cannot be computed"
+            )
+            for name, unit, target, idx in (
+                ("--launch-speed", "m/s", launch_speed, 0),
+                ("--throw-distance", "m", throw_distance, 2),
+            ):
+                with np.errstate(all="ignore"):
+                    try:
+                        got = fit_probe(**kw)[idx]
+                    except ParameterError:
+                        break
+                lo, hi = float(np.min(got)), float(np.max(got))
+                if target > 0 and lo > 0 and max(target / hi, lo / target) > 1e3:
+                    text = (
+                        f"pedthrow: error: {name}={target:g} {unit} is orders of magnitude beyond "
+                        f"what the model gives for these inputs (about {lo:.1g} to {hi:.1g} "
+                        f"{unit}), so the fit cannot be computed"
+                    )
+                    break
+    return f"{text} ({detail})"
+
+
+def nonnegative_int(text: str) -> int:
+    """argparse type of a count or seed: an integer >= 0."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"invalid integer value: {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"{value} is negative; give an integer >= 0")
+    return value
+
+
+def check_speed_inputs(kw: dict, speeds, omit: Sequence[str] = ()) -> None:
+    """Refuse (one line, the option blamed) ``pedthrow speed`` inputs that overflow the model.
+
+    The forward model is run at each end of the speed search (``speeds``, m/s) with every
+    uncertain input at the low ends of its distribution, then at the high ends (a normal at
+    its mean). A refusal by the model itself is left to the reconstruction, which counts it.
+    """
+    model = case_model(omit)
+    fixed = {k: v for k, v in kw.items() if k != "launch_angle"}
+    for end in (0, -1):
+        trial = {
+            k: (v.params[0] if v.kind == "normal" else v.params[end]) if hasattr(v, "kind") else v
+            for k, v in fixed.items()
+        }
+        for v_c in sorted(speeds, reverse=True):  # fastest first: no stop during contact
+            trial["vehicle_speed"] = v_c
+            if not computes(model, trial):
+                raise overflow_error(
+                    model, trial, "the model overflows", exclude=("vehicle_speed",)
+                )
+
+
+def critical_warning(mu: float, mu_c: float) -> list[str]:
+    """The μ > μ_c warning of ``pedthrow case``, as ``fit`` reports it (empty if μ <= μ_c)."""
+    if mu <= mu_c + 1e-12:  # the tolerance of pedthrow.fit's below_critical
+        return []
+    return [
+        f"impulse ratio μ = {mu:.3g} is above the critical ratio μ_c = {mu_c:.3g}: tangential "
+        "sliding reverses before separation (every MADYMO fit in the paper has μ <= μ_c)"
+    ]
 
 
 def one_line(exc: Exception) -> str:
