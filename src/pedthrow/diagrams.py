@@ -36,7 +36,9 @@ def _scalar(x) -> float:
     return float(value.reshape(()))
 
 
-def _arrow(ax, tail, vector, colour, *, lw=2.0, ls="-", label=None, text_offset=(0.0, 0.0)):
+def _arrow(
+    ax, tail, vector, colour, *, lw=2.0, ls="-", label=None, text_offset=(0.0, 0.0), ha=None
+):
     tail = np.asarray(tail, float)
     tip = tail + np.asarray(vector, float)
     ax.annotate(
@@ -52,7 +54,7 @@ def _arrow(ax, tail, vector, colour, *, lw=2.0, ls="-", label=None, text_offset=
             label,
             color=colour,
             fontsize=9,
-            ha="left" if vector[0] >= 0 else "right",
+            ha=ha or ("left" if vector[0] >= 0 else "right"),
             va="bottom" if vector[1] >= 0 else "top",
         )
 
@@ -108,17 +110,54 @@ def draw_impulses(ax, impact, *, reference=None, scale=None, title=None) -> pd.D
     body = np.array([a, b, b - 0.35 * n, a - 0.35 * n])
     ax.fill(body[:, 0], body[:, 1], color="0.88", zorder=0)
     ax.plot([a[0], b[0]], [a[1], b[1]], color="0.3", lw=1.5)
-    ax.text(*(a - 0.18 * n), "vehicle", color="0.35", fontsize=9, ha="center")
-    ax.plot([-0.2, 1.4], [0, 0], color="0.6", lw=0.8, ls=":")  # the horizontal
-    _arrow(ax, (0, 0), 0.45 * n, _COLOURS["n"], lw=1.2, label="n")
-    _arrow(ax, (0, 0), 0.45 * t, _COLOURS["t"], lw=1.2, label="t")
-    _arrow(ax, (0, 0), k * p_n * n, _COLOURS["n"], label=f"$P_n$ = {p_n:.0f} N s")
-    if p_t > 0:
-        _arrow(ax, k * p_n * n, k * p_t * t, _COLOURS["t"], ls="--", label=r"$P_t = \mu P_n$")
-    _arrow(ax, (0, 0), k * p_vec, _COLOURS["P"], lw=2.6, label=f"P = {p_mag:.0f} N s")
-    _arc(ax, 0.32, theta, gamma, _COLOURS["P"], rf"atan μ = {np.degrees(gamma - theta):.1f}°")
-    _arc(ax, 0.62, 0.0, theta, "0.2", f"θ = {np.degrees(theta):.1f}°", where=0.6)
-    _arc(ax, 0.9, gamma, np.pi / 2, "0.45", f"γ = {np.degrees(gamma):.1f}°", where=0.5)
+    ax.text(*(0.55 * b - 0.2 * n), "vehicle", color="0.35", fontsize=9, ha="center", va="center")
+    ax.plot([0, 1.3], [0, 0], color="0.6", lw=0.8, ls=":")  # the horizontal
+    ax.plot([0, 0], [0, 0.8], color="0.6", lw=0.8, ls=":")  # the vertical
+    # The unit vectors n and t, drawn up the surface so as not to hide the impulses.
+    base = -0.75 * t
+    _arrow(ax, base, 0.3 * n, _COLOURS["n"], lw=1.0, label="n")
+    _arrow(ax, base, 0.3 * t, _COLOURS["t"], lw=1.0, label="t")
+    # The impulses on the pedestrian: P_n along n, P_t = μ P_n along t, and their resultant.
+    single = p_t <= 0  # no tangential impulse: the resultant is P_n
+    _arrow(
+        ax,
+        (0, 0),
+        k * p_n * n,
+        _COLOURS["n"],
+        label=None if single else f"$P_n$ = {p_n:.0f} N s ",
+        ha="right",
+    )
+    if not single:
+        _arrow(ax, k * p_n * n, k * p_t * t, _COLOURS["t"], ls="--")
+        mid = k * p_n * n + 0.5 * k * p_t * t + 0.06 * n
+        ax.text(*mid, "$P_t$ = μ $P_n$", color=_COLOURS["t"], fontsize=9, ha="left", va="bottom")
+    _arrow(
+        ax,
+        (0, 0),
+        k * p_vec,
+        _COLOURS["P"],
+        lw=2.6,
+        label=(f"P = $P_n$ = {p_mag:.0f} N s" if single else f"P = {p_mag:.0f} N s"),
+        text_offset=(0.0, -0.08),
+    )
+    # The angles: γ between the vertical and the surface, atan μ between n and P, θ above
+    # the horizontal; θ = γ − atan μ because n is at γ above the horizontal.
+    up = np.pi / 2
+    _arc(ax, 0.32, up, up + gamma, "0.45", "γ", where=0.5)
+    _arc(ax, 0.36, theta, gamma, _COLOURS["P"], "atan μ", where=0.5)
+    _arc(ax, 0.62, 0.0, theta, "0.2", "θ", where=0.5)
+    ax.text(
+        0.98,
+        0.02,
+        f"γ = {np.degrees(gamma):.1f}°  (surface from the vertical)\n"
+        f"atan μ = {np.degrees(gamma - theta):.1f}°  (P from the normal)\n"
+        f"θ = γ − atan μ = {np.degrees(theta):.1f}°  (the launch)",
+        transform=ax.transAxes,
+        ha="right",
+        va="bottom",
+        fontsize=8.5,
+        color="0.15",
+    )
     rows = [
         {"vector": "n (unit)", "x": n[0], "y": n[1], "magnitude": 1.0, "unit": "-"},
         {"vector": "t (unit)", "x": t[0], "y": t[1], "magnitude": 1.0, "unit": "-"},
@@ -134,7 +173,7 @@ def draw_impulses(ax, impact, *, reference=None, scale=None, title=None) -> pd.D
         r_vec = rp_n * np.array([np.cos(r_gamma), np.sin(r_gamma)]) + rp_t * np.array(
             [np.sin(r_gamma), -np.cos(r_gamma)]
         )
-        _arrow(ax, (0, 0), k * r_vec, _COLOURS["ref"], lw=1.4, ls="--", label="reference P")
+        _arrow(ax, (0, 0), k * r_vec, _COLOURS["ref"], lw=1.4, ls="--")
         rows.append(
             {
                 "vector": "reference P",
@@ -145,14 +184,15 @@ def draw_impulses(ax, impact, *, reference=None, scale=None, title=None) -> pd.D
             }
         )
     ax.set_aspect("equal")
-    ax.set(xlim=(-0.9, 1.6), ylim=(-1.25, 1.25), xticks=[], yticks=[])
+    ax.set(xlim=(-1.15, 1.6), ylim=(-1.5, 1.2), xticks=[], yticks=[])
     ax.grid(False)
     for side in ax.spines.values():
         side.set_visible(False)
     ax.set_title(
         title
         if title is not None
-        else f"impulse on the pedestrian: μ = {mu:.3g}, θ = γ − atan μ = {np.degrees(theta):.1f}°",
+        else f"impulses on the pedestrian (μ = {mu:.3g})"
+        + ("; grey dashed: reference P" if reference is not None else ""),
         fontsize=10,
     )
     return pd.DataFrame(rows)
