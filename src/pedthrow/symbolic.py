@@ -528,7 +528,7 @@ _H = {
         "theta": r"\theta",
         "Vpx": "V_{px}",
         "Vpy": "V_{py}",
-        "Vc": "V'_{c0}",
+        "Vc": "{V'_{c0}}",
         "vy": "v_y",
         "tf": "t_f",
         "R": "R",
@@ -727,12 +727,10 @@ def hand_calculation(inputs: dict, speed_kmh: float, digits: int = 4):
     rows = []
     for words, sym, formula, unit, key in _hand_steps():
         free = sorted(formula.free_symbols, key=str)
-        numbers, seen = {}, {}
-        for q in free:  # each number its own symbol, so that equal numbers are not merged
+        names = {}  # each symbol printed as its number, the formula's order kept
+        for q in free:
             shown = known[q] if q not in _ANGLES else np.degrees(known[q])
-            text = f"{shown:.{digits}g}" + ("°" if q in _ANGLES else "")
-            seen[text] = seen.get(text, 0) + 1
-            numbers[q] = sp.Symbol(text + "{}" * (seen[text] - 1))
+            names[q] = f"{shown:.{digits}g}" + ("°" if q in _ANGLES else "")
         unrounded = float(formula.subs(known))
         to_paper = np.degrees if sym in _ANGLES else float
         value = _significant(float(to_paper(unrounded)), digits)
@@ -747,7 +745,7 @@ def hand_calculation(inputs: dict, speed_kmh: float, digits: int = 4):
             {
                 "step": words,
                 "formula": f"{sp.latex(sym)} = {sp.latex(formula, order='none')}",
-                "numbers": sp.latex(formula.subs(numbers), mul_symbol="times", order="none"),
+                "numbers": sp.latex(formula, mul_symbol="times", order="none", symbol_names=names),
                 "value": value,
                 "unit": unit,
                 "package": exact,
