@@ -478,8 +478,9 @@ hand = symbolic.hand_calculation(inputs_b, sheet_b["speed_kmh"], digits=hand_dig
 display(
     Markdown(
         "\n\n".join(
-            f"**{i + 1}. {r.step}.** $ {r.formula} = {r.numbers} = {r.value:.{hand_digits}g}$ "
-            f"{r.unit}  (package: {r.package:.6g})"
+            f"**{i + 1}. {r.step}** (package: {r.package + 0.0:.6g} {r.unit})\n\n"
+            f"$$ {r.formula} = {r.numbers} = {r.value:.{hand_digits}g}"
+            f"\\ \\mathrm{{{r.unit.replace(' ', '~')}}} $$"
             for i, r in enumerate(hand.itertuples())
         )
     )

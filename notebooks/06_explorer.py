@@ -12,110 +12,229 @@
 # ---
 
 # %% [markdown]
-# # 06 · Explorer: move the sliders, watch the throw
+# # 06 · Explorer: move the sliders, watch the impulse and the throw
 #
-# **Paper section.** Brach (EVU 2016), *Vehicle-Pedestrian Throw Model* and Figure 1: the
-# quantities of the enhanced Han–Brach model, to be explored rather than fitted.
+# **Paper section.** Brach (EVU 2016), *Notation and Impulse-Momentum Equations* and
+# *Vehicle-Pedestrian Throw Model* (Figure 1): the quantities of the enhanced Han–Brach model,
+# to be explored rather than fitted.
 #
-# **Question.** How do the impact speed, the coefficient of restitution $e$, the impulse ratio
-# $\mu$, the bonnet angle $\gamma$, the launch height $h$ and the ground drag $f_p$ shape the
-# pedestrian's trajectory, the vehicle's path to rest, and where the kinetic energy goes?
+# **Question.** How do the vehicle and the pedestrian (their masses), the impact speed, the
+# coefficient of restitution $e$, the impulse ratio $\mu$, the bonnet angle $\gamma$, the launch
+# height $h$, the ground drag $f_p$ and braking during contact shape the impulse on the
+# pedestrian, its launch, its trajectory, the vehicle's path to rest, and where the kinetic
+# energy goes?
 #
-# **Model.** `pedthrow.throw.throw` for one case at a time; the energy split from
-# `ImpactResult.energy_split`: kept by the vehicle, given to the pedestrian, lost in the impact
-# (Eq 5), taken by braking during contact.
+# **Model.** `pedthrow.throw.throw` for one case at a time. The figure
+# (`pedthrow.diagrams.explorer_figure`) shows the pedestrian's path and both bodies against
+# time with a reference case overlaid (dashed), the impulse diagram (the contact surface, $P_n$,
+# $P_t = \mu P_n$, their resultant and the launch angle $\theta = \gamma - \arctan\mu$), the
+# velocities before and after, and the energy panel (`pedthrow.plotting.plot_energy_split`).
+# Beside the $\mu$ slider, a scale marks the critical ratio $\mu_c$ (Eq 5's peak: sliding ends
+# exactly at separation) and $\mu_{max}$ (Eq 5's zero: beyond it the contact would create
+# energy), updated as the other sliders move.
 #
-# **Produces.** In JupyterLab, sliders that redraw the figure. Run headless (`make all`,
+# **Presets.** Vehicles and pedestrians with every value the model needs printed in the paper:
+# the SUV of Appendix A (a car) and the OneBox of Appendix B (a van-like one-box); the
+# 50th-percentile male and the six-year-old child. (The paper prints no mass for its van,
+# sedan or compact car, and no deceleration or contact distance for the average vehicle; see
+# `data/vehicles.csv`.) Choosing a preset sets $\gamma$ and $h$ to its values.
+#
+# **Produces.** In JupyterLab, widgets that redraw the figure. Run headless (`make all`,
 # nbval), the default case as a static figure: `figures/ext_explorer_default.{png,pdf,csv}`.
 # Runs in a few seconds.
 
 # %% tags=["parameters"]
-vehicle: str = "SUV"  # vehicle preset from data/vehicles.csv
-pedestrian: str = "male50"  # pedestrian preset from data/pedestrians.csv
+vehicle: str = "SUV"  # vehicle preset from data/vehicles.csv (SUV or OneBox)
+pedestrian: str = "male50"  # pedestrian preset from data/pedestrians.csv (male50 or child6)
 speed_kmh: float = 40.0  # initial slider value: vehicle speed, km/h
 restitution: float = 1.0  # initial slider value: e (Table 1 fit)
 impulse_ratio: float = 1.67  # initial slider value: mu (Table 1 fit)
 bonnet_angle_deg: float = 76.6  # initial slider value: gamma from vertical, deg
 launch_height_m: float = 0.959  # initial slider value: h, m
 ground_drag: float = 0.49  # initial slider value: f_p (Table 1 fit)
+braking_during_contact: bool = True  # the vehicle brakes at its a_2 over the contact distance
+reference: str = "appendix_b"  # case drawn dashed: appendix_a, appendix_b or none
 figures_dir: str = ""  # output folder for the static figure; empty means the project's figures/
 
 # %%
 import ipywidgets as widgets
 import matplotlib.pyplot as plt
 import numpy as np
+import pandas as pd
 from IPython.display import Markdown, display
 
-from pedthrow import data, plotting
+from pedthrow import data, diagrams, plotting
+from pedthrow.impact import braking_impulse, critical_impulse_ratio, max_energy_impulse_ratio
+from pedthrow.sheet import inputs_from_sheet
 from pedthrow.throw import throw
 
-veh, ped = data.vehicle(vehicle), data.pedestrian(pedestrian)
-fixed = dict(
-    vehicle_mass=veh.get("mass_kg"),
-    pedestrian_mass=ped.get("mass_kg"),
-    vehicle_decel=veh.get("decel_g"),
-    contact_distance=veh.get("contact_distance_m"),
-    uniform_distance=veh.get("uniform_distance_m"),
-)
+VEHICLES = {"SUV": "SUV (car, Appendix A)", "OneBox": "OneBox (van-like, Appendix B)"}
+PEDESTRIANS = {"male50": "50th-percentile male", "child6": "6-year-old child"}
+REFERENCES = {
+    "appendix_a": "Appendix A (SUV, male, 40 km/h)",
+    "appendix_b": "Appendix B (OneBox, child, 50 km/h)",
+    "none": "none",
+}
+presets = {name: data.vehicle(name) for name in VEHICLES}
+people = {name: data.pedestrian(name) for name in PEDESTRIANS}
+references = {
+    key: throw(**inputs_from_sheet(data.sheet(key))) for key in REFERENCES if key != "none"
+}
 out_dir = plotting.figures_dir(figures_dir)
 
 
-def draw(speed_kmh, restitution, impulse_ratio, bonnet_angle_deg, launch_height_m, ground_drag):
-    """Run the model for the slider values and draw the case (no physics here)."""
+def case_inputs(vehicle, pedestrian, speed_kmh, bonnet_angle_deg, restitution, braking):
+    """The model's fixed inputs for a preset pair (no physics: look-ups and unit changes)."""
+    veh, ped = presets[vehicle], people[pedestrian]
+    return dict(
+        vehicle_speed=speed_kmh / 3.6,
+        vehicle_mass=veh.get("mass_kg"),
+        pedestrian_mass=ped.get("mass_kg"),
+        impact_angle=np.radians(bonnet_angle_deg),
+        restitution=restitution,
+        vehicle_decel=veh.get("decel_g"),
+        contact_distance=veh.get("contact_distance_m"),
+        uniform_distance=veh.get("uniform_distance_m"),
+        contact_decel=None if braking else 0.0,
+    )
+
+
+def ratios(inputs):
+    """μ_c (braking included) and μ_max for the current inputs, from the package."""
+    f_c = inputs["vehicle_decel"] if inputs["contact_decel"] is None else inputs["contact_decel"]
+    p_b = braking_impulse(
+        inputs["vehicle_mass"], f_c, inputs["contact_distance"] / inputs["vehicle_speed"]
+    )
+    mu_c = critical_impulse_ratio(
+        inputs["vehicle_speed"],
+        inputs["vehicle_mass"],
+        inputs["impact_angle"],
+        inputs["restitution"],
+        p_b,
+    )
+    return float(mu_c), float(
+        max_energy_impulse_ratio(inputs["impact_angle"], inputs["restitution"])
+    )
+
+
+def mu_scale(mu, mu_c, mu_max, low, high):
+    """HTML for the marks beside the μ slider: μ_c, μ_max and the slider's μ on its range."""
+
+    def at(x):
+        return 100.0 * min(max((x - low) / (high - low), 0.0), 1.0)
+
+    def mark(x, colour, label):
+        return (
+            f'<div style="position:absolute;left:{at(x):.1f}%;top:0;height:16px;'
+            f'border-left:3px solid {colour}" title="{label}"></div>'
+        )
+
+    state = (
+        "below μ_c: still sliding at separation"
+        if mu <= mu_c
+        else (
+            "above μ_c: the sliding reverses"
+            if mu <= mu_max
+            else "above μ_max: the contact would create energy"
+        )
+    )
+    return (
+        '<div style="width:330px;font-size:12px;line-height:1.3">'
+        '<div style="position:relative;height:16px;background:#eee;border-radius:2px">'
+        + mark(mu_c, "#e67e22", "mu_c")
+        + mark(mu_max, "#c0392b", "mu_max")
+        + mark(mu, "#222", "mu")
+        + "</div>"
+        f'<span style="color:#e67e22">▌ μ_c = {mu_c:.3f}</span> (Eq 5 peaks) &nbsp; '
+        f'<span style="color:#c0392b">▌ μ_max = {mu_max:.3f}</span> (Eq 5 is zero)<br>'
+        f"▌ μ = {mu:.2f}: {state}</div>"
+    )
+
+
+def draw(
+    vehicle,
+    pedestrian,
+    speed_kmh,
+    restitution,
+    impulse_ratio,
+    bonnet_angle_deg,
+    launch_height_m,
+    ground_drag,
+    braking,
+    reference,
+):
+    """Run the model for the widget values and draw the case (no physics here)."""
+    inputs = case_inputs(vehicle, pedestrian, speed_kmh, bonnet_angle_deg, restitution, braking)
     try:
         result = throw(
-            speed_kmh / 3.6,
-            fixed["vehicle_mass"],
-            fixed["pedestrian_mass"],
-            np.radians(bonnet_angle_deg),
-            restitution,
-            impulse_ratio,
-            ground_drag,
-            launch_height_m,
-            fixed["vehicle_decel"],
-            fixed["contact_distance"],
-            fixed["uniform_distance"],
+            **inputs,
+            impulse_ratio=impulse_ratio,
+            ground_drag=ground_drag,
+            launch_height=launch_height_m,
         )
     except ValueError as exc:  # e.g. an impulse ratio that would create energy
         display(Markdown(f"**The model cannot represent this case:** {exc}"))
         return None
     with plotting.style():
-        fig, frames = plotting.case_figure(
+        fig, frames = diagrams.explorer_figure(
             result,
-            fixed["vehicle_mass"],
-            fixed["pedestrian_mass"],
-            title=f"{speed_kmh:g} km/h: $s_p$ = {float(result.throw_distance):.2f} m, "
+            inputs["vehicle_speed"],
+            inputs["vehicle_mass"],
+            inputs["pedestrian_mass"],
+            reference=references.get(reference),
+            reference_label=f"reference: {REFERENCES[reference]}",
+            title=f"{VEHICLES[vehicle]}, {PEDESTRIANS[pedestrian]}, {speed_kmh:g} km/h, "
+            f"braking during contact {'on' if braking else 'off'}: "
+            f"$s_p$ = {float(result.throw_distance):.2f} m, "
             f"θ = {float(result.launch_angle_deg):.1f}°, d = {float(result.rest_gap):.2f} m",
         )
-    mu_c = float(result.critical_impulse_ratio)
-    display(
-        Markdown(
-            f"Critical impulse ratio μ_c = {mu_c:.3f}: "
-            + (
-                "μ is at or below it."
-                if impulse_ratio <= mu_c
-                else "**μ is above it, so sliding reverses before separation.**"
-            )
-        )
-    )
     return fig, frames
 
 
 # %% [markdown]
 # ## The default case (what a headless run shows)
+#
+# The SUV and the 50th-percentile male at Table 1's fit, with Appendix B's OneBox and child
+# dashed for comparison.
 
 # %%
-fig, (path_data, split) = draw(
-    speed_kmh, restitution, impulse_ratio, bonnet_angle_deg, launch_height_m, ground_drag
+defaults = dict(
+    vehicle=vehicle,
+    pedestrian=pedestrian,
+    speed_kmh=speed_kmh,
+    restitution=restitution,
+    impulse_ratio=impulse_ratio,
+    bonnet_angle_deg=bonnet_angle_deg,
+    launch_height_m=launch_height_m,
+    ground_drag=ground_drag,
+    braking=braking_during_contact,
+    reference=reference,
 )
-plotting.save_figure(fig, "ext_explorer_default", path_data, out_dir)
+fig, (path_data, diagram_data, energy) = draw(**defaults)
+plotting.save_figure(
+    fig,
+    "ext_explorer_default",
+    pd.concat([path_data.assign(panel="path"), diagram_data], ignore_index=True),
+    out_dir,
+)
 plt.show()
-split.round(3)
+mu_c0, mu_max0 = ratios(
+    case_inputs(
+        vehicle, pedestrian, speed_kmh, bonnet_angle_deg, restitution, braking_during_contact
+    )
+)
+display(
+    Markdown(
+        f"μ = {impulse_ratio:g} against μ_c = {mu_c0:.3f} and μ_max = {mu_max0:.3f} "
+        f"(braking during contact {'on' if braking_during_contact else 'off'})."
+    )
+)
+energy.round(3)
 
 # %% [markdown]
-# ## The sliders
+# ## The widgets
 #
-# In JupyterLab each change redraws the figure below. (Headless, the sliders are created but
+# In JupyterLab each change redraws the figure below. (Headless, the widgets are created but
 # nothing is drawn into them; the figure above is the default case.)
 
 # %%
@@ -123,7 +242,7 @@ sliders = dict(
     speed_kmh=widgets.FloatSlider(value=speed_kmh, min=10, max=80, step=1, description="km/h"),
     restitution=widgets.FloatSlider(value=restitution, min=0, max=1, step=0.01, description="e"),
     impulse_ratio=widgets.FloatSlider(
-        value=impulse_ratio, min=0, max=3, step=0.01, description="μ"
+        value=impulse_ratio, min=0, max=5, step=0.01, description="μ"
     ),
     bonnet_angle_deg=widgets.FloatSlider(
         value=bonnet_angle_deg, min=0, max=85, step=0.5, description="γ, deg"
@@ -135,31 +254,104 @@ sliders = dict(
         value=ground_drag, min=0.1, max=1.2, step=0.01, description="f_p"
     ),
 )
+choices = dict(
+    vehicle=widgets.Dropdown(
+        options=[(label, key) for key, label in VEHICLES.items()],
+        value=vehicle,
+        description="vehicle",
+    ),
+    pedestrian=widgets.Dropdown(
+        options=[(label, key) for key, label in PEDESTRIANS.items()],
+        value=pedestrian,
+        description="pedestrian",
+    ),
+    braking=widgets.Checkbox(value=braking_during_contact, description="braking during contact"),
+    reference=widgets.Dropdown(
+        options=[(label, key) for key, label in REFERENCES.items()],
+        value=reference,
+        description="reference",
+    ),
+)
+mu_marks = widgets.HTML()
 canvas = widgets.Output()
+hold = {"on": False}  # set while a preset moves several sliders: redraw once, at the end
+
+
+def values():
+    return {**{k: w.value for k, w in sliders.items()}, **{k: w.value for k, w in choices.items()}}
+
+
+def update_marks():
+    v = values()
+    mu_c, mu_max = ratios(
+        case_inputs(
+            v["vehicle"],
+            v["pedestrian"],
+            v["speed_kmh"],
+            v["bonnet_angle_deg"],
+            v["restitution"],
+            v["braking"],
+        )
+    )
+    s = sliders["impulse_ratio"]
+    mu_marks.value = mu_scale(s.value, mu_c, mu_max, s.min, s.max)
 
 
 def redraw(_change=None):
+    if hold["on"]:
+        return
+    update_marks()
     with canvas:
         canvas.clear_output(wait=True)
-        shown = draw(**{k: s.value for k, s in sliders.items()})
+        shown = draw(**values())
         if shown is not None:
             plt.show()
 
 
-for s in sliders.values():
-    s.observe(redraw, names="value")
+def apply_preset(_change=None):
+    """A vehicle or pedestrian preset sets γ and h to its values, then redraws once."""
+    hold["on"] = True
+    try:
+        sliders["bonnet_angle_deg"].value = presets[choices["vehicle"].value].get(
+            "impact_angle_deg"
+        )
+        sliders["launch_height_m"].value = people[choices["pedestrian"].value].get("cg_height_m")
+    finally:
+        hold["on"] = False
+    redraw()
+
+
+for w in sliders.values():
+    w.observe(redraw, names="value")
+choices["braking"].observe(redraw, names="value")
+choices["reference"].observe(redraw, names="value")
+choices["vehicle"].observe(apply_preset, names="value")
+choices["pedestrian"].observe(apply_preset, names="value")
+update_marks()
 panel = widgets.VBox(
-    [widgets.HBox(list(sliders.values())[:3]), widgets.HBox(list(sliders.values())[3:]), canvas]
+    [
+        widgets.HBox([choices["vehicle"], choices["pedestrian"], choices["reference"]]),
+        widgets.HBox([choices["braking"], sliders["speed_kmh"], sliders["restitution"]]),
+        widgets.HBox([sliders["impulse_ratio"], mu_marks]),
+        widgets.HBox(
+            [sliders["bonnet_angle_deg"], sliders["launch_height_m"], sliders["ground_drag"]]
+        ),
+        canvas,
+    ]
 )
 display(panel)
 
 # %% [markdown]
-# Drag any slider to draw the figure for the new values.
+# Drag any slider, or change a preset, to draw the figure for the new values.
 #
 # ## Try it
 #
-# * Set γ to 0 and μ to 0 (a vertical front): the launch is horizontal, and the throw distance
-#   depends on the launch height and $f_p$ only through the flight time and slide.
-# * Raise μ past the critical ratio printed under the figure: what happens to the launch angle
-#   and to the energy lost in the impact?
+# * Choose the OneBox and the child, set γ to 0 and μ to 0: the impulse is horizontal and the
+#   child leaves at $(1+e)$ times the vehicle's speed, nearly. Now raise μ a little: the marks
+#   show $\mu_c = 0$, so any μ is above it, and the launch angle goes negative (into the road).
+# * With the SUV, move μ towards the orange mark ($\mu_c$) and past it: how do the impulse
+#   arrow and the launch angle move, and which energy bar peaks at $\mu_c$?
+# * Switch braking during contact off with the SUV: the impulse diagram hardly changes, but the
+#   vehicle's speed after contact and its rest position do. Why is the pedestrian's launch so
+#   insensitive to braking? (Compare $P_B/(m_c + m_p)$ with $(\bar m/m_p)(1+e) v_c$.)
 # * Halve $f_p$: which part of the throw distance grows, the flight or the slide?

@@ -192,7 +192,7 @@ def draw_impulses(ax, impact, *, reference=None, scale=None, title=None) -> pd.D
         title
         if title is not None
         else f"impulses on the pedestrian (μ = {mu:.3g})"
-        + ("; grey dashed: reference P" if reference is not None else ""),
+        + ("; dashed: reference" if reference is not None else ""),
         fontsize=10,
     )
     return pd.DataFrame(rows)
@@ -348,12 +348,20 @@ def plot_ke_loss_vs_mu(
 
 
 def explorer_figure(
-    result, vehicle_speed, vehicle_mass, pedestrian_mass, *, reference=None, title=""
+    result,
+    vehicle_speed,
+    vehicle_mass,
+    pedestrian_mass,
+    *,
+    reference=None,
+    reference_label="reference",
+    title="",
 ):
     """The explorer's figure (``vehicle_speed`` in m/s, masses in kg): path and timing
     (plotting.plot_case), the impulse and velocity diagrams, and the energy panel
     (plotting.plot_energy_split), with a reference case (a
-    :class:`pedthrow.throw.ThrowResult`) overlaid where given.
+    :class:`pedthrow.throw.ThrowResult`) overlaid where given, named ``reference_label`` in
+    the legends. ``title`` goes above the whole figure.
 
     Returns ``(fig, (path_data, diagram_data, energy_data))``.
     """
@@ -362,19 +370,25 @@ def explorer_figure(
     from . import plotting
     from .throw import trajectory, vehicle_path
 
-    fig = plt.figure(figsize=(11.0, 7.6), constrained_layout=True)
-    grid = fig.add_gridspec(3, 3, height_ratios=[3, 3, 1.6], width_ratios=[1.25, 1.25, 1])
+    fig = plt.figure(figsize=(11.5, 8.0), constrained_layout=True)
+    grid = fig.add_gridspec(3, 3, height_ratios=[3, 3, 1.6], width_ratios=[1.1, 1.1, 1.3])
     ax_path = fig.add_subplot(grid[0, 0:2])
     ax_time = fig.add_subplot(grid[1, 0:2])
     ax_imp = fig.add_subplot(grid[0, 2])
     ax_vel = fig.add_subplot(grid[1, 2])
     ax_energy = fig.add_subplot(grid[2, :])
-    path = plotting.plot_case(ax_path, ax_time, result, title=title)
+    path = plotting.plot_case(ax_path, ax_time, result)
+    if title:
+        fig.suptitle(title, fontsize=11)
     if reference is not None:
         ref_ped, ref_veh = trajectory(reference), vehicle_path(reference)
-        ax_path.plot(ref_ped["x"], ref_ped["y"], color="0.55", ls="--", lw=1.2, label="reference")
+        ax_path.plot(
+            ref_ped["x"], ref_ped["y"], color="0.55", ls="--", lw=1.2, label=reference_label
+        )
         ax_path.plot([float(reference.vehicle_travel)], [0.0], "s", color="0.55", mfc="white")
-        ax_time.plot(ref_ped["t"], ref_ped["x"], color="0.55", ls="--", lw=1.2, label="reference")
+        ax_time.plot(
+            ref_ped["t"], ref_ped["x"], color="0.55", ls="--", lw=1.2, label=reference_label
+        )
         ax_time.plot(ref_veh["t"], ref_veh["x"], color="0.55", ls=":", lw=1.2)
         ax_path.legend(loc="upper right", fontsize=8)
         ax_time.legend(loc="lower right", fontsize=8)

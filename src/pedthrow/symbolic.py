@@ -528,7 +528,7 @@ _H = {
         "theta": r"\theta",
         "Vpx": "V_{px}",
         "Vpy": "V_{py}",
-        "Vc": "{V'_{c0}}",
+        "Vc": r"{V_{c0}^{\prime}}",
         "vy": "v_y",
         "tf": "t_f",
         "R": "R",
