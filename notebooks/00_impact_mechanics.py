@@ -195,29 +195,30 @@ for eq, words in zip(symbolic.balance_equations().values(), numbered, strict=Tru
 # separation speed $e v_c\cos\gamma$; and the work in each phase is $\tfrac12\bar m v_n^2$, so
 # its square root scales with $e$ too. All three coincide. (For rigid bodies hit off their
 # centres of mass with friction they do not, and Newton's can even create energy.) The
-# package's numbers for the SUV case, without braking:
+# package's numbers for Appendix B (the OneBox and the child, e = 0.069, no braking):
 
 # %%
-no_brake = impact(
-    inputs_a["vehicle_speed"],
-    inputs_a["vehicle_mass"],
-    inputs_a["pedestrian_mass"],
-    inputs_a["impact_angle"],
-    fit.restitution * 0.6,  # an e below 1, so that the three are not trivially 1
-    fit.impulse_ratio,
+e_b = inputs_b["restitution"]
+child = impact(
+    inputs_b["vehicle_speed"],
+    inputs_b["vehicle_mass"],
+    inputs_b["pedestrian_mass"],
+    inputs_b["impact_angle"],
+    e_b,
+    inputs_b["impulse_ratio"],
 )
-m_bar_a = float(reduced_mass(inputs_a["vehicle_mass"], inputs_a["pedestrian_mass"]))
-v_cn = inputs_a["vehicle_speed"] * np.cos(inputs_a["impact_angle"])
-p_c = m_bar_a * v_cn  # compression impulse: brings the normal relative velocity to zero
-separation = float(no_brake.pedestrian_vn - no_brake.vehicle_vn)
+m_bar_b = float(reduced_mass(inputs_b["vehicle_mass"], inputs_b["pedestrian_mass"]))
+v_cn = inputs_b["vehicle_speed"] * np.cos(inputs_b["impact_angle"])
+p_c = m_bar_b * v_cn  # compression impulse: brings the normal relative velocity to zero
+separation = float(child.pedestrian_vn - child.vehicle_vn)
 three = {
     "Newton: separation / closing speed": separation / v_cn,
-    "Poisson: restitution / compression impulse": (float(no_brake.normal_impulse) - p_c) / p_c,
+    "Poisson: restitution / compression impulse": (float(child.normal_impulse) - p_c) / p_c,
     "energetic: √(work released / work absorbed)": np.sqrt(
-        (0.5 * m_bar_a * separation**2) / (0.5 * m_bar_a * v_cn**2)
+        (0.5 * m_bar_b * separation**2) / (0.5 * m_bar_b * v_cn**2)
     ),
 }
-assert np.allclose(list(three.values()), fit.restitution * 0.6, rtol=1e-12, atol=0)
+assert np.allclose(list(three.values()), e_b, rtol=1e-12, atol=0)
 pd.DataFrame({"definition": list(three), "e": [f"{v:.6f}" for v in three.values()]})
 
 # %% [markdown]
@@ -582,6 +583,7 @@ limits = symbolic.limiting_cases()
 # normal velocity then? How far from that limit is the SUV with the 50th-percentile male?
 
 # %%
+m_bar_a = float(reduced_mass(inputs_a["vehicle_mass"], inputs_a["pedestrian_mass"]))
 heavy = dict(inputs_a, vehicle_mass=1e9)
 r_heavy, r_real = throw(**heavy), suv
 solution(
