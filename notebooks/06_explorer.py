@@ -129,15 +129,14 @@ def mu_scale(mu, mu_c, mu_max, low, high):
             f'border-left:3px solid {colour}" title="{label}"></div>'
         )
 
-    state = (
-        "below μ_c: still sliding at separation"
-        if mu <= mu_c
-        else (
-            "above μ_c: the sliding reverses"
-            if mu <= mu_max
-            else "above μ_max: the contact would create energy"
-        )
-    )
+    if abs(mu - mu_c) < 1e-9:
+        state = "at μ_c: the sliding ends exactly at separation"
+    elif mu < mu_c:
+        state = "below μ_c: still sliding at separation"
+    elif mu <= mu_max:
+        state = "above μ_c: the sliding reverses"
+    else:
+        state = "above μ_max: the contact would create energy"
     return (
         '<div style="width:330px;font-size:12px;line-height:1.3">'
         '<div style="position:relative;height:16px;background:#eee;border-radius:2px">'

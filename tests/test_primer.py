@@ -33,7 +33,7 @@ def _run_primer(tmp_path: Path, package: Path) -> None:
             kernel_name="python3",
             progress_bar=False,
             cwd=str(tmp_path),
-            parameters={"samples": 50},
+            parameters={"samples": 50, "figures_dir": str(tmp_path / "figures")},
         )
     finally:
         for k, v in old.items():
