@@ -47,6 +47,8 @@ samples: int = 500  # random physical cases on which the derivation is checked a
 seed: int = 0  # seed of those cases
 tolerance: float = 1e-9  # largest relative difference accepted between derivation and code
 hand_digits: int = 4  # significant figures kept at each step of the hand calculation
+rubbing_ratio: float = 0.05  # exercise B: an impulse ratio tried on a vertical front
+clipping_drag: float = 2.5  # exercise E: a ground drag large enough to stop the slide
 figures_dir: str = ""  # output folder for figures and the checks table; empty means figures/
 
 # %%
@@ -94,7 +96,7 @@ sheet_a = {r["key"]: float(r["printed"]) for r in data.sheet("appendix_a") if r[
 inputs_a = inputs_from_sheet(data.sheet("appendix_a"))
 inputs_b = inputs_from_sheet(data.sheet("appendix_b"))
 sheet_b = {r["key"]: float(r["printed"]) for r in data.sheet("appendix_b") if r["printed"]}
-table1 = data.read_csv(paths.PUBLISHED / "table1.csv")[0]  # the MADYMO row
+table1, model_row = data.read_csv(paths.PUBLISHED / "table1.csv")  # MADYMO, impact model
 targets = tuple(
     float(table1[k]) for k in ("launch_speed_m_per_s", "launch_angle_deg", "throw_distance_m")
 )
@@ -128,8 +130,8 @@ onebox = throw(**inputs_b)  # Appendix B at its printed inputs
 # > $P_n\mathbf n + \mu P_n\mathbf t$ leans $\arctan\mu$ below the normal. The restitution $e$
 # > and the speed only scale the triangle.
 #
-# Below, the SUV of Table 1 at the refitted $e$, $\mu$ (a bonnet at 76.6° from the vertical),
-# and the OneBox's grille with the six-year-old child of Appendix B (a vertical front, $\mu = 0$).
+# Below, the SUV of Table 1 at the refitted $e$, $\mu$ (its bonnet is far from vertical), and
+# the OneBox's grille with the six-year-old child of Appendix B (a vertical front, $\mu = 0$).
 # Every length and label is the package's number.
 
 # %%
@@ -151,13 +153,21 @@ with plotting.style():
     plotting.save_figure(fig, "ext_primer_impulse_onebox_child", frame, out_dir)
     plt.show()
 
+# %%
+display(
+    Markdown(
+        f"For the SUV, friction does most of the work: $P_t$ is μ = {fit.impulse_ratio:.2f} "
+        "times $P_n$, and it is what turns a launch that would be steep (along $\\mathbf n$, "
+        f"{np.degrees(inputs_a['impact_angle']):.1f}° up) into one at "
+        f"{float(suv.launch_angle_deg):.1f}°. The braking impulse during contact, "
+        f"$P_B$ = {float(suv.braking_impulse):.0f} N s on the vehicle, is larger than either. "
+        "For the child at the grille the impulse is horizontal, and the child leaves faster "
+        f"than the vehicle arrived ({float(onebox.launch_speed):.2f} against "
+        f"{inputs_b['vehicle_speed']:.2f} m/s): nearly $(1+e)$ times its speed."
+    )
+)
+
 # %% [markdown]
-# For the SUV, friction does most of the work: $P_t$ is $\mu = 1.67$ times $P_n$, and it is
-# what turns a launch that would be almost vertical (along $\mathbf n$, 76.6° up) into one at
-# 17.5°. The braking impulse during contact ($P_B$, on the vehicle, in the diagram's data) is
-# larger than either. For the child at the grille, the impulse is horizontal and the child
-# leaves faster than the vehicle arrived: $(1+e)$ times the vehicle's speed, nearly.
-#
 # ## 2. The balance equations, in words
 #
 # Four statements of impulse and momentum, one per body and direction, and one of restitution.
@@ -195,7 +205,7 @@ for eq, words in zip(symbolic.balance_equations().values(), numbered, strict=Tru
 # separation speed $e v_c\cos\gamma$; and the work in each phase is $\tfrac12\bar m v_n^2$, so
 # its square root scales with $e$ too. All three coincide. (For rigid bodies hit off their
 # centres of mass with friction they do not, and Newton's can even create energy.) The
-# package's numbers for Appendix B (the OneBox and the child, e = 0.069, no braking):
+# package's numbers for Appendix B (the OneBox and the child, no braking):
 
 # %%
 e_b = inputs_b["restitution"]
@@ -466,13 +476,25 @@ assert closed["difference"] == 0
 # %% [markdown]
 # ## 8. Appendix B by hand
 #
-# The OneBox (2350 kg) hits the six-year-old child (23.0 kg, cg at 0.666 m) at 50 km/h with its
-# vertical grille ($\gamma = 0$): $e = 0.069$, $\mu = 0$, $f_p = 0.60$, no contact distance and so
-# no braking impulse, vehicle deceleration 0.70 g afterwards. Each step as a student would write
-# it: the formula, the numbers put in, the result kept to four significant figures and used
-# rounded in the next steps. Beside it, the package's unrounded value, and the error the
-# rounding can explain (this step's rounding plus the errors of its rounded inputs, propagated
-# to first order). A step whose hand value is further from the package than that is wrong.
+# Each step as a student would write it: the formula, the numbers put in, the result kept to
+# `hand_digits` significant figures and used rounded in the next steps. Beside it, the
+# package's unrounded value, and the error the rounding can explain (this step's rounding plus
+# the errors of its rounded inputs, propagated to first order). A step whose hand value is
+# further from the package than that is wrong.
+
+# %%
+display(
+    Markdown(
+        f"The case: the OneBox ({inputs_b['vehicle_mass']:g} kg) hits the six-year-old child "
+        f"({inputs_b['pedestrian_mass']:g} kg, cg at {inputs_b['launch_height']:g} m) at "
+        f"{sheet_b['speed_kmh']:g} km/h with its grille at γ = "
+        f"{np.degrees(inputs_b['impact_angle']):g}°: e = {inputs_b['restitution']:g}, "
+        f"μ = {inputs_b['impulse_ratio']:g}, $f_p$ = {inputs_b['ground_drag']:g}, contact "
+        f"distance {inputs_b['contact_distance']:g} m (so no braking impulse), vehicle "
+        f"deceleration {inputs_b['vehicle_decel']:g} g afterwards. Kept to {hand_digits} "
+        "significant figures:"
+    )
+)
 
 # %%
 hand = symbolic.hand_calculation(inputs_b, sheet_b["speed_kmh"], digits=hand_digits)
@@ -548,7 +570,8 @@ rows.append(
         unit="m/s",
         expect="differs",
         why="the printed Eq 1 is not what the sheet computed: refitted under it, the launch "
-        "speed is 9.285 m/s, not 9.27",
+        f"speed is {refits['printed']['launch_speed']:.3f} m/s, not "
+        f"{data.round_printed(sheet_a['launch_speed'], 2)}",
         pinned=data.round_printed(refits["printed"]["launch_speed"], 2),
     )
 )
@@ -617,7 +640,7 @@ b_args = (
     inputs_b["restitution"],
 )
 flat = impact(*b_args, 0.0)
-rub = impact(*b_args, 0.05)
+rub = impact(*b_args, rubbing_ratio)
 limit_b = float(
     limits["V_p, gamma = 0"].subs(
         {S.m_c: b_args[1], S.m_p: b_args[2], S.v_c: b_args[0], S.e: b_args[4]}
@@ -632,9 +655,9 @@ solution(
     "Why not $\\mu > 0$: before contact the vehicle has no velocity along the surface "
     "($v_{ct} = v_c\\sin\\gamma = 0$), so there is no sliding for friction to oppose: "
     f"$\\mu_c = {sp.latex(limits['mu_c, gamma = 0'])}$. A tangential impulse would have to "
-    "*create* sliding, and it would push the child down, into the road: with μ = 0.05 the "
-    f"package launches at θ = {float(rub.launch_angle_deg):.2f}°. It would also do positive "
-    "work: Eq 5's bracket at γ = 0 is $(1 - e) - (1 + e)\\mu^2$ (sympy: "
+    "*create* sliding, and it would push the child down, into the road: with "
+    f"μ = {rubbing_ratio:g} the package launches at θ = {float(rub.launch_angle_deg):.2f}°. "
+    "It would also do positive work: Eq 5's bracket at γ = 0 is $(1 - e) - (1 + e)\\mu^2$ (sympy: "
     f"$ {sp.latex(limits['KE bracket, gamma = 0'])} $), smaller for any μ > 0, so the loss "
     f"falls from {float(flat.ke_loss):.1f} J to {float(rub.ke_loss):.1f} J, friction handing "
     "energy to the child. That is why the paper's OneBox fits find μ ≈ 0."
@@ -758,7 +781,7 @@ for label, (inp, _) in cases_e.items():
             "V_p, Searle from s_p": f"{searle_num(float(run.throw_distance), *args):.6f}",
         }
     )
-clipped = throw(**dict(inputs_a, ground_drag=2.5))
+clipped = throw(**dict(inputs_a, ground_drag=clipping_drag))
 v_min, v_max = formulas.searle_speed_limits(float(onebox.throw_distance), inputs_b["ground_drag"])
 solution(
     "Range plus slide, with $v_y = \\sqrt{V_{py}^2 + 2gh}$: "
@@ -775,10 +798,11 @@ solution(
     f"{md_table(pd.DataFrame(rows_e))}\n\n"
     "It is wrong when the slide is clipped, $V_{px} < f_p v_y$: the ground impact stops the "
     "pedestrian and the formula's slide term, a square, would count a backward slide as "
-    "forward. Appendix A's case with $f_p = 2.5$: the package gives "
+    f"forward. Appendix A's case with $f_p$ = {clipping_drag:g}: the package gives "
     f"{float(clipped.throw_distance):.3f} m (no slide), the closed form "
-    f"{closed_num(float(clipped.launch_speed), float(clipped.launch_angle), 2.5, inputs_a['launch_height'], 9.81, inputs_a['contact_distance']):.3f} m. "  # noqa: E501
-    "Note also that Searle's bounds give the *launch* speed: for Appendix B's 18.76 m at "
+    f"{closed_num(float(clipped.launch_speed), float(clipped.launch_angle), clipping_drag, inputs_a['launch_height'], 9.81, inputs_a['contact_distance']):.3f} m. "  # noqa: E501
+    "Note also that Searle's bounds give the *launch* speed: for Appendix B's "
+    f"{float(onebox.throw_distance):.2f} m at "
     f"f_p = {inputs_b['ground_drag']:g}, {v_min:.2f} to {v_max:.2f} m/s (h = 0), and the "
     "vehicle's speed follows from the launch speed only through the impact model "
     "(exercise B: divide by $(1+e)m_c/(m_c+m_p)$)."
@@ -793,13 +817,14 @@ solution(
 
 # %%
 thetas = np.radians([15.5, 16.5, 17.5, 18.5, 19.5])
+check_f_e = np.array([[0.0], [0.5], [1.0]])  # the launch angle is the same for each e
 mu_of_theta = np.tan(gamma_a - thetas)
 check_f = impact(
     inputs_a["vehicle_speed"],
     inputs_a["vehicle_mass"],
     inputs_a["pedestrian_mass"],
     gamma_a,
-    np.array([[0.0], [0.5], [1.0]]),
+    check_f_e,
     mu_of_theta,
 )
 assert np.allclose(check_f.launch_angle, thetas, rtol=0, atol=1e-12)
@@ -807,10 +832,11 @@ solution(
     "Because $\\theta = \\gamma - \\arctan\\mu$ whatever $e$ (section 3), the fit's μ is fixed "
     "by the target launch angle alone: $\\mu = \\tan(\\gamma - \\theta)$. Any trend of μ is a "
     "trend of the MADYMO launch angle, read through that formula; it says nothing else about "
-    "the contact. On the SUV's bonnet (γ = 76.6°), launch angles 15.5° to 19.5° need μ = "
+    f"the contact. On the SUV's bonnet (γ = {np.degrees(gamma_a):.1f}°), launch angles "
+    f"{np.degrees(thetas[0]):.1f}° to {np.degrees(thetas[-1]):.1f}° need μ = "
     + ", ".join(f"{m:.3f}" for m in mu_of_theta)
     + f" (about {abs(np.diff(mu_of_theta).mean()):.3f} per degree); the package launches at "
-    "exactly those angles for e = 0, 0.5 and 1 alike."
+    "exactly those angles for e = " + ", ".join(f"{e:g}" for e in check_f_e.ravel()) + " alike."
 )
 
 # %% [markdown]
@@ -818,7 +844,7 @@ solution(
 #
 # The fit has three parameters ($e$, $\mu$, $f_p$) and three targets (launch speed, launch
 # angle, throw distance). Why does a zero residual say nothing about whether the model is
-# right? Why then does Table 1 print 9.3 m/s against MADYMO's 9.4?
+# right? Why then does Table 1's model launch speed differ from MADYMO's?
 
 # %%
 mu_g = np.tan(gamma_a - np.radians(targets[1]))
@@ -837,12 +863,16 @@ inside = fit_throw(v0 + 0.5 * (v1 - v0), targets[1], targets[2], **fixed_a)
 solution(
     "The system is triangular. The angle fixes μ (exercise F): "
     f"μ = tan(γ − θ) = {mu_g:.4f}. With μ fixed, the launch speed is linear in $1 + e$ "
-    f"(Eq 1): the package gives {v0:.3f} m/s at e = 0 and {v1:.3f} m/s at e = 1, so 9.4 m/s "
+    f"(Eq 1): the package gives {v0:.3f} m/s at e = 0 and {v1:.3f} m/s at e = 1, so "
+    f"{targets[0]:g} m/s "
     f"needs e = {e_needed:.3f}, **above the bound 1**. With e and μ fixed, the throw distance "
     "falls monotonically with $f_p$ and fixes it. Whenever the solution is inside the bounds "
     "the match is exact by construction, whatever the model: three equations, three unknowns. "
-    "Table 1's is not, because e = 1 is not enough: the fit stops on the bound and trades the "
-    f"speed against the angle (9.27 m/s at {fit.launch_angle_deg:.2f}°). A target speed "
+    "Table 1's is not, because e = 1 is not enough (its model row prints "
+    f"{model_row['launch_speed_m_per_s']} m/s against MADYMO's {targets[0]:g}): the fit "
+    "stops on the bound and trades the "
+    f"speed against the angle ({fit.launch_speed:.2f} m/s at {fit.launch_angle_deg:.2f}°). "
+    "A target speed "
     f"inside the reach, {v0 + 0.5 * (v1 - v0):.3f} m/s, is matched with a residual sum of "
     f"squares of {inside.residual_ssq:.1e} (e = {inside.restitution:.4f})."
 )
@@ -854,6 +884,6 @@ solution(
 #   value, and does the error bound still explain every difference?
 # * In a scratch cell, `symbolic.critical_ratio().subs({S.P_B: 0, S.e: 1})`: why is the
 #   critical ratio of an elastic contact half of $\tan\gamma$, and what does that say about the
-#   SUV refit's $\mu = 1.67$ on a bonnet where $\tan\gamma = 4.2$?
+#   SUV refit's $\mu$, compared with $\tan\gamma$ of its bonnet?
 # * Redraw the SUV's impulse diagram at $e = 0.5$ (`diagrams.impact_diagram`): which arrows
 #   change, and why does the launch angle not?
