@@ -34,7 +34,8 @@
 #
 # **How to read it.** Each step is said in words, then written as an equation in the paper's
 # symbols, then checked against the code. The code cells only call the package; you can follow
-# the argument from the text and the outputs alone.
+# the argument from the text and the outputs alone (in JupyterLab the set-up and the worked
+# solutions' code is folded: click the bar to show it).
 #
 # **Produces.** The impulse diagrams of the SUV of Table 1 and the OneBox child of Appendix B
 # (`figures/ext_primer_impulse_suv`, `figures/ext_primer_impulse_onebox_child`), the energy
@@ -51,7 +52,7 @@ rubbing_ratio: float = 0.05  # exercise B: an impulse ratio tried on a vertical 
 clipping_drag: float = 2.5  # exercise E: a ground drag large enough to stop the slide
 figures_dir: str = ""  # output folder for figures and the checks table; empty means figures/
 
-# %%
+# %% jupyter={"source_hidden": true}
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
@@ -605,7 +606,7 @@ limits = symbolic.limiting_cases()
 # What do Eqs 1 and 3 become? Why does the braking term not vanish, and what is the pedestrian's
 # normal velocity then? How far from that limit is the SUV with the 50th-percentile male?
 
-# %%
+# %% jupyter={"source_hidden": true}
 m_bar_a = float(reduced_mass(inputs_a["vehicle_mass"], inputs_a["pedestrian_mass"]))
 heavy = dict(inputs_a, vehicle_mass=1e9)
 r_heavy, r_real = throw(**heavy), suv
@@ -631,7 +632,7 @@ solution(
 # Show that without braking the child is launched horizontally at $(1+e)\,m_c v_c/(m_c+m_p)$.
 # Then: why does $\mu > 0$ make no physical sense at $\gamma = 0$?
 
-# %%
+# %% jupyter={"source_hidden": true}
 b_args = (
     inputs_b["vehicle_speed"],
     inputs_b["vehicle_mass"],
@@ -669,7 +670,7 @@ solution(
 # What are the relative velocities after the contact? Why is this the largest loss any contact
 # can have, and how large is it?
 
-# %%
+# %% jupyter={"source_hidden": true}
 mu_c_plastic = float(critical_impulse_ratio(1.0, 1.0, gamma_a, 0.0))
 plastic = impact(
     inputs_a["vehicle_speed"],
@@ -703,7 +704,7 @@ solution(
 # What happens to $P_n$, to $\mu_c$, and to the tangential impulse $\mu_c P_n$? Why does the
 # model break down there, and what does the package do at 90°?
 
-# %%
+# %% jupyter={"source_hidden": true}
 angles = np.radians([60.0, 75.0, 85.0, 89.0, 89.9])
 mu_c_d = critical_impulse_ratio(inputs_a["vehicle_speed"], 1.0, angles, fit.restitution)
 steep = impact(
@@ -755,7 +756,7 @@ solution(
 # section 7 (it is in section 7; do it by hand), then solve it for $V_p$. Which formula is that?
 # When is the closed form wrong?
 
-# %%
+# %% jupyter={"source_hidden": true}
 s_p_sym = sp.Symbol("s_p", positive=True)
 closed_num = sp.lambdify(
     (symbolic.V_P, symbolic.THETA, S.f_p, S.h, S.g, symbolic.X_L), closed["stated"]
@@ -815,7 +816,7 @@ solution(
 # $\mu$ with speed the same statement as a trend of the multibody launch angle, and how much
 # $\mu$ is one degree of launch angle worth on the SUV's bonnet?
 
-# %%
+# %% jupyter={"source_hidden": true}
 thetas = np.radians([15.5, 16.5, 17.5, 18.5, 19.5])
 check_f_e = np.array([[0.0], [0.5], [1.0]])  # the launch angle is the same for each e
 mu_of_theta = np.tan(gamma_a - thetas)
@@ -846,7 +847,7 @@ solution(
 # angle, throw distance). Why does a zero residual say nothing about whether the model is
 # right? Why then does Table 1's model launch speed differ from MADYMO's?
 
-# %%
+# %% jupyter={"source_hidden": true}
 mu_g = np.tan(gamma_a - np.radians(targets[1]))
 ends = impact(
     inputs_a["vehicle_speed"],
