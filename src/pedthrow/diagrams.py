@@ -215,14 +215,21 @@ def draw_velocities(ax, impact, vehicle_speed, *, title=None) -> pd.DataFrame:
     vcx, vcy = _scalar(impact.vehicle_vx), _scalar(impact.vehicle_vy)
     vpx, vpy = _scalar(impact.pedestrian_vx), _scalar(impact.pedestrian_vy)
     off = 0.07 * v_c
-    _arrow(ax, (0, 0), (v_c, 0), _COLOURS["vehicle"], lw=1.2, ls=":")
+    # The vehicle's two arrows below the pedestrian's, so that a horizontal launch hides neither.
+    _arrow(ax, (0, -1.4 * off), (v_c, 0), _COLOURS["vehicle"], lw=1.2, ls=":")
     ax.text(
-        v_c, -off, f"vehicle before: {v_c:.2f} m/s", color="0.25", fontsize=9, ha="right", va="top"
+        v_c,
+        -1.8 * off,
+        f"vehicle before: {v_c:.2f} m/s",
+        color="0.25",
+        fontsize=9,
+        ha="right",
+        va="top",
     )
-    _arrow(ax, (0, -2.2 * off), (vcx, 0), _COLOURS["vehicle"])
+    _arrow(ax, (0, -3.6 * off), (vcx, 0), _COLOURS["vehicle"])
     ax.text(
         vcx,
-        -3.0 * off,
+        -4.0 * off,
         f"vehicle after: {vcx:.2f} m/s",
         color="0.25",
         fontsize=9,
@@ -241,9 +248,12 @@ def draw_velocities(ax, impact, vehicle_speed, *, title=None) -> pd.DataFrame:
     ax.set_aspect("equal")
     top = max(vpy, 0.0) + 0.25 * v_c
     right = 1.15 * max(v_c, vpx, vcx)
-    ax.set(xlim=(-0.05 * v_c, right), ylim=(min(vpy, 0) - 4.5 * off, top))
+    ax.set(xlim=(-0.05 * v_c, right), ylim=(min(vpy, 0) - 5.6 * off, top))
     ax.set(xlabel="velocity x, m/s", ylabel="velocity y, m/s")
-    ax.set_title(title if title is not None else "velocities before and after", fontsize=10)
+    ax.set_title(
+        title if title is not None else "velocities (the vehicle's along x, drawn below)",
+        fontsize=10,
+    )
     return pd.DataFrame(
         [
             {"vector": "vehicle before", "x": v_c, "y": 0.0, "magnitude": v_c},
