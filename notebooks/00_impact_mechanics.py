@@ -620,7 +620,7 @@ solution(
     "$(1+e)$ times the closing speed. The vehicle does not notice the pedestrian. With the "
     f"package, at $m_c = 10^9$ kg and Appendix A's other inputs, $V_{{pn}}$ = "
     f"{float(r_heavy.impact.pedestrian_vn):.4f} m/s against the limit "
-    f"{float(limits['V_pn, m_c -> oo'].subs({S.e: inputs_a['restitution'], S.v_c: inputs_a['vehicle_speed'], S.f_c: inputs_a['vehicle_decel'], S.g: 9.81, S.t_0: float(r_heavy.contact_time), S.gamma: inputs_a['impact_angle']})):.4f} m/s; "  # noqa: E501
+    f"{float(limits['V_pn, m_c -> oo'].subs({S.e: inputs_a['restitution'], S.v_c: inputs_a['vehicle_speed'], S.f_c: inputs_a['vehicle_decel'], S.g: inputs_a['gravity'], S.t_0: float(r_heavy.contact_time), S.gamma: inputs_a['impact_angle']})):.4f} m/s; "  # noqa: E501
     f"the real SUV (1700 kg) gives {float(r_real.impact.pedestrian_vn):.4f} m/s at its refit, "
     f"because $\\bar m/m_p$ = {m_bar_a / inputs_a['pedestrian_mass']:.3f}: a pedestrian is "
     "a few per cent of a car, so the heavy-vehicle limit is a good first estimate."
@@ -753,7 +753,7 @@ solution(
 # ### E. The throw in closed form, and Searle's formula
 #
 # Derive $s_p = x_L + f_p h + V_p^2(\cos\theta + f_p\sin\theta)^2/(2 f_p g)$ from the phases of
-# section 7 (it is in section 7; do it by hand), then solve it for $V_p$. Which formula is that?
+# section 7 by hand (section 7 states the result), then solve it for $V_p$. Which formula is that?
 # When is the closed form wrong?
 
 # %% jupyter={"source_hidden": true}
@@ -770,7 +770,7 @@ for label, (inp, _) in cases_e.items():
         float(run.launch_angle),
         inp["ground_drag"],
         inp["launch_height"],
-        9.81,
+        inp["gravity"],
         inp["contact_distance"],
     )
     rows_e.append(
@@ -801,7 +801,7 @@ solution(
     "pedestrian and the formula's slide term, a square, would count a backward slide as "
     f"forward. Appendix A's case with $f_p$ = {clipping_drag:g}: the package gives "
     f"{float(clipped.throw_distance):.3f} m (no slide), the closed form "
-    f"{closed_num(float(clipped.launch_speed), float(clipped.launch_angle), clipping_drag, inputs_a['launch_height'], 9.81, inputs_a['contact_distance']):.3f} m. "  # noqa: E501
+    f"{closed_num(float(clipped.launch_speed), float(clipped.launch_angle), clipping_drag, inputs_a['launch_height'], inputs_a['gravity'], inputs_a['contact_distance']):.3f} m. "  # noqa: E501
     "Note also that Searle's bounds give the *launch* speed: for Appendix B's "
     f"{float(onebox.throw_distance):.2f} m at "
     f"f_p = {inputs_b['ground_drag']:g}, {v_min:.2f} to {v_max:.2f} m/s (h = 0), and the "

@@ -255,8 +255,8 @@ def textbook_forms() -> dict[str, tuple[sp.Expr, sp.Expr, str]]:
         "normal impulse": (
             S.P_n,
             mb * ((1 + e) * v + pb / mc) * c,
-            "the normal impulse: the reduced mass times (1 + e) times the closing speed "
-            "v_c cos γ, less the share of the braking impulse along the normal",
+            "the reduced mass times (1 + e) times the closing speed v_c cos γ, less the share "
+            "of the braking impulse along the normal",
         ),
         "Eq 1": (
             S.V_pn,
