@@ -237,17 +237,31 @@ energy.round(3)
 # nothing is drawn into them; the figure above is the default case.)
 
 # %%
+# Steps as fine as the presets' printed values (γ 0.1°, h 1 mm, e 0.001), so that the browser's
+# slider does not round the starting case.
 sliders = dict(
     speed_kmh=widgets.FloatSlider(value=speed_kmh, min=10, max=80, step=1, description="km/h"),
-    restitution=widgets.FloatSlider(value=restitution, min=0, max=1, step=0.01, description="e"),
+    restitution=widgets.FloatSlider(
+        value=restitution, min=0, max=1, step=0.001, description="e", readout_format=".3f"
+    ),
     impulse_ratio=widgets.FloatSlider(
         value=impulse_ratio, min=0, max=5, step=0.01, description="μ"
     ),
     bonnet_angle_deg=widgets.FloatSlider(
-        value=bonnet_angle_deg, min=0, max=85, step=0.5, description="γ, deg"
+        value=bonnet_angle_deg,
+        min=0,
+        max=85,
+        step=0.1,
+        description="γ, deg",
+        readout_format=".1f",
     ),
     launch_height_m=widgets.FloatSlider(
-        value=launch_height_m, min=0.3, max=1.5, step=0.01, description="h, m"
+        value=launch_height_m,
+        min=0.3,
+        max=1.5,
+        step=0.001,
+        description="h, m",
+        readout_format=".3f",
     ),
     ground_drag=widgets.FloatSlider(
         value=ground_drag, min=0.1, max=1.2, step=0.01, description="f_p"
