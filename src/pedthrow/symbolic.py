@@ -6,6 +6,15 @@ principles, solved, compared with the paper's OCR'd printed forms, and checked
 numerically against the package on random physical samples, so that the text and the
 code cannot drift apart.
 
+For the reader of the primer it also gives the solution in the paper's form
+(:func:`textbook_forms`, proved by :func:`check_textbook_forms`), the launch direction
+``θ = γ − atan μ`` (:func:`launch_direction`), Eq 5 against ``μ`` with its peak at ``μ_c``
+(:func:`ke_loss_vs_mu`), the limiting cases of the exercises (:func:`limiting_cases`), the
+unclipped throw distance in closed form and Searle's formula from it
+(:func:`throw_closed_form`), the refit of Table 1 under either form of Eq 1
+(:func:`fit_under_eq1_form`) and a hand calculation of a sheet with its rounding error bounds
+(:func:`hand_calculation`).
+
 Sign conventions are those of :mod:`pedthrow.impact`: ``n = (cos γ, sin γ)`` from the
 vehicle into the pedestrian, ``t = (sin γ, -cos γ)`` forward and down the surface.
 """
@@ -18,14 +27,27 @@ import numpy as np
 import sympy as sp
 
 __all__ = [
+    "M_BAR",
+    "THETA",
+    "V_P",
+    "X_L",
     "S",
     "balance_equations",
+    "check_textbook_forms",
     "compare_with_code",
     "critical_ratio",
+    "fit_under_eq1_form",
+    "hand_calculation",
     "ke_loss_derived",
+    "ke_loss_vs_mu",
+    "launch_direction",
+    "limiting_cases",
     "paper_forms",
     "solve_impact",
+    "textbook_forms",
+    "throw_closed_form",
     "throw_phases",
+    "with_masses",
 ]
 
 
