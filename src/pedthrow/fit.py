@@ -3,10 +3,21 @@
 :func:`fit_throw` finds ``e``, ``μ`` (the paper's f_pc) and ``f_p`` by bounded least
 squares (``scipy.optimize.least_squares``, trust-region reflective) so that the model's
 launch speed (m/s), launch angle (degrees) and throw distance (m) match a multibody
-result. The residuals are in those units, unweighted, as in Brach (2016): "the sum of
-squares of differences between MADYMO and the throw-distance impact model launch speed,
-launch angle and throw distance is minimized". The only constraint the paper imposes is
-``0 <= e <= 1``; here also ``μ >= 0`` and ``f_p > 0``.
+result. By default the residuals are in those units, unweighted, as in Brach (2016): "the sum
+of squares of differences between MADYMO and the throw-distance impact model launch speed,
+launch angle and throw distance is minimized". With ``sd=(σ_V, σ_θ, σ_s)`` each residual is
+divided by its standard deviation (σ_θ = 180/π deg is the same as the angle in radians). The
+only constraint the paper imposes is ``0 <= e <= 1``; here also ``μ >= 0`` and ``f_p > 0``.
+
+Three targets and three parameters: whenever the solution lies inside the bounds the match
+is exact, because the system is triangular (:func:`closed_form`): θ = γ − atan μ fixes μ
+whatever e; the launch speed, linear in 1 + e, then fixes e; the throw distance, falling
+monotonically with f_p, then fixes f_p. A zero residual therefore says nothing about the
+model's adequacy; only a fit that ends on a bound (or cannot be done) carries information,
+and only then do the weights matter. :attr:`FitResult.sensitivity` is the 3×3 Jacobian
+d(e, μ, f_p)/d(targets) of the fit.
+
+:func:`fit_table` fits every row of a table of runs (:mod:`pedthrow.runs`) independently.
 
 :func:`solve_restitution` finds ``e`` alone so that the throw distance equals a target
 with everything else fixed (``scipy.optimize.brentq``), as in the paper's OneBox-Toor
@@ -16,6 +27,7 @@ section.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from types import SimpleNamespace
 
 import numpy as np
 from scipy.optimize import brentq, least_squares
@@ -24,10 +36,16 @@ from ._validate import ParameterError, check
 from .impact import GRAVITY, check_impact_inputs, max_energy_impulse_ratio
 from .throw import ThrowResult, _throw, check_throw_inputs, throw
 
+TARGET_NAMES = ("launch_speed", "launch_angle_deg", "throw_distance")
+TARGET_UNITS = ("m/s", "deg", "m")
+
 __all__ = [
+    "ClosedForm",
     "FitResult",
     "RestitutionSolution",
+    "closed_form",
     "fit_cases",
+    "fit_table",
     "fit_throw",
     "restitution_series",
     "round_trip",
@@ -57,7 +75,7 @@ class FitResult:
     residuals : ndarray
         Model minus target, in m/s, deg, m.
     residual_ssq : float
-        Sum of squared residuals (mixed units, as in the paper).
+        Sum of squared (weighted) residuals; unweighted: mixed units, as in the paper.
     active_bounds : tuple of str
         Parameters that ended on a bound, e.g. ``("restitution=1 (upper)",)``.
     exact : bool
@@ -70,6 +88,17 @@ class FitResult:
         The full model run at the fitted values.
     starts : int
         Number of starting points tried (multi-start; the best is kept).
+    sd : tuple of float
+        The standard deviations the residuals were divided by (1, 1, 1 when unweighted:
+        m/s, deg, m).
+    sensitivity : ndarray, shape (3, 3)
+        ``d(e, μ, f_p) / d(V, θ, s)``: row i parameter, column j target (per m/s, per deg,
+        per m). Zero rows for parameters on a bound (they stay there for small changes);
+        the Gauss-Newton form ``(JᵀWJ)⁻¹JᵀW`` of implicit differentiation of the weighted
+        least squares, with ``J`` the model's Jacobian by central differences: exact when the
+        residuals vanish, first order in the residuals otherwise.
+    closed_form : ClosedForm
+        The exact inversion of the three targets (:func:`closed_form`), bounds ignored.
     """
 
     restitution: float
@@ -87,6 +116,9 @@ class FitResult:
     below_critical: bool
     result: ThrowResult = field(repr=False)
     starts: int = 0
+    sd: tuple[float, float, float] = (1.0, 1.0, 1.0)
+    sensitivity: np.ndarray = field(default_factory=lambda: np.full((3, 3), np.nan))
+    closed_form: ClosedForm | None = None
 
     def as_dict(self) -> dict:
         """Plain-JSON summary (the keys of ``pedthrow fit --json``)."""
@@ -108,6 +140,12 @@ class FitResult:
             "exact": self.exact,
             "critical_impulse_ratio": self.critical_impulse_ratio,
             "below_critical": self.below_critical,
+            "sd": list(self.sd),
+            "sensitivity": {
+                p: {f"per_{t}": float(self.sensitivity[i, j]) for j, t in enumerate(TARGET_NAMES)}
+                for i, p in enumerate(PARAMETERS)
+            },
+            "closed_form": self.closed_form.as_dict() if self.closed_form else None,
         }
 
 
@@ -166,32 +204,227 @@ def _run(p, fx) -> ThrowResult:
     return _throw(*_args(p, fx))
 
 
-def _analytic_start(targets, fx) -> np.ndarray:
-    """Parameters that match the targets exactly if the bounds allow (clipped to them).
+@dataclass(frozen=True)
+class ClosedForm:
+    """The exact inversion of (launch speed, launch angle, throw distance), bounds ignored.
 
-    The launch angle is ``γ - atan μ`` whatever ``e``; the launch speed is linear in
-    ``1 + e``; with both fixed, the slide ``(V_px - f_p v_y)² / (2 f_p g)`` falls
-    monotonically from infinity to zero as ``f_p`` rises to ``V_px / v_y``, so ``f_p``
-    follows from the throw distance by Brent's method.
+    ``restitution``, ``impulse_ratio``, ``ground_drag`` are the values that reproduce the
+    three targets exactly (NaN where no value does); ``inside`` is True when they lie inside
+    the fit's bounds and the contact does not create energy, and the least-squares fit then
+    returns them with a zero residual. ``reasons`` says, for each target the model cannot
+    reach with physical parameters, why.
     """
-    v_t, th_t, s_t = targets
-    mu = max(np.tan(fx["gamma"] - np.radians(th_t)), 0.0)
-    c = np.cos(fx["gamma"]) * np.sqrt(1.0 + mu**2) / (fx["m_c"] + fx["m_p"])
-    p_b = -fx["f_c"] * fx["m_c"] * fx["g"] * fx["x_l"] / fx["v_c"]
-    e = float(np.clip((v_t / c - p_b) / (fx["m_c"] * fx["v_c"]) - 1.0, 0.0, 1.0))
-    r = _run((e, mu, 1.0), fx)
-    vpx, v_y = float(r.impact.pedestrian_vx), float(r.landing_vertical_speed)
-    f_stop = vpx / v_y if v_y > 0 else 1e3  # f_p at which the ground impact stops the slide
-    slide_needed = s_t - fx["x_l"] - float(r.range)
-    if slide_needed <= 0 or f_stop <= LOWER[2]:
-        f_p = max(f_stop, LOWER[2])
-    else:
 
-        def gap(f):
-            return (vpx - f * v_y) ** 2 / (2.0 * f * fx["g"]) - slide_needed
+    restitution: float
+    impulse_ratio: float
+    ground_drag: float
+    inside: bool
+    reasons: tuple[str, ...]
 
-        f_p = brentq(gap, LOWER[2] if gap(LOWER[2]) > 0 else 1e-9, f_stop)
+    def as_dict(self) -> dict:
+        return {
+            "restitution": self.restitution,
+            "impulse_ratio": self.impulse_ratio,
+            "ground_drag": self.ground_drag,
+            "inside": self.inside,
+            "reasons": list(self.reasons),
+        }
+
+
+def _closed_form_arrays(v_t, th_t, s_t, fx):
+    """Vectorised :func:`closed_form`: arrays ``e, μ, f_p`` (unclipped, NaN where none) and,
+    per case, the list of reasons a target is out of the model's reach."""
+    v_t, th_t, s_t = (np.atleast_1d(np.asarray(x, dtype=float)) for x in (v_t, th_t, s_t))
+    n = v_t.shape[0]
+    b = {k: np.broadcast_to(np.asarray(v, dtype=float), (n,)) for k, v in fx.items()}
+    gamma = b["gamma"]
+    g_deg = np.degrees(gamma)
+    diff = gamma - np.radians(th_t)
+    too_low = diff >= np.pi / 2
+    with np.errstate(invalid="ignore"):
+        mu = np.where(too_low, np.nan, np.tan(np.where(too_low, 0.0, diff)))
+    mu_use = np.where(np.isfinite(mu), np.maximum(mu, 0.0), 0.0)
+    c = np.cos(gamma) * np.sqrt(1.0 + mu_use**2) / (b["m_c"] + b["m_p"])
+    p_b = -b["f_c"] * b["m_c"] * b["g"] * b["x_l"] / b["v_c"]
+    e = (v_t / c - p_b) / (b["m_c"] * b["v_c"]) - 1.0
+    e_use = np.clip(e, 0.0, 1.0)
+    mu_max = max_energy_impulse_ratio(gamma, e_use)
+    r = _run((e_use, mu_use, np.ones(n)), b)
+    vpx = np.asarray(r.impact.pedestrian_vx, dtype=float)
+    v_y = np.asarray(r.landing_vertical_speed, dtype=float)
+    base = np.asarray(r.throw_distance - r.slide_distance, dtype=float)  # x_L + R: no slide
+    need = s_t - base
+    # The slide (V_px - f v_y)^2 / (2 f g) = S has one root below V_px / v_y:
+    # f = V_px^2 / [(V_px v_y + g S) + sqrt((V_px v_y + g S)^2 - (V_px v_y)^2)].
+    q = vpx * v_y + b["g"] * need
+    with np.errstate(invalid="ignore", divide="ignore"):
+        f_p = vpx**2 / (q + np.sqrt(np.maximum(q**2 - (vpx * v_y) ** 2, 0.0)))
+    f_p = np.where((need < 0) | (vpx <= 0), np.nan, f_p)
+    reasons = [[] for _ in range(n)]
+    for i in range(n):
+        if too_low[i]:
+            reasons[i].append(
+                f"launch angle {th_t[i]:.4g} deg at or below γ − 90° = {g_deg[i] - 90:.4g} deg "
+                "(θ = γ − atan μ)"
+            )
+        elif mu[i] < 0:
+            reasons[i].append(
+                f"launch angle {th_t[i]:.4g} deg above γ = {g_deg[i]:.4g} deg: θ = γ − atan μ ≤ γ "
+                "for μ ≥ 0"
+            )
+        if e[i] > 1.0 or e[i] < 0.0:
+            at, lim = (1.0, 2.0) if e[i] > 1 else (0.0, 1.0)
+            reach = c[i] * (lim * b["m_c"][i] * b["v_c"][i] + p_b[i])
+            reasons[i].append(
+                f"launch speed {v_t[i]:.4g} m/s {'above' if e[i] > 1 else 'below'} the model's "
+                f"{reach:.4g} m/s at e = {at:g} (μ = {mu_use[i]:.4g}): it needs e = {e[i]:.4g}"
+            )
+        if np.isfinite(mu[i]) and mu[i] >= 0 and mu[i] > mu_max[i] + 1e-12:
+            reasons[i].append(
+                f"μ = {mu[i]:.4g} (from the launch angle) above {mu_max[i]:.4g}, the most that "
+                "does not create energy at this e"
+            )
+        if need[i] < 0:
+            reasons[i].append(
+                f"throw distance {s_t[i]:.4g} m below x_L + airborne range = {base[i]:.4g} m, "
+                "the shortest throw (no slide)"
+            )
+        elif f_p[i] < LOWER[2]:
+            reasons[i].append(
+                f"throw distance {s_t[i]:.4g} m needs f_p = {f_p[i]:.3g}, below the bound "
+                f"{LOWER[2]:g}"
+            )
+    return e, mu, f_p, reasons
+
+
+def _closed_form(targets, fx) -> ClosedForm:
+    e, mu, f_p, reasons = _closed_form_arrays(*targets, fx)
+    return ClosedForm(
+        restitution=float(e[0]),
+        impulse_ratio=float(mu[0]),
+        ground_drag=float(f_p[0]),
+        inside=not reasons[0],
+        reasons=tuple(reasons[0]),
+    )
+
+
+def closed_form(
+    launch_speed,
+    launch_angle_deg,
+    throw_distance,
+    *,
+    vehicle_speed,
+    vehicle_mass,
+    pedestrian_mass,
+    impact_angle,
+    launch_height,
+    vehicle_decel,
+    contact_distance=0.0,
+    uniform_distance=0.0,
+    gravity=GRAVITY,
+    contact_decel=None,
+) -> ClosedForm:
+    """Invert the model exactly: the ``(e, μ, f_p)`` that reproduce three targets.
+
+    The system is triangular: the launch angle is ``θ = γ − atan μ`` whatever ``e``, so
+    ``μ = tan(γ − θ)``; the launch speed ``V = cos γ √(1 + μ²) [m_c (1 + e) v_c + P_B] /
+    (m_c + m_p)`` is linear in ``1 + e``; with both fixed, the slide
+    ``(V_px − f_p v_y)² / (2 f_p g)`` falls monotonically from infinity to zero as ``f_p``
+    rises to ``V_px / v_y``, so ``f_p`` is the smaller root of a quadratic. Units and fixed
+    inputs as in :func:`fit_throw`.
+
+    Returns
+    -------
+    ClosedForm
+        Unclipped values; ``inside`` and ``reasons`` say whether the fit's bounds allow them.
+        For the later steps a value out of bounds is clipped first (μ to ≥ 0, e to [0, 1]).
+    """
+    targets = _check_targets(launch_speed, launch_angle_deg, throw_distance)
+    fx = _fixed_inputs(
+        dict(
+            vehicle_speed=vehicle_speed,
+            vehicle_mass=vehicle_mass,
+            pedestrian_mass=pedestrian_mass,
+            impact_angle=impact_angle,
+            launch_height=launch_height,
+            vehicle_decel=vehicle_decel,
+            contact_distance=contact_distance,
+            uniform_distance=uniform_distance,
+            gravity=gravity,
+            contact_decel=contact_decel,
+        )
+    )
+    return _closed_form(targets, fx)
+
+
+def _analytic_start(cf: ClosedForm) -> np.ndarray:
+    """The closed-form parameters, clipped to the bounds: the fit's first start."""
+    e = float(np.clip(cf.restitution, 0.0, 1.0))
+    mu = float(max(cf.impulse_ratio, 0.0)) if np.isfinite(cf.impulse_ratio) else 1.0
+    f_p = cf.ground_drag if np.isfinite(cf.ground_drag) else 1.0
     return np.array([e, mu, max(f_p, LOWER[2])])
+
+
+def _check_targets(launch_speed, launch_angle_deg, throw_distance):
+    return (
+        float(check("launch_speed", launch_speed, 0, lower_closed=False, unit="m/s")),
+        float(
+            check(
+                "launch_angle_deg",
+                launch_angle_deg,
+                -90,
+                90,
+                lower_closed=False,
+                upper_closed=False,
+                unit="deg",
+            )
+        ),
+        float(check("throw_distance", throw_distance, 0, lower_closed=False, unit="m")),
+    )
+
+
+def _check_sd(sd):
+    if sd is None:
+        return (1.0, 1.0, 1.0)
+    sd = tuple(sd)
+    if len(sd) != 3:
+        raise ValueError("sd must give three standard deviations (m/s, deg, m) or None")
+    out = []
+    for name, unit, v in zip(
+        ("sd_launch_speed", "sd_launch_angle", "sd_throw_distance"), TARGET_UNITS, sd, strict=True
+    ):
+        if v is None or (isinstance(v, float) and np.isnan(v)):
+            out.append(1.0)
+        else:
+            out.append(float(check(name, v, 0, lower_closed=False, unit=unit)))
+    return tuple(out)
+
+
+def _outputs(r) -> np.ndarray:
+    return np.array(
+        [float(r.launch_speed), float(np.degrees(r.launch_angle)), float(r.throw_distance)]
+    )
+
+
+def _sensitivity(x, fx, weights, free) -> np.ndarray:
+    """``d params / d targets`` (3×3) of the weighted fit at ``x`` (see FitResult)."""
+    jac = np.empty((3, 3))
+    for k in range(3):
+        h = 1e-6 * max(1.0, abs(x[k]))
+        up, dn = x.copy(), x.copy()
+        up[k] += h
+        dn[k] -= h
+        jac[:, k] = (_outputs(_run(up, fx)) - _outputs(_run(dn, fx))) / (2 * h)
+    out = np.zeros((3, 3))
+    if not free.any():
+        return out
+    jf = jac[:, free]
+    w2 = np.diag(weights**2)
+    try:
+        out[free, :] = np.linalg.solve(jf.T @ w2 @ jf, jf.T @ w2)
+    except np.linalg.LinAlgError:
+        out[free, :] = np.nan
+    return out
 
 
 def fit_throw(
@@ -210,6 +443,7 @@ def fit_throw(
     gravity=GRAVITY,
     contact_decel=None,
     start=None,
+    sd=None,
 ) -> FitResult:
     """Fit ``e``, ``μ``, ``f_p`` to a multibody launch speed, launch angle and throw distance.
 
@@ -225,10 +459,15 @@ def fit_throw(
     contact_distance, uniform_distance, gravity, contact_decel
         The fixed inputs, as in :func:`pedthrow.throw.throw` (SI units, γ in radians).
     start : sequence of 3 floats, optional
-        A starting point ``(e, μ, f_p)``. Without it the fit starts from the analytic
-        match (clipped to the bounds) and from a grid of points, and keeps the best:
-        the residual is flat where the slide is clipped to zero, so a single start there
-        could stall. With it, that start is added to the others.
+        A starting point ``(e, μ, f_p)``. Without it the fit starts from the closed-form
+        match (:func:`closed_form`, clipped to the bounds); if that is exact it is the
+        answer, otherwise a grid of points is tried too and the best kept: the residual is
+        flat where the slide is clipped to zero, so a single start there could stall. With
+        it, that start is added to the others.
+    sd : sequence of 3 floats, optional
+        Standard deviations of the targets (m/s, deg, m); each residual is divided by its
+        own (None in a slot: 1). Default: unweighted, the paper's mixed units.
+        ``sd=(1, 180/π, 1)`` is the angle residual in radians.
 
     Returns
     -------
@@ -240,21 +479,9 @@ def fit_throw(
     the unphysical second root of the unclipped slide formula, at ``f_p > V_px / v_y``,
     does not exist in this model and cannot be returned.
     """
-    targets = (
-        float(check("launch_speed", launch_speed, 0, lower_closed=False, unit="m/s")),
-        float(
-            check(
-                "launch_angle_deg",
-                launch_angle_deg,
-                -90,
-                90,
-                lower_closed=False,
-                upper_closed=False,
-                unit="deg",
-            )
-        ),
-        float(check("throw_distance", throw_distance, 0, lower_closed=False, unit="m")),
-    )
+    targets = _check_targets(launch_speed, launch_angle_deg, throw_distance)
+    sds = _check_sd(sd)
+    weights = 1.0 / np.array(sds)
     fx = _fixed_inputs(
         dict(
             vehicle_speed=vehicle_speed,
@@ -270,23 +497,27 @@ def fit_throw(
         )
     )
     goal = np.array(targets)
-
-    def outputs(r):
-        return np.array(
-            [float(r.launch_speed), float(np.degrees(r.launch_angle)), float(r.throw_distance)]
-        )
+    cf = _closed_form(targets, fx)
 
     def residuals(p):
-        return outputs(_run(p, fx)) - goal
+        return (_outputs(_run(p, fx)) - goal) * weights
 
-    starts = [_analytic_start(targets, fx)]
-    starts += [np.array([e, mu, fp]) for e in (0.2, 0.8) for mu in (0.1, 1.0) for fp in (0.1, 0.6)]
+    starts = [_analytic_start(cf)]
+    grid = [np.array([e, mu, fp]) for e in (0.2, 0.8) for mu in (0.1, 1.0) for fp in (0.1, 0.6)]
     if start is not None:
-        starts.append(
+        grid.append(
             np.clip(np.asarray(start, dtype=float), LOWER, np.where(np.isinf(UPPER), 1e6, UPPER))
         )
     best = None
-    for x0 in starts:
+    tried = 0
+    if cf.inside and start is None:
+        x0 = np.array([cf.restitution, cf.impulse_ratio, cf.ground_drag])
+        r0 = residuals(x0)
+        if float(r0 @ r0) < EXACT_SSQ / 4:  # exact inside the bounds: the global optimum
+            best = SimpleNamespace(x=x0, cost=0.5 * float(r0 @ r0))
+            starts, grid, tried = [], [], 1
+    for x0 in starts + grid:
+        tried += 1
         sol = least_squares(
             residuals,
             x0,
@@ -319,8 +550,9 @@ def fit_throw(
             "the best fit needs a contact that creates energy: these targets are outside the model",
         )
     res = throw(*_args(x, fx))  # the checked model, run once at the optimum
-    resid = outputs(res) - goal
-    ssq = float(resid @ resid)
+    resid = _outputs(res) - goal
+    ssq = float((resid * weights) @ (resid * weights))
+    on_bound = np.array([any(a.startswith(n + "=") for a in active) for n in PARAMETERS])
     mu_c = float(res.critical_impulse_ratio)
     return FitResult(
         restitution=e,
@@ -337,7 +569,10 @@ def fit_throw(
         critical_impulse_ratio=mu_c,
         below_critical=mu <= mu_c + 1e-12,
         result=res,
-        starts=len(starts),
+        starts=tried,
+        sd=sds,
+        sensitivity=_sensitivity(x.copy(), fx, weights, ~on_bound),
+        closed_form=cf,
     )
 
 
@@ -632,3 +867,323 @@ def restitution_series(
             }
         )
     return pd.DataFrame(rows)
+
+
+def _exact_batch(targets, fx, sds):
+    """The rows whose closed form is inside the bounds and exact, all at once.
+
+    ``targets`` and ``sds`` are (n, 3) arrays, ``fx`` a dict of (n,) arrays. Returns a boolean
+    mask of the rows done and, for them, a dict of arrays: parameters, the checked model run,
+    the closed form and the sensitivity ``J⁻¹`` (the weights cancel for a square, exact fit).
+    """
+    e, mu, f_p, reasons = _closed_form_arrays(targets[:, 0], targets[:, 1], targets[:, 2], fx)
+    inside = np.array([not r for r in reasons])
+    x = np.column_stack([e, mu, f_p])
+    x_safe = np.where(inside[:, None], x, np.array([0.5, 0.5, 0.5]))
+    out = _outputs_arrays(_run(tuple(x_safe.T), fx))
+    wres = (out - targets) / sds
+    done = inside & ((wres**2).sum(axis=1) < EXACT_SSQ / 4)
+    idx = np.flatnonzero(done)
+    if not len(idx):
+        return done, {}
+    sub = {k: np.asarray(v, dtype=float)[idx] for k, v in fx.items()}
+    xs = x[idx]
+    jac = np.empty((len(idx), 3, 3))
+    for k in range(3):
+        h = 1e-6 * np.maximum(1.0, np.abs(xs[:, k]))
+        up, dn = xs.copy(), xs.copy()
+        up[:, k] += h
+        dn[:, k] -= h
+        jac[:, :, k] = (
+            _outputs_arrays(_run(tuple(up.T), sub)) - _outputs_arrays(_run(tuple(dn.T), sub))
+        ) / (2 * h[:, None])
+    with np.errstate(all="ignore"):
+        try:
+            sens = np.linalg.inv(jac)
+        except np.linalg.LinAlgError:
+            sens = np.stack([_safe_inv(j) for j in jac])
+    res = throw(*_args(tuple(xs.T), sub))  # the checked model at the exact parameters
+    return done, {
+        "index": idx,
+        "x": xs,
+        "result": res,
+        "residuals": _outputs_arrays(res) - targets[idx],
+        "sd": sds[idx],
+        "sensitivity": sens,
+        "closed_form": x[idx],
+    }
+
+
+def _ratio(mu, mu_c) -> float:
+    """μ/μ_c; inf for μ > 0 against μ_c = 0 (e.g. a vertical front), NaN for 0/0."""
+    if mu_c:
+        return mu / mu_c
+    return np.inf if mu > 0 else np.nan
+
+
+def _safe_inv(j):
+    try:
+        return np.linalg.inv(j)
+    except np.linalg.LinAlgError:
+        return np.full((3, 3), np.nan)
+
+
+def _outputs_arrays(r) -> np.ndarray:
+    return np.column_stack(
+        [
+            np.asarray(r.launch_speed, dtype=float),
+            np.degrees(np.asarray(r.launch_angle, dtype=float)),
+            np.asarray(r.throw_distance, dtype=float),
+        ]
+    )
+
+
+def _check_batch_inputs(fx) -> bool:
+    """True if every row's fixed inputs pass the model's checks (else rows go one by one)."""
+    check_impact_inputs(fx["v_c"], fx["m_c"], fx["m_p"], fx["gamma"], 0.5, 0.0)
+    check_throw_inputs(1.0, fx["h"], fx["a_2"], fx["x_l"], fx["s_1"], fx["g"], fx["f_c"])
+    return True
+
+
+SENSITIVITY_COLUMNS = tuple(
+    f"d_{p}_d_{t}" for p in PARAMETERS for t in ("launch_speed", "launch_angle", "throw_distance")
+)
+TABLE_COLUMNS = (
+    "run_id",
+    "source_tool",
+    "vehicle",
+    "pedestrian",
+    "speed_kmh",
+    "status",
+    "restitution",
+    "impulse_ratio",
+    "ground_drag",
+    "critical_impulse_ratio",
+    "mu_over_mu_c",
+    "ke_loss",
+    "ke_loss_percent",
+    "projection",
+    "model_launch_speed_m_per_s",
+    "model_launch_angle_deg",
+    "model_throw_distance_m",
+    "residual_launch_speed_m_per_s",
+    "residual_launch_angle_deg",
+    "residual_throw_distance_m",
+    "residual_ssq",
+    "exact",
+    "active_bounds",
+    "closed_form_restitution",
+    "closed_form_impulse_ratio",
+    "closed_form_ground_drag",
+    *SENSITIVITY_COLUMNS,
+    "momentum_residual_N_s",
+    "momentum_residual_relative",
+    "assumed",
+    "flags",
+)
+"""Columns of :func:`fit_table` (units: ke_loss J, ke_loss_percent %, sensitivities per m/s,
+per deg and per m of the target, momentum residual N·s)."""
+
+
+def fit_table(runs, *, defaults=None, momentum_tolerance: float = 0.05):
+    """Fit every run of a run table independently; report what cannot be fitted and why.
+
+    Parameters
+    ----------
+    runs : pandas.DataFrame
+        A run table as read by :func:`pedthrow.runs.read_runs`.
+    defaults : dict, optional
+        ``vehicle_decel_g`` and ``contact_distance_m`` where neither the row nor its preset
+        gives them (:func:`pedthrow.runs.resolve`); each value used is named in ``assumed``.
+    momentum_tolerance : float
+        A run whose own x-momentum residual exceeds this fraction of the pedestrian's
+        x-momentum ``m_p V_px`` is flagged.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per run with the columns :data:`TABLE_COLUMNS`. ``status`` is "fitted",
+        "missing: ..." (a value that neither the row nor its preset gives) or
+        "unfittable: ..." (the model cannot be fitted to the run, and why). ``flags``
+        (``;``-separated): a parameter on a bound, ``μ > μ_c``, each target the model cannot
+        reach with physical parameters and why (from :func:`closed_form`), and where
+        ``vehicle_speed_at_separation_m_per_s`` is given and the residual is large, the run's
+        x-momentum residual. ``momentum_residual_N_s`` is the run's own
+        ``m_c (v_c − v_c') + P_B − m_p V_px``, with ``v_c'`` its vehicle speed at separation,
+        ``V_px`` its launch speed × cos(launch angle) and ``P_B = −f_c m_c g x_L / v_c`` the
+        braking impulse the model assumes from the row's contact inputs; zero for a run that
+        conserves x-momentum under that braking impulse; ``momentum_residual_relative`` is
+        it divided by ``m_p V_px``.
+    """
+    import pandas as pd
+
+    from .runs import projection_type, resolve
+
+    table = resolve(runs, defaults)
+    proj = projection_type(table.launch_height, table.bonnet_edge_height)
+    complete = np.flatnonzero(table.missing.to_numpy() == "")
+    sd_cols = ("launch_speed_sd_m_per_s", "launch_angle_sd_deg", "throw_distance_sd_m")
+    target_cols = ("launch_speed_m_per_s", "launch_angle_deg", "throw_distance_m")
+    batch = {}
+    if len(complete):
+        c = table.iloc[complete]
+        fx = dict(
+            v_c=c.vehicle_speed.to_numpy(float),
+            m_c=c.vehicle_mass.to_numpy(float),
+            m_p=c.pedestrian_mass.to_numpy(float),
+            gamma=c.impact_angle.to_numpy(float),
+            h=c.launch_height.to_numpy(float),
+            a_2=c.vehicle_decel.to_numpy(float),
+            x_l=c.contact_distance.to_numpy(float),
+            s_1=np.zeros(len(c)),
+            g=np.full(len(c), GRAVITY),
+            f_c=c.contact_decel.to_numpy(float),
+        )
+        try:
+            _fixed_arrays_ok = _check_batch_inputs(fx)
+        except ValueError:
+            _fixed_arrays_ok = False
+        if _fixed_arrays_ok:
+            targets = c[list(target_cols)].to_numpy(float)
+            sds = np.nan_to_num(c[list(sd_cols)].to_numpy(float), nan=1.0)
+            _, b = _exact_batch(targets, fx, sds)
+            for j, i in enumerate(b.get("index", [])):
+                batch[int(complete[i])] = j
+    out = []
+    for k, r in enumerate(table.itertuples(index=False)):
+        row = dict.fromkeys(TABLE_COLUMNS, np.nan)
+        row.update(
+            run_id=r.run_id,
+            source_tool=r.source_tool,
+            vehicle=r.vehicle,
+            pedestrian=r.pedestrian,
+            speed_kmh=r.speed_kmh,
+            projection=proj[k],
+            assumed=r.assumed,
+            active_bounds="",
+            flags="",
+            exact=False,
+        )
+        flags = []
+        if not np.isnan(r.contact_distance_m) and not np.isnan(r.contact_time_s):
+            xt = r.vehicle_speed * r.contact_time_s
+            if abs(xt - r.contact_distance_m) > 0.05 * max(r.contact_distance_m, 1e-9):
+                flags.append(
+                    f"contact_distance_m {r.contact_distance_m:g} m used; v_c t_0 = {xt:.3g} m "
+                    "differs by more than 5 %"
+                )
+        if not np.isnan(r.vehicle_speed_at_separation_m_per_s) and not r.missing:
+            p_b = -r.contact_decel * r.vehicle_mass * GRAVITY * r.contact_distance / r.vehicle_speed
+            p_px = (
+                r.pedestrian_mass * r.launch_speed_m_per_s * np.cos(np.radians(r.launch_angle_deg))
+            )
+            res_p = (
+                r.vehicle_mass * (r.vehicle_speed - r.vehicle_speed_at_separation_m_per_s)
+                + p_b
+                - p_px
+            )
+            row["momentum_residual_N_s"] = res_p
+            row["momentum_residual_relative"] = res_p / p_px
+            if abs(res_p) > momentum_tolerance * abs(p_px):
+                flags.append(
+                    f"x-momentum of the run not conserved: m_c(v_c - v_c') + P_B - m_p V_px = "
+                    f"{res_p:.4g} N s ({100 * res_p / p_px:.3g} % of m_p V_px)"
+                )
+        if r.missing:
+            row.update(status=f"missing: {r.missing}", flags="; ".join(flags))
+            out.append(row)
+            continue
+        sd = tuple(
+            getattr(r, c)
+            for c in ("launch_speed_sd_m_per_s", "launch_angle_sd_deg", "throw_distance_sd_m")
+        )
+        fixed = dict(
+            vehicle_speed=r.vehicle_speed,
+            vehicle_mass=r.vehicle_mass,
+            pedestrian_mass=r.pedestrian_mass,
+            impact_angle=r.impact_angle,
+            launch_height=r.launch_height,
+            vehicle_decel=r.vehicle_decel,
+            contact_distance=r.contact_distance,
+            contact_decel=r.contact_decel,
+        )
+        targets = (r.launch_speed_m_per_s, r.launch_angle_deg, r.throw_distance_m)
+        if k in batch:  # exact inside the bounds: done in the vectorised pass
+            j = batch[k]
+            x, res = b["x"][j], b["result"]
+            e_, mu_, fp_ = (float(v) for v in x)
+            mu_c = float(np.asarray(res.critical_impulse_ratio)[j])
+            resid = b["residuals"][j]
+            row.update(
+                status="fitted",
+                restitution=e_,
+                impulse_ratio=mu_,
+                ground_drag=fp_,
+                critical_impulse_ratio=mu_c,
+                mu_over_mu_c=_ratio(mu_, mu_c),
+                ke_loss=float(np.asarray(res.ke_loss)[j]),
+                ke_loss_percent=float(np.asarray(res.ke_loss_percent)[j]),
+                model_launch_speed_m_per_s=float(np.asarray(res.launch_speed)[j]),
+                model_launch_angle_deg=float(np.degrees(np.asarray(res.launch_angle)[j])),
+                model_throw_distance_m=float(np.asarray(res.throw_distance)[j]),
+                residual_launch_speed_m_per_s=float(resid[0]),
+                residual_launch_angle_deg=float(resid[1]),
+                residual_throw_distance_m=float(resid[2]),
+                residual_ssq=float(((resid / b["sd"][j]) ** 2).sum()),
+                exact=True,
+                closed_form_restitution=e_,
+                closed_form_impulse_ratio=mu_,
+                closed_form_ground_drag=fp_,
+            )
+            if mu_ > mu_c + 1e-12:
+                flags.append(f"μ > μ_c ({mu_:.4g} > {mu_c:.4g})")
+            row["flags"] = "; ".join(flags)
+            row.update(zip(SENSITIVITY_COLUMNS, b["sensitivity"][j].ravel(), strict=True))
+            out.append(row)
+            continue
+        try:
+            fit = fit_throw(*targets, sd=None if all(np.isnan(sd)) else sd, **fixed)
+        except ValueError as exc:  # ParameterError included
+            try:
+                reasons = closed_form(*targets, **fixed).reasons
+            except ValueError:
+                reasons = ()
+            why = str(exc).splitlines()[0]
+            flags += [f"unreachable: {x}" for x in reasons]
+            row.update(status=f"unfittable: {why}", flags="; ".join(flags))
+            out.append(row)
+            continue
+        for a in fit.active_bounds:
+            flags.append(f"on a bound: {a}")
+        if not fit.below_critical:
+            flags.append(f"μ > μ_c ({fit.impulse_ratio:.4g} > {fit.critical_impulse_ratio:.4g})")
+        flags += [f"unreachable: {x}" for x in fit.closed_form.reasons]
+        cf = fit.closed_form
+        row.update(
+            status="fitted",
+            restitution=fit.restitution,
+            impulse_ratio=fit.impulse_ratio,
+            ground_drag=fit.ground_drag,
+            critical_impulse_ratio=fit.critical_impulse_ratio,
+            mu_over_mu_c=_ratio(fit.impulse_ratio, fit.critical_impulse_ratio),
+            ke_loss=float(fit.result.ke_loss),
+            ke_loss_percent=float(fit.result.ke_loss_percent),
+            model_launch_speed_m_per_s=fit.launch_speed,
+            model_launch_angle_deg=fit.launch_angle_deg,
+            model_throw_distance_m=fit.throw_distance,
+            residual_launch_speed_m_per_s=float(fit.residuals[0]),
+            residual_launch_angle_deg=float(fit.residuals[1]),
+            residual_throw_distance_m=float(fit.residuals[2]),
+            residual_ssq=fit.residual_ssq,
+            exact=fit.exact,
+            active_bounds="; ".join(fit.active_bounds),
+            closed_form_restitution=cf.restitution,
+            closed_form_impulse_ratio=cf.impulse_ratio,
+            closed_form_ground_drag=cf.ground_drag,
+            flags="; ".join(flags),
+        )
+        row.update(zip(SENSITIVITY_COLUMNS, fit.sensitivity.ravel(), strict=True))
+        out.append(row)
+    df = pd.DataFrame(out, columns=list(TABLE_COLUMNS))
+    df.attrs.update(runs.attrs)
+    return df

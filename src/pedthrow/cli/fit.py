@@ -1,53 +1,159 @@
-"""``pedthrow fit``: fit e, f_pc and f_p to a multibody launch speed, angle and throw distance."""
+"""``pedthrow fit``: fit e, f_pc and f_p to a multibody launch speed, angle and throw distance,
+or to every run of a table (``--csv``)."""
 
 from __future__ import annotations
 
 import json
+import math
+import os
+import sys
+import tempfile
+from pathlib import Path
 
-from .common import add_case_options, resolve_case
+from .common import UsageError, add_case_options, resolve_case
 
 FITTED = ("restitution", "impulse_ratio", "ground_drag")
+TARGET_OPTIONS = ("--launch-speed", "--launch-angle", "--throw-distance")
 
 
 def register(sub) -> None:
     p = sub.add_parser(
-        "fit", help="fit e, f_pc and f_p to a multibody launch speed, angle and throw distance"
+        "fit",
+        help="fit e, f_pc and f_p to a multibody launch speed, angle and throw distance, "
+        "or to every run of a table (--csv)",
     )
-    p.add_argument(
-        "--launch-speed",
-        type=float,
-        required=True,
-        metavar="V",
-        help="multibody launch speed [m/s]",
+    p.add_argument("--launch-speed", type=float, metavar="V", help="multibody launch speed [m/s]")
+    p.add_argument("--launch-angle", type=float, metavar="DEG", help="multibody launch angle [deg]")
+    p.add_argument("--throw-distance", type=float, metavar="M", help="multibody throw distance [m]")
+    w = p.add_argument_group(
+        "weights (each residual divided by its standard deviation; default 1 m/s, 1 deg, 1 m)"
     )
-    p.add_argument(
-        "--launch-angle",
+    w.add_argument(
+        "--sigma",
         type=float,
-        required=True,
-        metavar="DEG",
-        help="multibody launch angle [deg]",
+        nargs=3,
+        metavar=("SD_V", "SD_DEG", "SD_M"),
+        help="standard deviations of launch speed [m/s], launch angle [deg], throw distance "
+        "[m]; 1 57.29578 1 is the angle residual in radians",
     )
-    p.add_argument(
-        "--throw-distance",
+    w.add_argument("--sd-launch-speed", type=float, metavar="SD", help="[m/s]")
+    w.add_argument("--sd-launch-angle", type=float, metavar="SD", help="[deg]")
+    w.add_argument("--sd-throw-distance", type=float, metavar="SD", help="[m]")
+    t = p.add_argument_group("a table of runs (schema: data/README.md)")
+    t.add_argument(
+        "--csv", metavar="FILE", help="fit every row of this run table; the case options are unused"
+    )
+    t.add_argument("--out", metavar="FILE", help="write the fitted table here (default stdout)")
+    t.add_argument(
+        "--assume-vehicle-decel",
         type=float,
-        required=True,
+        default=0.8,
+        metavar="G",
+        help="a_2 [g] for rows whose vehicle neither states nor presets it (default 0.8, the "
+        "SUV sheet's; it sets f_c only where x_L > 0)",
+    )
+    t.add_argument(
+        "--assume-contact-distance",
+        type=float,
+        default=0.0,
         metavar="M",
-        help="multibody throw distance [m]",
+        help="x_L [m] for rows without contact_distance_m, contact_time_s or a preset "
+        "(default 0: no braking impulse during contact)",
     )
     add_case_options(p, skip=FITTED)
     p.set_defaults(func=run)
 
 
+def _sd(args):
+    sd = list(args.sigma) if args.sigma else [None, None, None]
+    for i, name in enumerate(("sd_launch_speed", "sd_launch_angle", "sd_throw_distance")):
+        v = getattr(args, name)
+        if v is not None:
+            sd[i] = v
+    for opt, v in zip(
+        ("--sd-launch-speed", "--sd-launch-angle", "--sd-throw-distance"), sd, strict=True
+    ):
+        if v is not None and not (math.isfinite(v) and v > 0):
+            raise UsageError(
+                f"pedthrow: error: {opt}={v:g} is outside the allowed range (0, inf) "
+                "(a standard deviation)"
+            )
+    return None if all(v is None for v in sd) else tuple(sd)
+
+
+def _write(text: str, out: str | None) -> None:
+    """To stdout, or to ``out`` through a temporary file and a rename (nothing half-written)."""
+    if not out:
+        sys.stdout.write(text)
+        return
+    target = Path(out)
+    fd, tmp = tempfile.mkstemp(dir=target.parent if str(target.parent) else ".", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
+            fh.write(text)
+        os.replace(tmp, target)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def run_table(args) -> int:
+    from ..fit import fit_table
+    from ..runs import RunTableError, read_runs
+
+    if args.assume_vehicle_decel < 0 or args.assume_contact_distance < 0:
+        raise UsageError("pedthrow: error: --assume-* values must be >= 0")
+    if args.out and not Path(args.out).parent.exists() and str(Path(args.out).parent):
+        raise UsageError(f"pedthrow: error: --out {args.out}: its folder does not exist")
+    try:
+        runs = read_runs(args.csv)
+        table = fit_table(
+            runs,
+            defaults={
+                "vehicle_decel_g": args.assume_vehicle_decel,
+                "contact_distance_m": args.assume_contact_distance,
+            },
+        )
+    except RunTableError as exc:
+        raise UsageError(f"pedthrow: error: {exc}") from None
+    if args.json:
+        records = json.loads(table.to_json(orient="records", double_precision=10))
+        text = json.dumps(
+            {"source": args.csv, "comments": runs.attrs.get("comments", []), "runs": records},
+            indent=2,
+            ensure_ascii=False,
+        )
+        _write(text + "\n", args.out)
+    else:
+        _write(table.to_csv(index=False, float_format="%.10g", lineterminator="\n"), args.out)
+    n_fit = int((table.status == "fitted").sum())
+    if args.out:
+        print(f"pedthrow fit: {n_fit} of {len(table)} runs fitted; table written to {args.out}")
+    return 0
+
+
 def run(args) -> int:
     from ..data import round_printed
-    from ..fit import fit_throw
+    from ..fit import PARAMETERS, TARGET_NAMES, fit_throw
 
+    if args.csv:
+        given = [o for o in TARGET_OPTIONS if getattr(args, o[2:].replace("-", "_")) is not None]
+        if given:
+            raise UsageError(f"pedthrow: error: {given[0]} and --csv exclude each other")
+        return run_table(args)
+    for opt in TARGET_OPTIONS:
+        if getattr(args, opt[2:].replace("-", "_")) is None:
+            raise UsageError(f"pedthrow: error: {opt} is required (or --csv FILE)")
+    if args.out:
+        raise UsageError("pedthrow: error: --out needs --csv")
+    sd = _sd(args)
     kw = {k: v for k, v in resolve_case(args, not_needed=FITTED).items() if k not in FITTED}
-    fit = fit_throw(args.launch_speed, args.launch_angle, args.throw_distance, **kw)
+    fit = fit_throw(args.launch_speed, args.launch_angle, args.throw_distance, sd=sd, **kw)
     if args.json:
-        print(json.dumps(fit.as_dict(), indent=2))
+        print(json.dumps(fit.as_dict(), indent=2, ensure_ascii=False))
         return 0
-    print("Least-squares fit of the enhanced Han-Brach model to a multibody result")
+    weighted = "unweighted" if sd is None else "weighted"
+    print(f"Least-squares fit ({weighted}) of the enhanced Han-Brach model to a multibody result")
     print(f"  e    = {round_printed(fit.restitution, 3)}   (bounds [0, 1])")
     print(
         f"  f_pc = {round_printed(fit.impulse_ratio, 3)}   (impulse ratio μ; critical "
@@ -55,19 +161,30 @@ def run(args) -> int:
         f"{'at or below' if fit.below_critical else 'ABOVE'} critical)"
     )
     print(f"  f_p  = {round_printed(fit.ground_drag, 3)}")
-    print("                    target     model  residual")
-    for name, unit, t, m, r in zip(
+    print("                    target     model  residual        sd")
+    for name, unit, t, m, r, s in zip(
         ("launch speed", "launch angle", "throw distance"),
         ("m/s", "deg", "m"),
         fit.targets,
         (fit.launch_speed, fit.launch_angle_deg, fit.throw_distance),
         fit.residuals,
+        fit.sd,
         strict=True,
     ):
-        print(f"  {name:<15}{t:9.2f} {m:9.2f} {r:+9.3f}  {unit}")
+        print(f"  {name:<15}{t:9.2f} {m:9.2f} {r:+9.3f} {s:9.4g}  {unit}")
     print(
         f"  residual sum of squares {fit.residual_ssq:.3g}; "
         f"{'exact match' if fit.exact else 'not an exact match'}"
         + (f"; active bounds: {', '.join(fit.active_bounds)}" if fit.active_bounds else "")
     )
+    cf = fit.closed_form
+    print(
+        "  closed-form inversion (exact, bounds ignored): "
+        f"e = {cf.restitution:.4g}, μ = {cf.impulse_ratio:.4g}, f_p = {cf.ground_drag:.4g}"
+        + ("" if cf.inside else "; outside the model: " + "; ".join(cf.reasons))
+    )
+    print("  sensitivity d(parameter)/d(target):  per m/s    per deg      per m")
+    for i, p in enumerate(PARAMETERS):
+        cells = " ".join(f"{fit.sensitivity[i, j]:+10.4g}" for j in range(len(TARGET_NAMES)))
+        print(f"    {p:<34}{cells}")
     return 0
