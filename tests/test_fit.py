@@ -226,3 +226,162 @@ def test_fit_cli_text_and_bad_input(capsys):
     )
     err = capsys.readouterr().err
     assert code == 2 and "--launch-speed=-9 is outside" in err and err.count("\n") == 1
+
+
+# --- issue 10 item 2: fits explained and weighted -------------------------------------------
+
+
+def test_weighting_degrees_against_radians_moves_table1():
+    """Issue 10: the SUV fit with the angle residual in radians gives mu 1.705, 9.40 m/s, 17.0 deg
+    instead of 1.673, 9.27 m/s, 17.47 deg (degrees, the paper's units)."""
+    from pedthrow.fit import fit_throw
+
+    deg = fit_throw(9.4, 17.5, 12.4, **SUV)
+    rad = fit_throw(9.4, 17.5, 12.4, **SUV, sd=(1.0, np.degrees(1.0), 1.0))
+    assert (round_printed(deg.impulse_ratio, 3), round_printed(deg.launch_speed, 2)) == (
+        "1.673",
+        "9.27",
+    )
+    assert round_printed(deg.launch_angle_deg, 2) == "17.47"
+    # 1.7045 rounds to 1.704; the issue's "1.705" is the same fit within its rounding
+    assert rad.impulse_ratio == pytest.approx(1.705, abs=1e-3)
+    assert round_printed(rad.launch_speed, 2) == "9.40"
+    assert round_printed(rad.launch_angle_deg, 1) == "17.0"
+    assert rad.restitution == deg.restitution == 1.0  # e stays on its bound
+    assert rad.sd == (1.0, np.degrees(1.0), 1.0) and deg.sd == (1.0, 1.0, 1.0)
+
+
+def test_weights_pull_the_fit_towards_the_precise_target():
+    from pedthrow.fit import fit_throw
+
+    plain = fit_throw(9.4, 17.5, 12.4, **SUV)
+    tight_speed = fit_throw(9.4, 17.5, 12.4, **SUV, sd=(0.01, 1.0, 1.0))
+    tight_angle = fit_throw(9.4, 17.5, 12.4, **SUV, sd=(1.0, 0.01, 1.0))
+    assert abs(tight_speed.residuals[0]) < 0.01 < abs(plain.residuals[0])
+    assert abs(tight_angle.residuals[1]) < abs(plain.residuals[1]) / 10
+    assert abs(tight_speed.residuals[1]) > abs(plain.residuals[1])
+
+
+def test_bad_standard_deviation_is_refused():
+    from pedthrow._validate import ParameterError
+    from pedthrow.fit import fit_throw
+
+    with pytest.raises(ParameterError, match="sd_launch_angle"):
+        fit_throw(9.4, 17.5, 12.4, **SUV, sd=(1.0, 0.0, 1.0))
+
+
+def test_closed_form_is_the_fit_inside_the_bounds():
+    from pedthrow.fit import closed_form, fit_throw
+
+    kw = {**SUV, "vehicle_speed": 30 / 3.6}
+    fwd = throw(30 / 3.6, 1700.0, 75.7, np.radians(76.6), 0.45, 1.2, 0.6, 0.959, 0.8, 1.11)
+    targets = (float(fwd.launch_speed), float(fwd.launch_angle_deg), float(fwd.throw_distance))
+    cf = closed_form(*targets, **kw)
+    assert cf.inside and cf.reasons == ()
+    assert (cf.restitution, cf.impulse_ratio, cf.ground_drag) == pytest.approx(
+        (0.45, 1.2, 0.6), abs=1e-10
+    )
+    fit = fit_throw(*targets, **kw)
+    assert fit.exact and fit.starts == 1
+    assert fit.closed_form == cf
+
+
+def test_closed_form_says_why_table1_is_not_exact():
+    from pedthrow.fit import closed_form
+
+    cf = closed_form(9.4, 17.5, 12.4, **SUV)
+    assert not cf.inside
+    assert cf.restitution == pytest.approx(1.0287, abs=1e-4)  # 9.4 m/s needs e > 1
+    assert "needs e = 1.029" in cf.reasons[0]
+    above = closed_form(9.4, 80.0, 12.4, **SUV)
+    assert above.impulse_ratio < 0 and "above γ = 76.6 deg" in above.reasons[0]
+
+
+def test_sensitivity_is_the_derivative_of_the_fit():
+    """d(e, mu, f_p)/d(targets) against central differences of the fit itself."""
+    from pedthrow.fit import fit_throw
+
+    kw = {**SUV, "vehicle_speed": 30 / 3.6}
+    fwd = throw(30 / 3.6, 1700.0, 75.7, np.radians(76.6), 0.45, 1.2, 0.6, 0.959, 0.8, 1.11)
+    t = np.array([float(fwd.launch_speed), float(fwd.launch_angle_deg), float(fwd.throw_distance)])
+    fit = fit_throw(*t, **kw)
+    fd = np.empty((3, 3))
+    for j in range(3):
+        h = 1e-6 * max(1.0, abs(t[j]))
+        up, dn = t.copy(), t.copy()
+        up[j] += h
+        dn[j] -= h
+        fu, fdn = fit_throw(*up, **kw), fit_throw(*dn, **kw)
+        pu = np.array([fu.restitution, fu.impulse_ratio, fu.ground_drag])
+        pd_ = np.array([fdn.restitution, fdn.impulse_ratio, fdn.ground_drag])
+        fd[:, j] = (pu - pd_) / (2 * h)
+    assert fit.sensitivity == pytest.approx(fd, rel=1e-6, abs=1e-8)
+    # triangular: mu depends on the angle only; e not on the throw distance
+    assert fit.sensitivity[1, 0] == pytest.approx(0, abs=1e-8)
+    assert fit.sensitivity[1, 2] == pytest.approx(0, abs=1e-8)
+    assert fit.sensitivity[0, 2] == pytest.approx(0, abs=1e-8)
+
+
+def test_cli_sigma_changes_the_suv_fit(capsys):
+    assert (
+        main(
+            [
+                "fit",
+                "--sheet",
+                "A",
+                "--launch-speed",
+                "9.4",
+                "--launch-angle",
+                "17.5",
+                "--throw-distance",
+                "12.4",
+                "--json",
+            ]
+        )
+        == 0
+    )
+    deg = json.loads(capsys.readouterr().out)
+    assert (
+        main(
+            [
+                "fit",
+                "--sheet",
+                "A",
+                "--launch-speed",
+                "9.4",
+                "--launch-angle",
+                "17.5",
+                "--throw-distance",
+                "12.4",
+                "--sigma",
+                "1",
+                "57.29577951308232",
+                "1",
+                "--json",
+            ]
+        )
+        == 0
+    )
+    rad = json.loads(capsys.readouterr().out)
+    assert round(deg["impulse_ratio"], 3) == 1.673 and round(rad["impulse_ratio"], 2) == 1.70
+    assert rad["sd"][1] == pytest.approx(np.degrees(1.0))
+    assert set(rad["sensitivity"]) == {"restitution", "impulse_ratio", "ground_drag"}
+    assert (
+        main(
+            [
+                "fit",
+                "--sheet",
+                "A",
+                "--launch-speed",
+                "9.4",
+                "--launch-angle",
+                "17.5",
+                "--throw-distance",
+                "12.4",
+                "--sd-launch-angle",
+                "-1",
+            ]
+        )
+        == 2
+    )
+    assert "--sd-launch-angle" in capsys.readouterr().err

@@ -1144,10 +1144,9 @@ def fit_table(runs, *, defaults=None, momentum_tolerance: float = 0.05):
         try:
             fit = fit_throw(*targets, sd=None if all(np.isnan(sd)) else sd, **fixed)
         except ValueError as exc:  # ParameterError included
-            try:
+            reasons = ()
+            if getattr(exc, "parameter", None) == "impulse_ratio":  # targets beyond the model
                 reasons = closed_form(*targets, **fixed).reasons
-            except ValueError:
-                reasons = ()
             why = str(exc).splitlines()[0]
             flags += [f"unreachable: {x}" for x in reasons]
             row.update(status=f"unfittable: {why}", flags="; ".join(flags))

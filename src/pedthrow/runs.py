@@ -43,6 +43,7 @@ __all__ = [
     "resolve",
     "schema_markdown",
     "source_label",
+    "update_readme",
 ]
 
 INF = math.inf
@@ -314,6 +315,27 @@ def schema_markdown() -> str:
     for c in SCHEMA:
         lines.append(f"| `{c.name}` | {c.unit} | {c.required} | {c.allowed()} | {c.description} |")
     return "\n".join(lines) + "\n"
+
+
+SCHEMA_BEGIN = "<!-- schema:begin (generated: python -m pedthrow.runs) -->"
+SCHEMA_END = "<!-- schema:end -->"
+
+
+def update_readme(path=None) -> bool:
+    """Write :func:`schema_markdown` between the schema markers of ``data/README.md``.
+
+    Returns True if the file changed. ``python -m pedthrow.runs`` runs it.
+    """
+    from .paths import DATA
+
+    path = Path(path or DATA / "README.md")
+    text = path.read_text(encoding="utf-8")
+    head, rest = text.split(SCHEMA_BEGIN, 1)
+    _, tail = rest.split(SCHEMA_END, 1)
+    new = f"{head}{SCHEMA_BEGIN}\n{schema_markdown()}{SCHEMA_END}{tail}"
+    if new != text:
+        path.write_text(new, encoding="utf-8")
+    return new != text
 
 
 def _where(i: int, run_id) -> str:
@@ -615,3 +637,7 @@ def resolve(runs: pd.DataFrame, defaults: dict | None = None) -> pd.DataFrame:
     out = pd.concat([runs.reset_index(drop=True), pd.DataFrame(rows)], axis=1)
     out.attrs.update(runs.attrs)
     return out
+
+
+if __name__ == "__main__":  # pragma: no cover
+    print("data/README.md " + ("updated" if update_readme() else "already up to date"))
