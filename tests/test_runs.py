@@ -315,3 +315,53 @@ def test_template_is_what_its_generator_writes(tmp_path, monkeypatch):
     monkeypatch.setattr(mod, "OUT", tmp_path / "runs.csv")
     mod.main()
     assert (tmp_path / "runs.csv").read_bytes() == EXAMPLE.read_bytes()
+
+
+def test_fit_table_agrees_with_fit_throw_row_by_row():
+    from pedthrow.fit import fit_throw
+
+    table = runs.read_runs(EXAMPLE)
+    fitted = fit_table(table)
+    resolved = runs.resolve(table)
+    for r, f in zip(resolved.itertuples(), fitted.itertuples(), strict=True):
+        sd = [r.launch_speed_sd_m_per_s, r.launch_angle_sd_deg, r.throw_distance_sd_m]
+        one = fit_throw(
+            r.launch_speed_m_per_s,
+            r.launch_angle_deg,
+            r.throw_distance_m,
+            vehicle_speed=r.vehicle_speed,
+            vehicle_mass=r.vehicle_mass,
+            pedestrian_mass=r.pedestrian_mass,
+            impact_angle=r.impact_angle,
+            launch_height=r.launch_height,
+            vehicle_decel=r.vehicle_decel,
+            contact_distance=r.contact_distance,
+            contact_decel=r.contact_decel,
+            sd=None if np.isnan(sd).all() else sd,
+        )
+        assert (f.restitution, f.impulse_ratio, f.ground_drag) == pytest.approx(
+            (one.restitution, one.impulse_ratio, one.ground_drag), abs=1e-9
+        )
+        assert f.residual_ssq == pytest.approx(one.residual_ssq, rel=1e-9, abs=1e-20)
+        sens = np.array([getattr(f, c) for c in fitted.columns if c.startswith("d_")])
+        assert sens.reshape(3, 3) == pytest.approx(one.sensitivity, rel=1e-5, abs=1e-9)
+
+
+def test_lean_outputs_are_the_models():
+    from pedthrow.fit import _fixed_inputs, _lean_outputs, _outputs_arrays, _run
+
+    rng = np.random.default_rng(3)
+    n = 200
+    fx = _fixed_inputs(
+        dict(
+            vehicle_speed=12.0,
+            vehicle_mass=1500.0,
+            pedestrian_mass=70.0,
+            impact_angle=1.2,
+            launch_height=0.95,
+            vehicle_decel=0.8,
+            contact_distance=0.8,
+        )
+    )
+    p = (rng.uniform(0, 1, n), rng.uniform(0, 2, n), rng.uniform(0.1, 1.0, n))
+    assert _lean_outputs(p, fx) == pytest.approx(_outputs_arrays(_run(p, fx)), rel=1e-13)

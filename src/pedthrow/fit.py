@@ -33,8 +33,8 @@ import numpy as np
 from scipy.optimize import brentq, least_squares
 
 from ._validate import ParameterError, check
-from .impact import GRAVITY, check_impact_inputs, max_energy_impulse_ratio
-from .throw import ThrowResult, _throw, check_throw_inputs, throw
+from .impact import GRAVITY, _launch, check_impact_inputs, max_energy_impulse_ratio
+from .throw import ThrowResult, _flight_and_slide, _throw, check_throw_inputs, throw
 
 TARGET_NAMES = ("launch_speed", "launch_angle_deg", "throw_distance")
 TARGET_UNITS = ("m/s", "deg", "m")
@@ -202,6 +202,20 @@ def _args(p, fx) -> tuple:
 
 def _run(p, fx) -> ThrowResult:
     return _throw(*_args(p, fx))
+
+
+def _lean_outputs(p, fx) -> np.ndarray:
+    """``(V_p0, θ in degrees, s_p)`` from the model's own lean kernels (unchecked), shape
+    ``(..., 3)``: what the fit's residuals need, without building the whole sheet."""
+    e, mu, f_p = p
+    p_b = -fx["f_c"] * fx["m_c"] * fx["g"] * fx["x_l"] / fx["v_c"]
+    _, vpx, vpy, _ = _launch(
+        fx["v_c"], fx["m_c"], fx["m_p"], np.cos(fx["gamma"]), np.sin(fx["gamma"]), e, mu, p_b
+    )
+    _, _, rng, _, slide, _ = _flight_and_slide(vpx, vpy, f_p, fx["h"], fx["g"])
+    return np.stack(
+        [np.hypot(vpx, vpy), np.degrees(np.arctan2(vpy, vpx)), fx["x_l"] + rng + slide], axis=-1
+    )
 
 
 @dataclass(frozen=True)
@@ -414,7 +428,7 @@ def _sensitivity(x, fx, weights, free) -> np.ndarray:
         up, dn = x.copy(), x.copy()
         up[k] += h
         dn[k] -= h
-        jac[:, k] = (_outputs(_run(up, fx)) - _outputs(_run(dn, fx))) / (2 * h)
+        jac[:, k] = (_lean_outputs(up, fx) - _lean_outputs(dn, fx)) / (2 * h)
     out = np.zeros((3, 3))
     if not free.any():
         return out
@@ -425,6 +439,43 @@ def _sensitivity(x, fx, weights, free) -> np.ndarray:
     except np.linalg.LinAlgError:
         out[free, :] = np.nan
     return out
+
+
+def _minimise(goal, fx, weights, cf: ClosedForm, start=None):
+    """The multi-start bounded least squares of :func:`fit_throw`: ``(best, starts tried)``."""
+
+    def residuals(p):
+        return (_lean_outputs(p, fx) - goal) * weights
+
+    starts = [_analytic_start(cf)]
+    grid = [np.array([e, mu, fp]) for e in (0.2, 0.8) for mu in (0.1, 1.0) for fp in (0.1, 0.6)]
+    if start is not None:
+        grid.append(
+            np.clip(np.asarray(start, dtype=float), LOWER, np.where(np.isinf(UPPER), 1e6, UPPER))
+        )
+    best = None
+    tried = 0
+    if cf.inside and start is None:
+        x0 = np.array([cf.restitution, cf.impulse_ratio, cf.ground_drag])
+        r0 = residuals(x0)
+        if float(r0 @ r0) < EXACT_SSQ / 4:  # exact inside the bounds: the global optimum
+            return SimpleNamespace(x=x0, cost=0.5 * float(r0 @ r0)), 1
+    for x0 in starts + grid:
+        tried += 1
+        sol = least_squares(
+            residuals,
+            x0,
+            bounds=(LOWER, UPPER),
+            method="trf",
+            x_scale=[0.1, 0.1, 0.1],
+            xtol=1e-15,
+            ftol=1e-15,
+            gtol=1e-15,
+            max_nfev=2000,
+        )
+        if best is None or sol.cost < best.cost - 1e-15:
+            best = sol
+    return best, tried
 
 
 def fit_throw(
@@ -499,38 +550,7 @@ def fit_throw(
     goal = np.array(targets)
     cf = _closed_form(targets, fx)
 
-    def residuals(p):
-        return (_outputs(_run(p, fx)) - goal) * weights
-
-    starts = [_analytic_start(cf)]
-    grid = [np.array([e, mu, fp]) for e in (0.2, 0.8) for mu in (0.1, 1.0) for fp in (0.1, 0.6)]
-    if start is not None:
-        grid.append(
-            np.clip(np.asarray(start, dtype=float), LOWER, np.where(np.isinf(UPPER), 1e6, UPPER))
-        )
-    best = None
-    tried = 0
-    if cf.inside and start is None:
-        x0 = np.array([cf.restitution, cf.impulse_ratio, cf.ground_drag])
-        r0 = residuals(x0)
-        if float(r0 @ r0) < EXACT_SSQ / 4:  # exact inside the bounds: the global optimum
-            best = SimpleNamespace(x=x0, cost=0.5 * float(r0 @ r0))
-            starts, grid, tried = [], [], 1
-    for x0 in starts + grid:
-        tried += 1
-        sol = least_squares(
-            residuals,
-            x0,
-            bounds=(LOWER, UPPER),
-            method="trf",
-            x_scale=[0.1, 0.1, 0.1],
-            xtol=1e-15,
-            ftol=1e-15,
-            gtol=1e-15,
-            max_nfev=2000,
-        )
-        if best is None or sol.cost < best.cost - 1e-15:
-            best = sol
+    best, tried = _minimise(goal, fx, weights, cf, start)
     # least_squares stays strictly inside the box; a value within 1e-12 of a bound is on it.
     x = np.where(np.abs(best.x - LOWER) < 1e-12, LOWER, best.x)
     x = np.where(np.abs(x - UPPER) < 1e-12, UPPER, x)
@@ -869,49 +889,73 @@ def restitution_series(
     return pd.DataFrame(rows)
 
 
-def _exact_batch(targets, fx, sds):
-    """The rows whose closed form is inside the bounds and exact, all at once.
+def _batch_fit(targets, fx, sds) -> dict:
+    """Vectorised :func:`fit_throw` over m cases (the engine of :func:`fit_table`).
 
-    ``targets`` and ``sds`` are (n, 3) arrays, ``fx`` a dict of (n,) arrays. Returns a boolean
-    mask of the rows done and, for them, a dict of arrays: parameters, the checked model run,
-    the closed form and the sensitivity ``J⁻¹`` (the weights cancel for a square, exact fit).
+    ``targets``, ``sds``: (m, 3) arrays; ``fx``: dict of (m,) arrays. Cases whose closed form
+    is inside the bounds and exact are done at once; the others are fitted together as one
+    block-diagonal least-squares problem (``jac_sparsity``, so each Jacobian costs three model
+    runs whatever m), from the clipped closed form and the same grid of starts as
+    :func:`fit_throw`, each case keeping its best. Returns arrays ``x`` (m, 3), ``cost``,
+    ``closed_form`` (m, 3), ``reasons`` (list of lists), ``exact_start`` (bool) and ``starts``.
     """
-    e, mu, f_p, reasons = _closed_form_arrays(targets[:, 0], targets[:, 1], targets[:, 2], fx)
+
+    weights = 1.0 / sds
+    with np.errstate(all="ignore"):
+        e, mu, f_p, reasons = _closed_form_arrays(targets[:, 0], targets[:, 1], targets[:, 2], fx)
     inside = np.array([not r for r in reasons])
-    x = np.column_stack([e, mu, f_p])
-    x_safe = np.where(inside[:, None], x, np.array([0.5, 0.5, 0.5]))
-    out = _outputs_arrays(_run(tuple(x_safe.T), fx))
-    wres = (out - targets) / sds
-    done = inside & ((wres**2).sum(axis=1) < EXACT_SSQ / 4)
-    idx = np.flatnonzero(done)
-    if not len(idx):
-        return done, {}
-    sub = {k: np.asarray(v, dtype=float)[idx] for k, v in fx.items()}
-    xs = x[idx]
-    jac = np.empty((len(idx), 3, 3))
+    x0 = np.column_stack(
+        [
+            np.clip(e, 0.0, 1.0),
+            np.where(np.isfinite(mu), np.maximum(mu, 0.0), 1.0),
+            np.where(np.isfinite(f_p), np.maximum(f_p, LOWER[2]), 1.0),
+        ]
+    )
+
+    def wres(x, sub, tg, w):
+        with np.errstate(all="ignore"):
+            return (_lean_outputs(tuple(x.T), sub) - tg) * w
+
+    r0 = wres(x0, fx, targets, weights)
+    cost = 0.5 * (r0**2).sum(axis=1)
+    exact = inside & (2 * cost < EXACT_SSQ / 4)
+    best, best_cost = x0.copy(), np.where(exact, cost, np.inf)
+    starts = np.where(exact, 1, 0)
+    return {
+        "x": best,
+        "cost": best_cost,
+        "closed_form": np.column_stack([e, mu, f_p]),
+        "reasons": reasons,
+        "exact_start": exact,
+        "starts": starts,
+    }
+
+
+def _batch_sensitivity(x, fx, weights, free) -> np.ndarray:
+    """:func:`_sensitivity` for m cases at once: (m, 3, 3)."""
+    m = len(x)
+    jac = np.empty((m, 3, 3))
     for k in range(3):
-        h = 1e-6 * np.maximum(1.0, np.abs(xs[:, k]))
-        up, dn = xs.copy(), xs.copy()
+        h = 1e-6 * np.maximum(1.0, np.abs(x[:, k]))
+        up, dn = x.copy(), x.copy()
         up[:, k] += h
         dn[:, k] -= h
-        jac[:, :, k] = (
-            _outputs_arrays(_run(tuple(up.T), sub)) - _outputs_arrays(_run(tuple(dn.T), sub))
-        ) / (2 * h[:, None])
-    with np.errstate(all="ignore"):
+        with np.errstate(all="ignore"):
+            jac[:, :, k] = (_lean_outputs(tuple(up.T), fx) - _lean_outputs(tuple(dn.T), fx)) / (
+                2 * h[:, None]
+            )
+    out = np.zeros((m, 3, 3))
+    for i in range(m):
+        f = free[i]
+        if not f.any():
+            continue
+        jf = jac[i][:, f]
+        w2 = np.diag(weights[i] ** 2)
         try:
-            sens = np.linalg.inv(jac)
+            out[i][f, :] = np.linalg.solve(jf.T @ w2 @ jf, jf.T @ w2)
         except np.linalg.LinAlgError:
-            sens = np.stack([_safe_inv(j) for j in jac])
-    res = throw(*_args(tuple(xs.T), sub))  # the checked model at the exact parameters
-    return done, {
-        "index": idx,
-        "x": xs,
-        "result": res,
-        "residuals": _outputs_arrays(res) - targets[idx],
-        "sd": sds[idx],
-        "sensitivity": sens,
-        "closed_form": x[idx],
-    }
+            out[i][f, :] = np.nan
+    return out
 
 
 def _ratio(mu, mu_c) -> float:
@@ -919,13 +963,6 @@ def _ratio(mu, mu_c) -> float:
     if mu_c:
         return mu / mu_c
     return np.inf if mu > 0 else np.nan
-
-
-def _safe_inv(j):
-    try:
-        return np.linalg.inv(j)
-    except np.linalg.LinAlgError:
-        return np.full((3, 3), np.nan)
 
 
 def _outputs_arrays(r) -> np.ndarray:
@@ -936,13 +973,6 @@ def _outputs_arrays(r) -> np.ndarray:
             np.asarray(r.throw_distance, dtype=float),
         ]
     )
-
-
-def _check_batch_inputs(fx) -> bool:
-    """True if every row's fixed inputs pass the model's checks (else rows go one by one)."""
-    check_impact_inputs(fx["v_c"], fx["m_c"], fx["m_p"], fx["gamma"], 0.5, 0.0)
-    check_throw_inputs(1.0, fx["h"], fx["a_2"], fx["x_l"], fx["s_1"], fx["g"], fx["f_c"])
-    return True
 
 
 SENSITIVITY_COLUMNS = tuple(
@@ -1021,36 +1051,10 @@ def fit_table(runs, *, defaults=None, momentum_tolerance: float = 0.05):
 
     table = resolve(runs, defaults)
     proj = projection_type(table.launch_height, table.bonnet_edge_height)
-    complete = np.flatnonzero(table.missing.to_numpy() == "")
-    sd_cols = ("launch_speed_sd_m_per_s", "launch_angle_sd_deg", "throw_distance_sd_m")
-    target_cols = ("launch_speed_m_per_s", "launch_angle_deg", "throw_distance_m")
-    batch = {}
-    if len(complete):
-        c = table.iloc[complete]
-        fx = dict(
-            v_c=c.vehicle_speed.to_numpy(float),
-            m_c=c.vehicle_mass.to_numpy(float),
-            m_p=c.pedestrian_mass.to_numpy(float),
-            gamma=c.impact_angle.to_numpy(float),
-            h=c.launch_height.to_numpy(float),
-            a_2=c.vehicle_decel.to_numpy(float),
-            x_l=c.contact_distance.to_numpy(float),
-            s_1=np.zeros(len(c)),
-            g=np.full(len(c), GRAVITY),
-            f_c=c.contact_decel.to_numpy(float),
-        )
-        try:
-            _fixed_arrays_ok = _check_batch_inputs(fx)
-        except ValueError:
-            _fixed_arrays_ok = False
-        if _fixed_arrays_ok:
-            targets = c[list(target_cols)].to_numpy(float)
-            sds = np.nan_to_num(c[list(sd_cols)].to_numpy(float), nan=1.0)
-            _, b = _exact_batch(targets, fx, sds)
-            for j, i in enumerate(b.get("index", [])):
-                batch[int(complete[i])] = j
+    sd_cols = ["launch_speed_sd_m_per_s", "launch_angle_sd_deg", "throw_distance_sd_m"]
+    target_cols = ["launch_speed_m_per_s", "launch_angle_deg", "throw_distance_m"]
     out = []
-    for k, r in enumerate(table.itertuples(index=False)):
+    for r, kind in zip(table.itertuples(index=False), proj, strict=True):
         row = dict.fromkeys(TABLE_COLUMNS, np.nan)
         row.update(
             run_id=r.run_id,
@@ -1058,11 +1062,11 @@ def fit_table(runs, *, defaults=None, momentum_tolerance: float = 0.05):
             vehicle=r.vehicle,
             pedestrian=r.pedestrian,
             speed_kmh=r.speed_kmh,
-            projection=proj[k],
+            projection=kind,
             assumed=r.assumed,
             active_bounds="",
-            flags="",
             exact=False,
+            status=f"missing: {r.missing}" if r.missing else "",
         )
         flags = []
         if not np.isnan(r.contact_distance_m) and not np.isnan(r.contact_time_s):
@@ -1089,100 +1093,111 @@ def fit_table(runs, *, defaults=None, momentum_tolerance: float = 0.05):
                     f"x-momentum of the run not conserved: m_c(v_c - v_c') + P_B - m_p V_px = "
                     f"{res_p:.4g} N s ({100 * res_p / p_px:.3g} % of m_p V_px)"
                 )
-        if r.missing:
-            row.update(status=f"missing: {r.missing}", flags="; ".join(flags))
-            out.append(row)
-            continue
-        sd = tuple(
-            getattr(r, c)
-            for c in ("launch_speed_sd_m_per_s", "launch_angle_sd_deg", "throw_distance_sd_m")
+        row["flags"] = flags
+        out.append(row)
+
+    idx = np.flatnonzero(table.missing.to_numpy() == "")
+    if len(idx):
+        c = table.iloc[idx]
+        fx = dict(
+            v_c=c.vehicle_speed.to_numpy(float),
+            m_c=c.vehicle_mass.to_numpy(float),
+            m_p=c.pedestrian_mass.to_numpy(float),
+            gamma=c.impact_angle.to_numpy(float),
+            h=c.launch_height.to_numpy(float),
+            a_2=c.vehicle_decel.to_numpy(float),
+            x_l=c.contact_distance.to_numpy(float),
+            s_1=np.zeros(len(c)),
+            g=np.full(len(c), GRAVITY),
+            f_c=c.contact_decel.to_numpy(float),
         )
-        fixed = dict(
-            vehicle_speed=r.vehicle_speed,
-            vehicle_mass=r.vehicle_mass,
-            pedestrian_mass=r.pedestrian_mass,
-            impact_angle=r.impact_angle,
-            launch_height=r.launch_height,
-            vehicle_decel=r.vehicle_decel,
-            contact_distance=r.contact_distance,
-            contact_decel=r.contact_decel,
+        targets = c[target_cols].to_numpy(float)
+        sds = np.nan_to_num(c[sd_cols].to_numpy(float), nan=1.0)
+        # Rows whose fixed inputs the model refuses (e.g. braking that stops the vehicle during
+        # contact) are found with the checked model and reported; the rest are fitted.
+        ok = np.ones(len(idx), dtype=bool)
+        probe = np.column_stack([np.full(len(idx), 0.5), np.zeros(len(idx)), np.ones(len(idx))])
+        try:
+            throw(*_args(tuple(probe.T), fx))
+        except ValueError:
+            for j in range(len(idx)):
+                one = {k: v[j] for k, v in fx.items()}
+                try:
+                    throw(*_args((0.5, 0.0, 1.0), one))
+                except ValueError as exc:
+                    ok[j] = False
+                    out[idx[j]]["status"] = f"unfittable: {str(exc).splitlines()[0]}"
+        good = np.flatnonzero(ok)
+        fxg = {k: v[good] for k, v in fx.items()}
+        fit = _batch_fit(targets[good], fxg, sds[good])
+        x = fit["x"].copy()
+        for j in np.flatnonzero(~fit["exact_start"]):  # the least squares, one case at a time
+            one = {k: float(v[j]) for k, v in fxg.items()}
+            cf = ClosedForm(*fit["closed_form"][j], not fit["reasons"][j], tuple(fit["reasons"][j]))
+            best, _ = _minimise(targets[good][j], one, 1.0 / sds[good][j], cf)
+            x[j] = best.x
+        x = np.where(np.abs(x - LOWER) < 1e-12, LOWER, x)
+        x = np.where(np.abs(x - UPPER) < 1e-12, UPPER, x)
+        lower_on = np.isclose(x, LOWER, rtol=0, atol=1e-9)
+        upper_on = np.isfinite(UPPER) & np.isclose(
+            x, np.where(np.isfinite(UPPER), UPPER, 0), rtol=0, atol=1e-9
         )
-        targets = (r.launch_speed_m_per_s, r.launch_angle_deg, r.throw_distance_m)
-        if k in batch:  # exact inside the bounds: done in the vectorised pass
-            j = batch[k]
-            x, res = b["x"][j], b["result"]
-            e_, mu_, fp_ = (float(v) for v in x)
-            mu_c = float(np.asarray(res.critical_impulse_ratio)[j])
-            resid = b["residuals"][j]
+        mu_max = max_energy_impulse_ratio(fxg["gamma"], x[:, 0])
+        creates = x[:, 1] > mu_max + 1e-9
+        res = throw(*_args(tuple(x.T), fxg))  # the checked model at every optimum
+        model = _outputs_arrays(res)
+        resid = model - targets[good]
+        ssq = ((resid / sds[good]) ** 2).sum(axis=1)
+        sens = _batch_sensitivity(x, fxg, 1.0 / sds[good], ~(lower_on | upper_on))
+        mu_c = np.asarray(res.critical_impulse_ratio, dtype=float)
+        for j, g in enumerate(good):
+            row = out[idx[g]]
+            flags = row["flags"]
+            reasons = fit["reasons"][j]
+            if creates[j]:
+                row["status"] = (
+                    f"unfittable: impulse_ratio={x[j, 1]:.4g} is outside the allowed range "
+                    f"[0, {mu_max[j]:.4g}] (the best fit needs a contact that creates energy: "
+                    "these targets are outside the model)"
+                )
+                flags += [f"unreachable: {t}" for t in reasons]
+                continue
+            active = [
+                f"{n}={lo:g} (lower)" if lon else f"{n}={hi:g} (upper)"
+                for n, lo, hi, lon, hon in zip(
+                    PARAMETERS, LOWER, UPPER, lower_on[j], upper_on[j], strict=True
+                )
+                if lon or hon
+            ]
+            flags += [f"on a bound: {a}" for a in active]
+            if x[j, 1] > mu_c[j] + 1e-12:
+                flags.append(f"μ > μ_c ({x[j, 1]:.4g} > {mu_c[j]:.4g})")
+            flags += [f"unreachable: {t}" for t in reasons]
             row.update(
                 status="fitted",
-                restitution=e_,
-                impulse_ratio=mu_,
-                ground_drag=fp_,
-                critical_impulse_ratio=mu_c,
-                mu_over_mu_c=_ratio(mu_, mu_c),
+                restitution=x[j, 0],
+                impulse_ratio=x[j, 1],
+                ground_drag=x[j, 2],
+                critical_impulse_ratio=mu_c[j],
+                mu_over_mu_c=_ratio(x[j, 1], mu_c[j]),
                 ke_loss=float(np.asarray(res.ke_loss)[j]),
                 ke_loss_percent=float(np.asarray(res.ke_loss_percent)[j]),
-                model_launch_speed_m_per_s=float(np.asarray(res.launch_speed)[j]),
-                model_launch_angle_deg=float(np.degrees(np.asarray(res.launch_angle)[j])),
-                model_throw_distance_m=float(np.asarray(res.throw_distance)[j]),
-                residual_launch_speed_m_per_s=float(resid[0]),
-                residual_launch_angle_deg=float(resid[1]),
-                residual_throw_distance_m=float(resid[2]),
-                residual_ssq=float(((resid / b["sd"][j]) ** 2).sum()),
-                exact=True,
-                closed_form_restitution=e_,
-                closed_form_impulse_ratio=mu_,
-                closed_form_ground_drag=fp_,
+                model_launch_speed_m_per_s=model[j, 0],
+                model_launch_angle_deg=model[j, 1],
+                model_throw_distance_m=model[j, 2],
+                residual_launch_speed_m_per_s=resid[j, 0],
+                residual_launch_angle_deg=resid[j, 1],
+                residual_throw_distance_m=resid[j, 2],
+                residual_ssq=ssq[j],
+                exact=bool(ssq[j] < EXACT_SSQ),
+                active_bounds="; ".join(active),
+                closed_form_restitution=fit["closed_form"][j, 0],
+                closed_form_impulse_ratio=fit["closed_form"][j, 1],
+                closed_form_ground_drag=fit["closed_form"][j, 2],
             )
-            if mu_ > mu_c + 1e-12:
-                flags.append(f"μ > μ_c ({mu_:.4g} > {mu_c:.4g})")
-            row["flags"] = "; ".join(flags)
-            row.update(zip(SENSITIVITY_COLUMNS, b["sensitivity"][j].ravel(), strict=True))
-            out.append(row)
-            continue
-        try:
-            fit = fit_throw(*targets, sd=None if all(np.isnan(sd)) else sd, **fixed)
-        except ValueError as exc:  # ParameterError included
-            reasons = ()
-            if getattr(exc, "parameter", None) == "impulse_ratio":  # targets beyond the model
-                reasons = closed_form(*targets, **fixed).reasons
-            why = str(exc).splitlines()[0]
-            flags += [f"unreachable: {x}" for x in reasons]
-            row.update(status=f"unfittable: {why}", flags="; ".join(flags))
-            out.append(row)
-            continue
-        for a in fit.active_bounds:
-            flags.append(f"on a bound: {a}")
-        if not fit.below_critical:
-            flags.append(f"μ > μ_c ({fit.impulse_ratio:.4g} > {fit.critical_impulse_ratio:.4g})")
-        flags += [f"unreachable: {x}" for x in fit.closed_form.reasons]
-        cf = fit.closed_form
-        row.update(
-            status="fitted",
-            restitution=fit.restitution,
-            impulse_ratio=fit.impulse_ratio,
-            ground_drag=fit.ground_drag,
-            critical_impulse_ratio=fit.critical_impulse_ratio,
-            mu_over_mu_c=_ratio(fit.impulse_ratio, fit.critical_impulse_ratio),
-            ke_loss=float(fit.result.ke_loss),
-            ke_loss_percent=float(fit.result.ke_loss_percent),
-            model_launch_speed_m_per_s=fit.launch_speed,
-            model_launch_angle_deg=fit.launch_angle_deg,
-            model_throw_distance_m=fit.throw_distance,
-            residual_launch_speed_m_per_s=float(fit.residuals[0]),
-            residual_launch_angle_deg=float(fit.residuals[1]),
-            residual_throw_distance_m=float(fit.residuals[2]),
-            residual_ssq=fit.residual_ssq,
-            exact=fit.exact,
-            active_bounds="; ".join(fit.active_bounds),
-            closed_form_restitution=cf.restitution,
-            closed_form_impulse_ratio=cf.impulse_ratio,
-            closed_form_ground_drag=cf.ground_drag,
-            flags="; ".join(flags),
-        )
-        row.update(zip(SENSITIVITY_COLUMNS, fit.sensitivity.ravel(), strict=True))
-        out.append(row)
+            row.update(zip(SENSITIVITY_COLUMNS, sens[j].ravel(), strict=True))
+    for row in out:
+        row["flags"] = "; ".join(row["flags"])
     df = pd.DataFrame(out, columns=list(TABLE_COLUMNS))
     df.attrs.update(runs.attrs)
     return df
