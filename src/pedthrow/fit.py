@@ -273,7 +273,13 @@ def _closed_form_arrays(v_t, th_t, s_t, fx):
     q = vpx * v_y + b["g"] * need
     with np.errstate(invalid="ignore", divide="ignore"):
         f_p = vpx**2 / (q + np.sqrt(np.maximum(q**2 - (vpx * v_y) ** 2, 0.0)))
-    f_p = np.where((need < 0) | (vpx <= 0), np.nan, f_p)
+    # A throw that ends where the pedestrian lands (no slide, to rounding): every f_p at or
+    # above V_px / v_y fits; the smallest is returned and the reason says f_p is not determined.
+    no_slide = np.abs(need) <= 1e-9 * np.maximum(1.0, s_t)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        f_stop = np.where(v_y > 0, vpx / v_y, np.inf)
+    f_p = np.where(no_slide, f_stop, f_p)
+    f_p = np.where(((need < 0) & ~no_slide) | (vpx <= 0), np.nan, f_p)
     reasons = [[] for _ in range(n)]
     for i in range(n):
         if too_low[i]:
@@ -298,7 +304,12 @@ def _closed_form_arrays(v_t, th_t, s_t, fx):
                 f"μ = {mu[i]:.4g} (from the launch angle) above {mu_max[i]:.4g}, the most that "
                 "does not create energy at this e"
             )
-        if need[i] < 0:
+        if no_slide[i]:
+            reasons[i].append(
+                f"f_p not determined: the throw distance {s_t[i]:.4g} m ends where the "
+                f"pedestrian lands (no slide), which every f_p ≥ V_px/v_y = {f_stop[i]:.4g} gives"
+            )
+        elif need[i] < 0:
             reasons[i].append(
                 f"throw distance {s_t[i]:.4g} m below x_L + airborne range = {base[i]:.4g} m, "
                 "the shortest throw (no slide)"
@@ -441,8 +452,23 @@ def _sensitivity(x, fx, weights, free) -> np.ndarray:
     return out
 
 
-def _minimise(goal, fx, weights, cf: ClosedForm, start=None):
-    """The multi-start bounded least squares of :func:`fit_throw`: ``(best, starts tried)``."""
+def _slides(x, fx) -> bool:
+    """True if the pedestrian slides at parameters ``x`` (the residual is not flat in f_p)."""
+    e, mu, f_p = x
+    p_b = -fx["f_c"] * fx["m_c"] * fx["g"] * fx["x_l"] / fx["v_c"]
+    _, vpx, vpy, _ = _launch(
+        fx["v_c"], fx["m_c"], fx["m_p"], np.cos(fx["gamma"]), np.sin(fx["gamma"]), e, mu, p_b
+    )
+    return bool(vpx - f_p * np.sqrt(vpy**2 + 2.0 * fx["g"] * fx["h"]) > 0)
+
+
+def _minimise(goal, fx, weights, cf: ClosedForm, start=None, grid_if_needed=False):
+    """The multi-start bounded least squares of :func:`fit_throw`: ``(best, starts tried)``.
+
+    With ``grid_if_needed`` (:func:`fit_table`) the grid of starts is tried only when the
+    first start (the clipped closed form) ends where the residual is flat in f_p (no slide)
+    or without converging.
+    """
 
     def residuals(p):
         return (_lean_outputs(p, fx) - goal) * weights
@@ -475,6 +501,8 @@ def _minimise(goal, fx, weights, cf: ClosedForm, start=None):
         )
         if best is None or sol.cost < best.cost - 1e-15:
             best = sol
+        if grid_if_needed and tried == 1 and sol.status > 0 and _slides(sol.x, fx):
+            break
     return best, tried
 
 
@@ -1032,9 +1060,12 @@ def fit_table(runs, *, defaults=None, momentum_tolerance: float = 0.05):
     Returns
     -------
     pandas.DataFrame
-        One row per run with the columns :data:`TABLE_COLUMNS`. ``status`` is "fitted",
-        "missing: ..." (a value that neither the row nor its preset gives) or
-        "unfittable: ..." (the model cannot be fitted to the run, and why). ``flags``
+        One row per run with the columns :data:`TABLE_COLUMNS`. Rows whose closed form is
+        exact inside the bounds are done all at once; each other row is fitted as by
+        :func:`fit_throw`, except that the grid of extra starts is tried only when the first
+        start ends without a slide (where the residual is flat in f_p) or unconverged.
+        ``status`` is "fitted", "missing: ..." (a value that neither the row nor its preset
+        gives) or "unfittable: ..." (the model cannot be fitted to the run, and why). ``flags``
         (``;``-separated): a parameter on a bound, ``μ > μ_c``, each target the model cannot
         reach with physical parameters and why (from :func:`closed_form`), and where
         ``vehicle_speed_at_separation_m_per_s`` is given and the residual is large, the run's
@@ -1134,7 +1165,7 @@ def fit_table(runs, *, defaults=None, momentum_tolerance: float = 0.05):
         for j in np.flatnonzero(~fit["exact_start"]):  # the least squares, one case at a time
             one = {k: float(v[j]) for k, v in fxg.items()}
             cf = ClosedForm(*fit["closed_form"][j], not fit["reasons"][j], tuple(fit["reasons"][j]))
-            best, _ = _minimise(targets[good][j], one, 1.0 / sds[good][j], cf)
+            best, _ = _minimise(targets[good][j], one, 1.0 / sds[good][j], cf, grid_if_needed=True)
             x[j] = best.x
         x = np.where(np.abs(x - LOWER) < 1e-12, LOWER, x)
         x = np.where(np.abs(x - UPPER) < 1e-12, UPPER, x)
