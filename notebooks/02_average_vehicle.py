@@ -22,27 +22,44 @@
 # $e$, $f_{pc}$ and $f_p$ reproduce each MADYMO run of Hamacher et al. (2012) at 20, 30, 35 and
 # 40 km/h, and how do they, and the energy lost in the impact, change with speed?
 #
-# **Model.** The fit of notebook 01 (`pedthrow.fit.fit_cases`) for every case that has data.
-# The paper prints neither the vehicle's deceleration nor its contact distance for these fits:
-# they are the two `assumed_*` parameters below.
+# **Model.** The fit of notebook 01 for every run (`pedthrow.section.analyse`, which calls
+# `pedthrow.fit.fit_table`). Notebooks 02 and 03 share this pipeline and differ only in their
+# parameters. The paper prints neither the vehicle's deceleration nor its contact distance
+# for these fits: they are the two `assumed_*` parameters below, used where a run does not
+# give them (the `assumed` column says where).
 #
-# **Data.** The MADYMO values behind these fits are **not available** to this project: the
-# rows of `data/madymo_hamacher2012.csv` for this section are listed but empty, and the
-# 95th-percentile male's mass and cg height are not printed in Brach's paper. The notebook runs
-# the whole pipeline on whatever rows have values and says which cases wait for data. It then
-# demonstrates the method on a round trip (a self-check, not a reproduction) and shows the
-# paper's statement that constant $e$ and $\mu$ give a speed-independent percentage loss.
+# **What an exact fit means.** Three targets (launch speed, launch angle, throw distance) and
+# three parameters give an exact match whenever the solution is inside the bounds, because the
+# system is triangular: $\theta = \gamma - \arctan\mu$ fixes $\mu$ whatever $e$; the launch
+# speed, linear in $1 + e$, then fixes $e$; the throw distance then fixes $f_p$
+# (`pedthrow.fit.closed_form`). A zero residual therefore says nothing about the model's
+# adequacy, and "f_pc falls with speed" is the same statement as "the multibody launch angle
+# rises with speed". Only a fit on a bound, a flag, or a coefficient outside its physical range
+# carries information.
+#
+# **Data.** `results_csv` names the runs: by default the paper's MADYMO file,
+# `data/madymo_hamacher2012.csv`, whose rows for this section are listed but **empty** (the
+# Hamacher et al. values are not available to this project, nor the 95th-percentile male's mass
+# and cg height). Any table in the run-table schema (`data/README.md`) can be given instead:
+# `make run NB=02 PARAMS='-p results_csv examples/multibody_runs.csv'` draws the figures and
+# evaluates the paper's claims on those runs, saying that they are not the paper's.
 #
 # **Produces.** `figures/fig4_impact_energy_loss`, `fig5_impact_coefficients`,
 # `fig6_percent_energy_loss` (PNG, PDF and the plotted data as CSV); the checks table
 # `figures/checks/02_average_vehicle.csv`. Runs in a few seconds.
 
 # %% tags=["parameters"]
-vehicle: str = "average"  # vehicle preset from data/vehicles.csv
-pedestrians: list = ["male50", "male95"]  # pedestrian presets from data/pedestrians.csv
-speeds_kmh: list = [20.0, 30.0, 35.0, 40.0]  # vehicle speeds of the MADYMO runs, km/h
+results_csv: str = "data/madymo_hamacher2012.csv"  # run table (data/README.md), from the root
+vehicle: str = "average"  # the section's vehicle preset (data/vehicles.csv)
+pedestrians: list = ["male50", "male95"]  # the section's pedestrian presets
+speeds_kmh: list = [20.0, 30.0, 35.0, 40.0]  # vehicle speeds of the paper's runs, km/h
+subject: str = "the average vehicle"  # what the figures are about
+figures: list = ["fig4", "fig5", "fig6"]  # figures drawn (pedthrow.section.FIGURES)
+claims: list = ["all"]  # the paper's checks run (starts of their names; "all")
+notebook: str = "02_average_vehicle"  # name of the checks table
 assumed_vehicle_decel_g: float = 0.8  # a_2 (f_c) in g: not printed for these fits (SUV sheet value)
 assumed_contact_distance_m: float = 0.0  # x_L in m: not printed for these fits
+selfcheck_vehicle: str = "average"  # complete preset for the self-check if `vehicle` lacks values
 selfcheck_restitution: float = 0.4  # e used for the round-trip self-check
 selfcheck_impulse_ratio: float = 0.8  # mu used for the round-trip self-check
 selfcheck_ground_drag: float = 0.42  # f_p used for the round-trip self-check
@@ -53,136 +70,99 @@ import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
 
-from pedthrow import checks, data, plotting
-from pedthrow.fit import fit_cases, round_trip
+from pedthrow import checks, data, plotting, section
+from pedthrow.fit import round_trip
 from pedthrow.impact import impact
 
-veh = data.vehicle(vehicle)
 out_dir = plotting.figures_dir(figures_dir)
-cases = data.madymo_cases(vehicle, pedestrians, speeds_kmh)
-results = fit_cases(
-    cases,
-    vehicle_decel=assumed_vehicle_decel_g,
-    contact_distance=assumed_contact_distance_m,
+sec = section.analyse(
+    results_csv,
+    vehicle=vehicle,
+    pedestrians=pedestrians,
+    speeds_kmh=speeds_kmh,
+    vehicle_decel_g=assumed_vehicle_decel_g,
+    contact_distance_m=assumed_contact_distance_m,
+    what=subject,
 )
+results = sec.results
 n_fitted = int((results.status == "fitted").sum())
-display(
-    Markdown(
-        f"**{n_fitted} of {len(results)} cases fitted.** Vehicle preset `{vehicle}`: "
-        f"m_c = {veh.get('mass_kg')} kg, γ = {veh.get('impact_angle_deg')}° "
-        f"({veh.source})."
+veh = data.vehicle(vehicle)
+unprinted = [k for k in ("mass_kg", "impact_angle_deg") if veh.get(k) is None]
+if sec.paper_cases:
+    about = f"The paper's own runs for {subject} (vehicle preset `{vehicle}`: " + (
+        f"not printed in the paper: {', '.join(unprinted)}; {veh.source})."
+        if unprinted
+        else f"m_c = {veh.get('mass_kg')} kg, γ = {veh.get('impact_angle_deg')}°; {veh.source})."
     )
-)
-results
+else:
+    about = (
+        f"**These are not the paper's runs** ({sec.source}): the paper's claims are evaluated "
+        "on them below, but nothing is compared with the paper's values."
+    )
+display(Markdown(f"**{n_fitted} of {len(results)} runs fitted.** Data: {sec.source}. {about}"))
+results[
+    [
+        "run_id",
+        "vehicle",
+        "pedestrian",
+        "speed_kmh",
+        "status",
+        "restitution",
+        "impulse_ratio",
+        "ground_drag",
+        "mu_over_mu_c",
+        "ke_loss_percent",
+        "projection",
+        "assumed",
+        "flags",
+    ]
+]
 
 # %% [markdown]
-# ## Figures 4, 5 and 6
+# ## The figures
 #
-# Only fitted cases are plotted; the cases that wait for data are named on each figure. The CSV
-# beside each figure lists every case with its status.
+# Only fitted runs are plotted, one line per pedestrian; the runs that wait for data are named
+# on each figure, and every title names the data's source. The CSV beside each figure lists
+# every run with its status.
 
 # %%
-with plotting.style():
-    fig4, ax = plt.subplots()
-    plotting.plot_vs_speed(ax, results, "ke_loss")
-    ax.set(
-        xlabel="vehicle speed, km/h",
-        ylabel="impact energy loss (Eq 5), J",
-        title=f"Figure 4: impact energy loss, {vehicle} vehicle",
-        xlim=(15, 45),
-    )
-    if n_fitted:
-        ax.legend(loc="lower right")
-    plotting.save_figure(
-        fig4,
-        "fig4_impact_energy_loss",
-        results[["pedestrian", "speed_kmh", "status", "ke_loss"]],
-        out_dir,
-    )
-    plt.show()
-
-# %%
-with plotting.style():
-    fig5, (ax_e, ax_mu) = plt.subplots(1, 2, figsize=(9.0, 4.0), constrained_layout=True)
-    plotting.plot_vs_speed(ax_e, results, "restitution")
-    plotting.plot_vs_speed(ax_mu, results, "impulse_ratio", marker="s")
-    ax_e.set(
-        xlabel="vehicle speed, km/h",
-        ylabel="coefficient of restitution e",
-        ylim=(0, 1.05),
-        xlim=(15, 45),
-    )
-    ax_mu.set(xlabel="vehicle speed, km/h", ylabel="impulse ratio f_pc", xlim=(15, 45))
-    fig5.suptitle(f"Figure 5: impact coefficients, {vehicle} vehicle")
-    plotting.save_figure(
-        fig5,
-        "fig5_impact_coefficients",
-        results[
-            [
-                "pedestrian",
-                "speed_kmh",
-                "status",
-                "restitution",
-                "impulse_ratio",
-                "critical_impulse_ratio",
-                "ground_drag",
-            ]
-        ],
-        out_dir,
-    )
-    plt.show()
-
-# %%
-with plotting.style():
-    fig6, ax = plt.subplots()
-    plotting.plot_vs_speed(ax, results, "ke_loss_percent")
-    ax.set(
-        xlabel="vehicle speed, km/h",
-        ylabel="impact KE loss, % of vehicle's initial KE",
-        title=f"Figure 6: percentage kinetic-energy loss, {vehicle} vehicle",
-        xlim=(15, 45),
-    )
-    plotting.save_figure(
-        fig6,
-        "fig6_percent_energy_loss",
-        results[["pedestrian", "speed_kmh", "status", "ke_loss_percent"]],
-        out_dir,
-    )
-    plt.show()
+figs = section.draw(sec, figures, out_dir)
+plt.show()
 
 # %% [markdown]
 # ## Self-check: the method on a round trip (not a reproduction)
 #
 # The forward model is run from known $e$, $\mu$, $f_p$ at each speed; the fit is given only the
 # resulting launch speed, launch angle and throw distance and must find the three parameters
-# again. This tests the fitting method, not the paper.
+# again. It always does, whenever they are inside the bounds: three targets fix three
+# parameters through the triangular system above. This tests the fitting method, not the paper.
 
 # %%
-selfcheck_pedestrian = next(p for p in pedestrians if data.pedestrian(p).get("mass_kg") is not None)
-sp = data.pedestrian(selfcheck_pedestrian)
+trip_vehicle = selfcheck_vehicle if unprinted else vehicle
+tv = data.vehicle(trip_vehicle)
+sp = data.pedestrian(next(p for p in pedestrians if data.pedestrian(p).get("mass_kg") is not None))
 trip = round_trip(
     np.asarray(speeds_kmh) / 3.6,
     restitution=selfcheck_restitution,
     impulse_ratio=selfcheck_impulse_ratio,
     ground_drag=selfcheck_ground_drag,
-    vehicle_mass=veh.get("mass_kg"),
+    vehicle_mass=tv.get("mass_kg"),
     pedestrian_mass=sp.get("mass_kg"),
-    impact_angle=np.radians(veh.get("impact_angle_deg")),
+    impact_angle=np.radians(tv.get("impact_angle_deg")),
     launch_height=sp.get("cg_height_m"),
     vehicle_decel=assumed_vehicle_decel_g,
     contact_distance=assumed_contact_distance_m,
 )
 display(
     Markdown(
-        f"Self-check with `{vehicle}` and `{selfcheck_pedestrian}`: e = "
-        f"{selfcheck_restitution}, μ = {selfcheck_impulse_ratio}, "
+        f"Self-check on the `{trip_vehicle}` vehicle"
+        + (f" (the `{vehicle}` preset has no {', '.join(unprinted)})" if unprinted else "")
+        + f" with `{sp.name}`: e = {selfcheck_restitution}, μ = {selfcheck_impulse_ratio}, "
         f"f_p = {selfcheck_ground_drag}."
     )
 )
-trip.round(6)
-
-# %%
 assert (trip.max_abs_error < 1e-6).all(), trip  # the fit recovers what the model was run with
+trip.round(6)
 
 # %% [markdown]
 # ## Constant $e$ and $\mu$ give a speed-independent percentage loss
@@ -192,12 +172,11 @@ assert (trip.max_abs_error < 1e-6).all(), trip  # the fit recovers what the mode
 # proportional to $v_c^2$, as is the vehicle's initial kinetic energy.
 
 # %%
-speeds = np.asarray(speeds_kmh) / 3.6
 constant = impact(
-    speeds,
-    veh.get("mass_kg"),
+    np.asarray(speeds_kmh) / 3.6,
+    tv.get("mass_kg"),
     sp.get("mass_kg"),
-    np.radians(veh.get("impact_angle_deg")),
+    np.radians(tv.get("impact_angle_deg")),
     selfcheck_restitution,
     selfcheck_impulse_ratio,
 )
@@ -213,25 +192,35 @@ display(
 assert np.ptp(constant.ke_loss_percent) < 1e-12 * constant.ke_loss_percent.max()
 
 # %% [markdown]
-# ## Checks against the paper
+# ## The paper's claims
 #
-# The paper's statements about these fits. Each waits for data ("no data") until the MADYMO
-# values are filled in; then rerunning checks them.
+# On the paper's own runs, each claim is a check against the paper ("no data" until the MADYMO
+# values are filled in). On any other table, the same claims are evaluated on its runs and
+# reported, not compared with the paper.
 
 # %%
-rows = checks.madymo_claims(results, f"the {vehicle} vehicle")
-rows.append(checks.round_trip_check(trip))
-check_table = checks.table(rows)
-checks.save_checks(check_table, "02_average_vehicle", out_dir)
-display(Markdown(checks.waiting_for_data(results)))
-check_table.drop(columns="expected")
+if sec.paper_cases:
+    rows = section.claims(sec, claims)
+    rows.append(checks.round_trip_check(trip))
+    check_table = checks.table(rows)
+    checks.save_checks(check_table, notebook, out_dir)
+    display(Markdown(checks.waiting_for_data(results)))
+    shown = check_table.drop(columns="expected")
+else:
+    check_table = None
+    assert checks.round_trip_check(trip).outcome == "reproduced"
+    shown = section.user_claims(sec)
+shown
 
 # %%
-checks.assert_expected(check_table)
+if check_table is not None:
+    checks.assert_expected(check_table)
 
 # %% [markdown]
 # ## Try it
 #
+# * `make run NB=02 PARAMS='-p results_csv examples/multibody_runs.csv'`: the template's runs
+#   (one MADYMO, the rest synthetic) fitted, drawn and judged, with their flags.
 # * Change `selfcheck_restitution` to 0.9 and `selfcheck_impulse_ratio` to 1.5: does the fit
 #   still find them? Where does μ stand against the critical ratio $\tan\gamma/(1+e)$?
 # * Once the MADYMO values are in `data/madymo_hamacher2012.csv`, change

@@ -21,21 +21,29 @@
 # artefact of averaging the vehicles? Brach fits the compact car's runs alone and finds the same
 # trend (Figure 7).
 #
-# **Model.** As in notebook 02 (`pedthrow.fit.fit_cases`).
+# **Model.** Notebook 02's pipeline (`pedthrow.section`), with this section's parameters. As
+# there, an exact fit is exact by construction (three targets, three parameters, a triangular
+# system); only fits on a bound or flagged carry information.
 #
-# **Data.** Neither the MADYMO values nor the compact car's mass, bonnet leading-edge height
-# and bonnet angle are printed in Brach's paper (the compact row of `data/vehicles.csv` is
-# empty), nor the 95th-percentile male's mass and cg height. The notebook runs the pipeline on
-# whatever rows have values, names what is missing, and demonstrates the method on a round trip
-# (a self-check, not a reproduction).
+# **Data.** By default the paper's MADYMO file, `data/madymo_hamacher2012.csv`. Neither its
+# values for the compact car nor the compact car's mass, bonnet leading-edge height and bonnet
+# angle are printed in Brach's paper (the compact row of `data/vehicles.csv` is empty), nor the
+# 95th-percentile male's mass and cg height. The notebook runs the pipeline on whatever rows
+# have values, names what is missing, and demonstrates the method on a round trip (a
+# self-check, not a reproduction). `results_csv` takes any run table instead (`data/README.md`).
 #
 # **Produces.** `figures/fig7_compact_percent_energy_loss` (PNG, PDF, CSV); the checks table
 # `figures/checks/03_compact_car.csv`. Runs in a few seconds.
 
 # %% tags=["parameters"]
-vehicle: str = "compact"  # vehicle preset from data/vehicles.csv
-pedestrians: list = ["male50", "male95"]  # pedestrian presets from data/pedestrians.csv
-speeds_kmh: list = [20.0, 30.0, 35.0, 40.0]  # vehicle speeds of the MADYMO runs, km/h
+results_csv: str = "data/madymo_hamacher2012.csv"  # run table (data/README.md), from the root
+vehicle: str = "compact"  # the section's vehicle preset (data/vehicles.csv)
+pedestrians: list = ["male50", "male95"]  # the section's pedestrian presets
+speeds_kmh: list = [20.0, 30.0, 35.0, 40.0]  # vehicle speeds of the paper's runs, km/h
+subject: str = "the compact car"  # what the figures are about
+figures: list = ["fig7"]  # figures drawn (pedthrow.section.FIGURES)
+claims: list = ["percentage KE loss", "μ"]  # the paper's checks run (starts of their names)
+notebook: str = "03_compact_car"  # name of the checks table
 assumed_vehicle_decel_g: float = 0.8  # a_2 (f_c) in g: not printed for these fits (SUV sheet value)
 assumed_contact_distance_m: float = 0.0  # x_L in m: not printed for these fits
 selfcheck_vehicle: str = "average"  # complete preset for the self-check if `vehicle` lacks values
@@ -49,68 +57,75 @@ import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
 
-from pedthrow import checks, data, plotting
-from pedthrow.fit import fit_cases, round_trip
+from pedthrow import checks, data, plotting, section
+from pedthrow.fit import round_trip
 from pedthrow.impact import impact
 
-veh = data.vehicle(vehicle)
 out_dir = plotting.figures_dir(figures_dir)
-cases = data.madymo_cases(vehicle, pedestrians, speeds_kmh)
-results = fit_cases(
-    cases,
-    vehicle_decel=assumed_vehicle_decel_g,
-    contact_distance=assumed_contact_distance_m,
+sec = section.analyse(
+    results_csv,
+    vehicle=vehicle,
+    pedestrians=pedestrians,
+    speeds_kmh=speeds_kmh,
+    vehicle_decel_g=assumed_vehicle_decel_g,
+    contact_distance_m=assumed_contact_distance_m,
+    what=subject,
 )
+results = sec.results
 n_fitted = int((results.status == "fitted").sum())
-unprinted = [k for k in ("mass_kg", "ble_height_m", "impact_angle_deg") if veh.get(k) is None]
-display(
-    Markdown(
-        f"**{n_fitted} of {len(results)} cases fitted.** Vehicle preset `{vehicle}`: "
-        + (
-            f"not printed in the paper: {', '.join(unprinted)} ({veh.source})."
-            if unprinted
-            else f"m_c = {veh.get('mass_kg')} kg, γ = {veh.get('impact_angle_deg')}°."
-        )
+veh = data.vehicle(vehicle)
+unprinted = [k for k in ("mass_kg", "impact_angle_deg") if veh.get(k) is None]
+if sec.paper_cases:
+    about = f"The paper's own runs for {subject} (vehicle preset `{vehicle}`: " + (
+        f"not printed in the paper: {', '.join(unprinted)}; {veh.source})."
+        if unprinted
+        else f"m_c = {veh.get('mass_kg')} kg, γ = {veh.get('impact_angle_deg')}°; {veh.source})."
     )
-)
-results
+else:
+    about = (
+        f"**These are not the paper's runs** ({sec.source}): the paper's claims are evaluated "
+        "on them below, but nothing is compared with the paper's values."
+    )
+display(Markdown(f"**{n_fitted} of {len(results)} runs fitted.** Data: {sec.source}. {about}"))
+results[
+    [
+        "run_id",
+        "vehicle",
+        "pedestrian",
+        "speed_kmh",
+        "status",
+        "restitution",
+        "impulse_ratio",
+        "ground_drag",
+        "mu_over_mu_c",
+        "ke_loss_percent",
+        "projection",
+        "assumed",
+        "flags",
+    ]
+]
 
 # %% [markdown]
-# ## Figure 7
+# ## The figures
+#
+# Only fitted runs are plotted, one line per pedestrian; the runs that wait for data are named
+# on each figure, and every title names the data's source. The CSV beside each figure lists
+# every run with its status.
 
 # %%
-with plotting.style():
-    fig7, ax = plt.subplots()
-    plotting.plot_vs_speed(ax, results, "ke_loss_percent")
-    ax.set(
-        xlabel="vehicle speed, km/h",
-        ylabel="impact KE loss, % of vehicle's initial KE",
-        title=f"Figure 7: percentage kinetic-energy loss, {vehicle} car",
-        xlim=(15, 45),
-    )
-    plotting.save_figure(
-        fig7,
-        "fig7_compact_percent_energy_loss",
-        results[
-            [
-                "pedestrian",
-                "speed_kmh",
-                "status",
-                "ke_loss_percent",
-                "restitution",
-                "impulse_ratio",
-                "ground_drag",
-            ]
-        ],
-        out_dir,
-    )
-    plt.show()
+figs = section.draw(sec, figures, out_dir)
+plt.show()
 
 # %% [markdown]
 # ## Self-check: the method on a round trip (not a reproduction)
+#
+# The forward model is run from known $e$, $\mu$, $f_p$ at each speed; the fit is given only the
+# resulting launch speed, launch angle and throw distance and must find the three parameters
+# again. It always does, whenever they are inside the bounds: three targets fix three
+# parameters through the triangular system above. This tests the fitting method, not the paper.
 
 # %%
-trip_vehicle = vehicle if not unprinted else selfcheck_vehicle
+trip_vehicle = selfcheck_vehicle if unprinted else vehicle
 tv = data.vehicle(trip_vehicle)
 sp = data.pedestrian(next(p for p in pedestrians if data.pedestrian(p).get("mass_kg") is not None))
 trip = round_trip(
@@ -133,17 +148,18 @@ display(
         f"f_p = {selfcheck_ground_drag}."
     )
 )
-assert (trip.max_abs_error < 1e-6).all(), trip
+assert (trip.max_abs_error < 1e-6).all(), trip  # the fit recovers what the model was run with
 trip.round(6)
 
 # %% [markdown]
 # ## Constant $e$ and $\mu$ give a speed-independent percentage loss
 #
-# The paper's reason for looking at the percentage loss at all: if the MADYMO runs had constant
-# impact coefficients, Figure 7 would be flat. The self-check's forward runs show it.
+# The paper: "If the impact parameters $e$ and $\mu$ are constant for a range of initial vehicle
+# speeds, the percentage energy loss remains constant over that speed range." Eq 5 is
+# proportional to $v_c^2$, as is the vehicle's initial kinetic energy.
 
 # %%
-flat = impact(
+constant = impact(
     np.asarray(speeds_kmh) / 3.6,
     tv.get("mass_kg"),
     sp.get("mass_kg"),
@@ -155,32 +171,42 @@ display(
     Markdown(
         "KE loss at "
         + ", ".join(
-            f"{v:g} km/h: {p:.6f} %" for v, p in zip(speeds_kmh, flat.ke_loss_percent, strict=True)
+            f"{v:g} km/h: {p:.6f} %"
+            for v, p in zip(speeds_kmh, constant.ke_loss_percent, strict=True)
         )
     )
 )
-assert np.ptp(flat.ke_loss_percent) < 1e-12 * flat.ke_loss_percent.max()
+assert np.ptp(constant.ke_loss_percent) < 1e-12 * constant.ke_loss_percent.max()
 
 # %% [markdown]
-# ## Checks against the paper
+# ## The paper's claims
+#
+# On the paper's own runs, each claim is a check against the paper ("no data" until the MADYMO
+# values are filled in). On any other table, the same claims are evaluated on its runs and
+# reported, not compared with the paper.
 
 # %%
-rows = [
-    r
-    for r in checks.madymo_claims(results, f"the {vehicle} car")
-    if r.quantity.startswith(("percentage KE loss", "μ"))
-]
-rows.append(checks.round_trip_check(trip))
-check_table = checks.table(rows)
-checks.save_checks(check_table, "03_compact_car", out_dir)
-display(Markdown(checks.waiting_for_data(results)))
-check_table.drop(columns="expected")
+if sec.paper_cases:
+    rows = section.claims(sec, claims)
+    rows.append(checks.round_trip_check(trip))
+    check_table = checks.table(rows)
+    checks.save_checks(check_table, notebook, out_dir)
+    display(Markdown(checks.waiting_for_data(results)))
+    shown = check_table.drop(columns="expected")
+else:
+    check_table = None
+    assert checks.round_trip_check(trip).outcome == "reproduced"
+    shown = section.user_claims(sec)
+shown
 
 # %%
-checks.assert_expected(check_table)
+if check_table is not None:
+    checks.assert_expected(check_table)
 
 # %% [markdown]
 # ## Try it
 #
+# * `make run NB=03 PARAMS='-p results_csv examples/multibody_runs.csv'`: Figure 7 and the
+#   claims on the template's runs.
 # * Set `vehicle = "SUV"` and `speeds_kmh = [40.0]`: the one MADYMO case that has data is fitted,
 #   and Figure 7 shows its point.

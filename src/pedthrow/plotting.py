@@ -89,10 +89,12 @@ def plot_vs_speed(
     *,
     label: str = "{pedestrian}",
     marker: str = "o",
+    source: str = "data/madymo_hamacher2012.csv",
     **kwargs,
 ) -> int:
     """Plot ``column`` of the fitted rows of a ``fit_cases`` table against speed, one line per
-    pedestrian; name the missing cases on the axes. Returns the number of points plotted."""
+    pedestrian; name the missing cases on the axes (and ``source``, the file they are missing
+    from). Returns the number of points plotted."""
     fitted = results[results["status"] == "fitted"]
     for i, (ped, group) in enumerate(fitted.groupby("pedestrian", sort=False)):
         group = group.sort_values("speed_kmh")
@@ -112,7 +114,7 @@ def plot_vs_speed(
             0.97,
             f"no data for {len(missing)} of {len(results)} cases:\n"
             + "\n".join(_wrap(", ".join(names), 48))
-            + "\n(data/madymo_hamacher2012.csv)",
+            + f"\n({source})",
             transform=ax.transAxes,
             va="top",
             ha="left",
