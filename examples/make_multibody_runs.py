@@ -86,36 +86,37 @@ def main() -> None:
             "notes": "the paper's one MADYMO triple; presets give the rest",
         }
     ]
-    r = forward(
-        30,
-        avg.get("mass_kg"),
-        m50.get("mass_kg"),
-        avg.get("impact_angle_deg"),
-        0.4,
-        0.8,
-        0.42,
-        m50.get("cg_height_m"),
-        0.8,
-        0.0,
-    )
-    rows.append(
-        {
-            "run_id": "synthetic-average-male50-30",
-            "source_tool": SYNTH,
-            "vehicle": "average",
-            "pedestrian": "male50",
-            "speed_kmh": "30",
-            "vehicle_decel_g": "0.8",
-            "contact_distance_m": "0",
-            "launch_speed_m_per_s": r4(r.launch_speed),
-            "launch_angle_deg": r4(np.degrees(r.launch_angle)),
-            "throw_distance_m": r4(r.throw_distance),
-            "launch_speed_sd_m_per_s": "0.2",
-            "launch_angle_sd_deg": "1.5",
-            "throw_distance_sd_m": "0.5",
-            "notes": "forward model at e=0.4, mu=0.8, f_p=0.42, x_L=0; sds illustrative",
-        }
-    )
+    for v, e, mu in ((20, 0.3, 0.9), (30, 0.4, 0.8), (40, 0.5, 0.7)):
+        r = forward(
+            v,
+            avg.get("mass_kg"),
+            m50.get("mass_kg"),
+            avg.get("impact_angle_deg"),
+            e,
+            mu,
+            0.42,
+            m50.get("cg_height_m"),
+            0.8,
+            0.0,
+        )
+        rows.append(
+            {
+                "run_id": f"synthetic-average-male50-{v}",
+                "source_tool": SYNTH,
+                "vehicle": "average",
+                "pedestrian": "male50",
+                "speed_kmh": str(v),
+                "vehicle_decel_g": "0.8",
+                "contact_distance_m": "0",
+                "launch_speed_m_per_s": r4(r.launch_speed),
+                "launch_angle_deg": r4(np.degrees(r.launch_angle)),
+                "throw_distance_m": r4(r.throw_distance),
+                "launch_speed_sd_m_per_s": "0.2",
+                "launch_angle_sd_deg": "1.5",
+                "throw_distance_sd_m": "0.5",
+                "notes": f"forward model at e={e}, mu={mu}, f_p=0.42, x_L=0; sds illustrative",
+            }
+        )
     # explicit vehicle: bonnet 20 deg from the horizontal = gamma 70 deg from the vertical
     v, t0 = 35.0, 0.08
     r = forward(v, 1200.0, 60.0, 70.0, 0.3, 0.6, 0.5, 0.9, 0.8, v / 3.6 * t0, 0.8)

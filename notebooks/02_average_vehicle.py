@@ -96,8 +96,8 @@ if sec.paper_cases:
     )
 else:
     about = (
-        f"**These are not the paper's runs** ({sec.source}): the paper's claims are evaluated "
-        "on them below, but nothing is compared with the paper's values."
+        "**These are not the paper's runs:** the paper's claims are evaluated on them below, "
+        "but nothing is compared with the paper's values."
     )
 display(Markdown(f"**{n_fitted} of {len(results)} runs fitted.** Data: {sec.source}. {about}"))
 results[

@@ -286,14 +286,14 @@ def test_fit_csv_end_to_end(capsys):
     out = capsys.readouterr().out
     table = pd.read_csv(io.StringIO(out))
     assert list(table.columns) == list(TABLE_COLUMNS)
-    assert len(table) == 5 and (table.status == "fitted").all()
+    assert len(table) == 7 and (table.status == "fitted").all()
     assert table["flags"].notna().sum() >= 3
 
 
 def test_fit_csv_json_and_out(tmp_path, capsys):
     out = tmp_path / "fitted.json"
     assert main(["fit", "--csv", str(EXAMPLE), "--json", "--out", str(out)]) == 0
-    assert "5 runs fitted" in capsys.readouterr().out.replace("5 of 5 runs", "5 runs")
+    assert "7 of 7 runs fitted" in capsys.readouterr().out
     doc = json.loads(out.read_text(encoding="utf-8"))
     assert doc["comments"][0].startswith("# Template run table")
     assert doc["runs"][0]["run_id"] == "table1-SUV-male50-40"
@@ -365,3 +365,34 @@ def test_lean_outputs_are_the_models():
     )
     p = (rng.uniform(0, 1, n), rng.uniform(0, 2, n), rng.uniform(0.1, 1.0, n))
     assert _lean_outputs(p, fx) == pytest.approx(_outputs_arrays(_run(p, fx)), rel=1e-13)
+
+
+def test_section_pipeline_on_the_paper_file_and_on_a_user_table(tmp_path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from pedthrow import section
+
+    kw = dict(
+        vehicle="average",
+        pedestrians=["male50", "male95"],
+        speeds_kmh=[20.0, 30.0, 35.0, 40.0],
+        vehicle_decel_g=0.8,
+        contact_distance_m=0.0,
+        what="the average vehicle",
+    )
+    paper = section.analyse("data/madymo_hamacher2012.csv", **kw)
+    assert paper.paper_data and paper.paper_cases and len(paper.results) == 8
+    assert paper.results.status.str.startswith("missing").all()
+    assert [c.outcome for c in section.claims(paper)] == ["no data"] * 6
+    user = section.analyse(str(EXAMPLE), **kw)
+    assert not user.paper_cases and user.what == "the runs of multibody_runs.csv"
+    assert len(user.results) == 7 and (user.results.status == "fitted").all()
+    figs = section.draw(user, ["fig5", "fig7"], tmp_path)
+    assert "multibody_runs.csv" in figs[0].texts[0].get_text()  # the title names the source
+    assert (tmp_path / "fig7_compact_percent_energy_loss.csv").exists()
+    claims = section.user_claims(user).set_index("claim")["on these runs"]
+    # the template's average/male50 runs: e 0.3, 0.4, 0.5 and mu 0.9, 0.8, 0.7 at 20, 30, 40 km/h
+    assert claims["e rises with speed (each pedestrian group)"] == "holds"
+    assert claims["f_pc falls with speed (each pedestrian group)"] == "holds"
+    assert claims["mean f_p over the fits"] == f"{user.results.ground_drag.mean():.3f}"

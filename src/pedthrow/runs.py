@@ -504,7 +504,7 @@ def source_label(runs: pd.DataFrame) -> str:
     refs = sorted({r for r in runs.source_reference if r})
     if runs.attrs.get("hamacher"):
         return f"{' + '.join(tools)} (Hamacher et al. 2012), {name}"
-    ref = f", {refs[0]}" if len(refs) == 1 else ""
+    ref = f", {refs[0]}" if len(refs) == 1 and len(tools) == 1 else ""
     return f"{' + '.join(tools)}{ref}, {name}"
 
 

@@ -74,7 +74,8 @@ class Section:
     ``source``: where the runs come from (for titles); ``paper_data``: the runs are the
     paper's own MADYMO file; ``paper_cases``: and every run is one of the section's cases
     (vehicle ``vehicle``, pedestrians ``pedestrians``), so comparing with the paper is
-    meaningful; ``what``: the section's subject, e.g. "the average vehicle".
+    meaningful; ``what``: the section's subject, e.g. "the average vehicle" (for runs that are
+    not the paper's: "the runs of FILE").
     """
 
     results: pd.DataFrame
@@ -148,7 +149,7 @@ def analyse(
         file=path.name,
         paper_data=paper_data,
         paper_cases=paper_cases,
-        what=what,
+        what=what if paper_cases else f"the runs of {path.name}",
     )
 
 
@@ -202,7 +203,8 @@ def _monotonic(results: pd.DataFrame, column: str, sign: int) -> bool | None:
     fitted = results[results["status"] == "fitted"]
     verdicts = []
     for _, group in fitted.groupby("pedestrian"):
-        values = group.sort_values("speed_kmh")[column].to_numpy()
+        # runs at the same speed are averaged: the claim is about the trend with speed
+        values = group.groupby("speed_kmh")[column].mean().sort_index().to_numpy()
         if len(values) >= 2:
             verdicts.append(bool((sign * np.diff(values) > 0).all()))
     return all(verdicts) if verdicts else None
@@ -224,16 +226,23 @@ def user_claims(sec: Section) -> pd.DataFrame:
     res = sec.results
     fitted = res[res.status == "fitted"]
 
-    def verdict(v):
-        return "no fitted runs to judge" if v is None else ("holds" if v else "does not hold")
+    def verdict(v, none="no fitted runs to judge"):
+        return none if v is None else ("holds" if v else "does not hold")
 
+    trend = "not judged: no pedestrian group has fitted runs at two or more speeds"
     rows = [
-        ("e rises with speed (each pedestrian group)", verdict(_monotonic(res, "restitution", 1))),
+        (
+            "e rises with speed (each pedestrian group)",
+            verdict(_monotonic(res, "restitution", 1), trend),
+        ),
         (
             "f_pc falls with speed (each pedestrian group)",
-            verdict(_monotonic(res, "impulse_ratio", -1)),
+            verdict(_monotonic(res, "impulse_ratio", -1), trend),
         ),
-        ("percentage KE loss falls with speed", verdict(_monotonic(res, "ke_loss_percent", -1))),
+        (
+            "percentage KE loss falls with speed",
+            verdict(_monotonic(res, "ke_loss_percent", -1), trend),
+        ),
         (
             "μ at or below the critical impulse ratio",
             verdict(
