@@ -46,7 +46,7 @@ import pandas as pd
 from IPython.display import Markdown, display
 
 from pedthrow import checks, data, paths, plotting
-from pedthrow.fit import fit_throw
+from pedthrow.fit import closed_form, fit_throw
 from pedthrow.impact import vehicle_speed_from_momentum
 from pedthrow.sheet import comparison, inputs_from_sheet, sheet_values
 from pedthrow.throw import contact_distance_from_braking_impulse, throw, trajectory, vehicle_path
@@ -123,6 +123,79 @@ else:
 # $\theta = \gamma - \arctan\mu$ in this model) and matches the throw distance exactly with $f_p$.
 # That is why the paper's Table 1 prints 9.3 m/s for the model against MADYMO's 9.4 m/s, and why
 # Appendix A prints θ = 17.47° rather than 17.50°.
+#
+# ## Exact by construction, and what the weights do
+#
+# Three targets and three parameters give an exact match whenever the solution is inside the
+# bounds: the system is triangular. $\theta = \gamma - \arctan\mu$ fixes $\mu$ whatever $e$;
+# the launch speed, linear in $1 + e$, then fixes $e$; the throw distance then fixes $f_p$
+# (`pedthrow.fit.closed_form`). A zero residual therefore says nothing about the model's
+# adequacy. Table 1 is the informative case: the closed form needs $e > 1$, so the fit ends on
+# the bound and the result depends on how the three residuals are weighed against each other.
+# The paper's residuals are in m/s, degrees and m, unweighted; `fit_throw(..., sd=...)` divides
+# each by a standard deviation, and $\sigma_\theta = 180/\pi$ ° is the angle in radians. The
+# sensitivity is $\partial(e, \mu, f_p)/\partial(V, \theta, s)$ at the fit (zero row for $e$ on
+# its bound).
+
+# %%
+if have_madymo:
+    targets = (target.launch_speed_m_per_s, target.launch_angle_deg, target.throw_distance_m)
+    cf = closed_form(*targets, **fixed)
+    weightings = {
+        "degrees (the paper: σ = 1 m/s, 1°, 1 m)": None,
+        "radians (σ = 1 m/s, 57.3°, 1 m)": (1.0, np.degrees(1.0), 1.0),
+        "launch speed precise (σ_V = 0.05 m/s)": (0.05, 1.0, 1.0),
+    }
+    fits = {name: fit_throw(*targets, **fixed, sd=sd) for name, sd in weightings.items()}
+    weighting = pd.DataFrame(
+        [
+            {
+                "fit": "closed form (exact, bounds ignored)",
+                "e": cf.restitution,
+                "μ": cf.impulse_ratio,
+                "f_p": cf.ground_drag,
+                "launch speed, m/s": targets[0],
+                "launch angle, deg": targets[1],
+                "throw distance, m": targets[2],
+            }
+        ]
+        + [
+            {
+                "fit": f"least squares, {name}",
+                "e": f.restitution,
+                "μ": f.impulse_ratio,
+                "f_p": f.ground_drag,
+                "launch speed, m/s": f.launch_speed,
+                "launch angle, deg": f.launch_angle_deg,
+                "throw distance, m": f.throw_distance,
+            }
+            for name, f in fits.items()
+        ]
+    ).set_index("fit")
+    display(Markdown("Why the closed form is not a fit here: " + "; ".join(cf.reasons) + "."))
+    display(weighting.round(4))
+    sensitivity = pd.DataFrame(
+        fit.sensitivity,
+        index=["e", "μ", "f_p"],
+        columns=["per m/s of V", "per deg of θ", "per m of s"],
+    )
+    display(Markdown("Sensitivity of the paper's (degree-weighted) fit to the targets:"))
+    display(sensitivity.round(5))
+    deg, rad = (
+        fits["degrees (the paper: σ = 1 m/s, 1°, 1 m)"],
+        fits["radians (σ = 1 m/s, 57.3°, 1 m)"],
+    )
+    # Issue 10: radians gives mu ~ 1.705, 9.40 m/s, 17.0 deg; degrees 1.673, 9.27 m/s, 17.47 deg
+    assert abs(rad.impulse_ratio - 1.705) < 1e-3 and round(rad.launch_speed, 2) == 9.40
+    assert round(rad.launch_angle_deg, 1) == 17.0
+    assert round(deg.impulse_ratio, 3) == 1.673 and round(deg.launch_speed, 2) == 9.27
+    assert round(deg.launch_angle_deg, 2) == 17.47
+
+# %% [markdown]
+# Weighted in radians, the angle residual counts 57 times less, so the fit gives up the angle
+# (17.0° against MADYMO's 17.5°) to get the launch speed right (9.40 m/s); μ rises from 1.673
+# to about 1.70. Table 1's μ = 1.67 is a consequence of the paper's choice of units, not of the
+# data alone.
 #
 # ## Appendix A, row by row
 #
