@@ -385,3 +385,18 @@ def test_cli_sigma_changes_the_suv_fit(capsys):
         == 2
     )
     assert "--sd-launch-angle" in capsys.readouterr().err
+
+
+def test_closed_form_says_when_f_p_is_not_determined():
+    """A throw that ends where the pedestrian lands: every f_p >= V_px / v_y fits."""
+    from pedthrow.fit import closed_form
+
+    kw = {**SUV, "vehicle_speed": 30 / 3.6}
+    fwd = throw(30 / 3.6, 1700.0, 75.7, np.radians(76.6), 0.45, 1.2, 5.0, 0.959, 0.8, 1.11)
+    assert float(fwd.slide_distance) == 0.0
+    cf = closed_form(
+        float(fwd.launch_speed), float(fwd.launch_angle_deg), float(fwd.throw_distance), **kw
+    )
+    assert any(r.startswith("f_p not determined") for r in cf.reasons)
+    v_x, v_y = float(fwd.impact.pedestrian_vx), float(fwd.landing_vertical_speed)
+    assert cf.ground_drag == pytest.approx(v_x / v_y, rel=1e-12)

@@ -396,3 +396,14 @@ def test_section_pipeline_on_the_paper_file_and_on_a_user_table(tmp_path):
     assert claims["e rises with speed (each pedestrian group)"] == "holds"
     assert claims["f_pc falls with speed (each pedestrian group)"] == "holds"
     assert claims["mean f_p over the fits"] == f"{user.results.ground_drag.mean():.3f}"
+
+
+def test_a_flat_bonnet_from_the_horizontal_is_refused(tmp_path):
+    path = write(
+        tmp_path,
+        "run_id,source_tool,vehicle_mass_kg,bonnet_angle_deg,bonnet_angle_from,pedestrian,"
+        "speed_kmh,launch_speed_m_per_s,launch_angle_deg,throw_distance_m\n"
+        "flat,X,1200,0,horizontal,male50,30,5,20,6\n",
+    )
+    with pytest.raises(runs.RunTableError, match=r"row 1 \(run_id 'flat'\), column bonnet_angle"):
+        runs.resolve(runs.read_runs(path))

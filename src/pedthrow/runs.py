@@ -273,7 +273,7 @@ SCHEMA: tuple[Column, ...] = (
         "m",
         "float",
         "no",
-        "vehicle travel from first contact to rest (carried through, not fitted)",
+        "vehicle travel from first contact to rest (recorded; not used by the fit)",
         -1000,
         1000,
     ),
@@ -595,6 +595,12 @@ def resolve(runs: pd.DataFrame, defaults: dict | None = None) -> pd.DataFrame:
             )
         else:
             gamma_deg = pick(np.nan, veh, "impact_angle_deg", f"{v_name}bonnet_angle_deg")
+        if not np.isnan(gamma_deg) and not 0.0 <= gamma_deg < 90.0:
+            raise RunTableError(
+                f"{where}, column bonnet_angle_deg: {r.bonnet_angle_deg:g} deg from the "
+                f"{r.bonnet_angle_from} gives γ = {gamma_deg:g} deg from the vertical, outside "
+                "the model's [0, 90) deg"
+            )
         b = r.bonnet_edge_height_m
         if np.isnan(b) and veh is not None and veh.get("ble_height_m") is not None:
             b = veh.get("ble_height_m")
