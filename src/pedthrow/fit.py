@@ -1071,9 +1071,10 @@ def fit_table(runs, *, defaults=None, momentum_tolerance: float = 0.05):
         ``vehicle_speed_at_separation_m_per_s`` is given and the residual is large, the run's
         x-momentum residual. ``momentum_residual_N_s`` is the run's own
         ``m_c (v_c − v_c') + P_B − m_p V_px``, with ``v_c'`` its vehicle speed at separation,
-        ``V_px`` its launch speed × cos(launch angle) and ``P_B = −f_c m_c g x_L / v_c`` the
-        braking impulse the model assumes from the row's contact inputs; zero for a run that
-        conserves x-momentum under that braking impulse; ``momentum_residual_relative`` is
+        ``V_px`` its launch speed × cos(launch angle) and ``P_B = −f_c m_c g t_0`` the braking
+        impulse over the run's own contact time ``contact_time_s`` (where the row gives none,
+        the model's ``t_0 = x_L / v_c``); zero for a run that conserves x-momentum under that
+        braking impulse; ``momentum_residual_relative`` is
         it divided by ``m_p V_px``.
     """
     import pandas as pd
@@ -1108,7 +1109,12 @@ def fit_table(runs, *, defaults=None, momentum_tolerance: float = 0.05):
                     "differs by more than 5 %"
                 )
         if not np.isnan(r.vehicle_speed_at_separation_m_per_s) and not r.missing:
-            p_b = -r.contact_decel * r.vehicle_mass * GRAVITY * r.contact_distance / r.vehicle_speed
+            t_0 = (
+                r.contact_time_s
+                if not np.isnan(r.contact_time_s)
+                else r.contact_distance / r.vehicle_speed
+            )
+            p_b = -r.contact_decel * r.vehicle_mass * GRAVITY * t_0
             p_px = (
                 r.pedestrian_mass * r.launch_speed_m_per_s * np.cos(np.radians(r.launch_angle_deg))
             )
@@ -1175,7 +1181,22 @@ def fit_table(runs, *, defaults=None, momentum_tolerance: float = 0.05):
         )
         mu_max = max_energy_impulse_ratio(fxg["gamma"], x[:, 0])
         creates = x[:, 1] > mu_max + 1e-9
-        res = throw(*_args(tuple(x.T), fxg))  # the checked model at every optimum
+        # The checked model at every optimum (a row whose fit would create energy, reported
+        # below, is run at μ = 0 only to keep the others' arrays; one the checks refuse is
+        # found row by row and reported).
+        x_run = x.copy()
+        x_run[creates, 1] = 0.0
+        failed = {}
+        try:
+            res = throw(*_args(tuple(x_run.T), fxg))
+        except ValueError:
+            for j in range(len(x_run)):
+                try:
+                    throw(*_args(tuple(x_run[j]), {k: v[j] for k, v in fxg.items()}))
+                except ValueError as exc:
+                    failed[j] = str(exc).splitlines()[0]
+                    x_run[j] = (0.5, 0.0, 1.0)  # the probe above passed the checks at this
+            res = throw(*_args(tuple(x_run.T), fxg))
         model = _outputs_arrays(res)
         resid = model - targets[good]
         ssq = ((resid / sds[good]) ** 2).sum(axis=1)
@@ -1185,6 +1206,9 @@ def fit_table(runs, *, defaults=None, momentum_tolerance: float = 0.05):
             row = out[idx[g]]
             flags = row["flags"]
             reasons = fit["reasons"][j]
+            if j in failed:
+                row["status"] = f"unfittable: {failed[j]}"
+                continue
             if creates[j]:
                 row["status"] = (
                     f"unfittable: impulse_ratio={x[j, 1]:.4g} is outside the allowed range "

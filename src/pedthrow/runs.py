@@ -264,8 +264,9 @@ SCHEMA: tuple[Column, ...] = (
         "m/s",
         "float",
         "no",
-        "vehicle speed when the pedestrian separates (gives the run's own x-momentum residual)",
-        0,
+        "vehicle x-velocity when the pedestrian separates (gives the run's own x-momentum "
+        "residual); may be slightly negative where a simulated vehicle has stopped",
+        -100,
         100,
     ),
     Column(
