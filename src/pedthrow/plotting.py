@@ -112,7 +112,8 @@ def plot_vs_speed(
         ax.text(
             0.02,
             0.97,
-            f"no data for {len(missing)} of {len(results)} cases:\n"
+            ("no data" if missing.status.str.startswith("missing").all() else "not fitted")
+            + f" for {len(missing)} of {len(results)} cases:\n"
             + "\n".join(_wrap(", ".join(names), 48))
             + f"\n({source})",
             transform=ax.transAxes,
