@@ -171,7 +171,7 @@ def main() -> None:
             "run_id": "synthetic-unreachable-angle",
             "source_tool": SYNTH,
             "vehicle": "SUV",
-            "pedestrian": "male50",
+            "pedestrian": "male50-text",
             "speed_kmh": "40",
             "launch_speed_m_per_s": "9.4",
             "launch_angle_deg": "80",
