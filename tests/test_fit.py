@@ -400,3 +400,28 @@ def test_closed_form_says_when_f_p_is_not_determined():
     assert any(r.startswith("f_p not determined") for r in cf.reasons)
     v_x, v_y = float(fwd.impact.pedestrian_vx), float(fwd.landing_vertical_speed)
     assert cf.ground_drag == pytest.approx(v_x / v_y, rel=1e-12)
+
+
+def test_sensitivity_on_a_bound_is_gauss_newton():
+    """Table 1 (e on its bound, residuals not zero): the reported sensitivity is the
+    Gauss-Newton form, which drops the residual-times-curvature term of implicit
+    differentiation. Against central differences of the fit itself it differs by 0.2 % of the
+    largest entry (documented in FitResult.sensitivity); e's row is exactly zero."""
+    from pedthrow.fit import fit_throw
+
+    t = np.array([9.4, 17.5, 12.4])
+    fit = fit_throw(*t, **SUV)
+    fd = np.empty((3, 3))
+    for j in range(3):
+        h = 1e-5 * t[j]
+        up, dn = t.copy(), t.copy()
+        up[j] += h
+        dn[j] -= h
+        a, b = fit_throw(*up, **SUV), fit_throw(*dn, **SUV)
+        fd[:, j] = (
+            np.array([a.restitution, a.impulse_ratio, a.ground_drag])
+            - np.array([b.restitution, b.impulse_ratio, b.ground_drag])
+        ) / (2 * h)
+    assert (fit.sensitivity[0] == 0).all() and (fd[0] == 0).all()
+    rel = np.abs(fit.sensitivity - fd).max() / np.abs(fd).max()
+    assert 1e-3 < rel < 3e-3, rel  # 0.0021: the neglected second-order term, not noise
