@@ -538,7 +538,7 @@ def fit_probe(**kw):
     return [r.launch_speed, r.launch_angle, r.throw_distance, r.critical_impulse_ratio]
 
 
-def run_fit(launch_speed, launch_angle_deg, throw_distance, kw: dict):
+def run_fit(launch_speed, launch_angle_deg, throw_distance, kw: dict, *, sd=None):
     """:func:`pedthrow.fit.fit_throw`, refusing (one line) inputs it cannot compute.
 
     Inputs that overflow the forward model are blamed up front (:func:`overflow_error`); a
@@ -557,7 +557,7 @@ def run_fit(launch_speed, launch_angle_deg, throw_distance, kw: dict):
         raise overflow_error(fit_probe, kw, "the fit's residuals would not be finite")
     try:
         with np.errstate(all="ignore"):
-            fit = fit_throw(launch_speed, launch_angle_deg, throw_distance, **kw)
+            fit = fit_throw(launch_speed, launch_angle_deg, throw_distance, sd=sd, **kw)
     except ParameterError as exc:
         if exc.parameter in ("restitution", "impulse_ratio", "ground_drag"):  # found, not given
             raise UsageError(
