@@ -1,0 +1,397 @@
+"""One open-model run, fully accounted: launch, throw, separation and momentum bookkeeping.
+
+A run: build the MJCF (:mod:`.mjcf`), let the pedestrian stand for a fixed settle with the
+vehicle away, place the vehicle at a measured gap from the nearest body part, give it the
+impact speed and brake it at its deceleration from that moment on, and step until the
+pedestrian's cg is at rest (or a time limit). Every step records the cg, the vehicle's speed,
+which contacts are active and the impulses of the contacts and the brake.
+
+Separation (the point-mass model's "launch") is not an event of a multibody run; two
+definitions are reported, the first being the one the analysis uses:
+
+``primary`` (default)
+    End of the primary contact phase: the last step of vehicle-pedestrian contact before the
+    first gap in contact longer than ``primary_gap_s`` (``settings.csv``).
+``last_before_landing``
+    The last vehicle-pedestrian contact before the first ground contact of a body part other
+    than the feet.
+
+Momentum bookkeeping (horizontal, at separation, from the vehicle's release at ``t = 0``)::
+
+    m_c v_c0 - p_c(t_s) + J_brake  =  p_p(t_s) - p_p(0) - J_ground
+
+(vehicle's loss of momentum less the braking impulse's magnitude, ``J_brake <= 0``, against the
+pedestrian's momentum gain less the ground's impulse on the pedestrian). Each side is summed
+from a different record (the vehicle's and the pedestrian's momenta, the brake force, the
+ground contact forces), so the residual measures the simulation, not the bookkeeping.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+
+from .anthropometry import pedestrian as build_pedestrian
+from .fronts import front as build_front
+from .fronts import settings
+from .mjcf import PED_ROOT, VEHICLE_ROOT, build_mjcf
+
+__all__ = ["RunResult", "SEPARATIONS", "simulate", "settings_digest"]
+
+SEPARATIONS = ("primary", "last_before_landing")
+GRAVITY = 9.81
+
+
+def _mujoco():
+    try:
+        import mujoco
+    except ImportError as exc:  # pragma: no cover
+        raise ImportError(
+            "the open multibody model needs the 'mujoco' package (pinned in requirements.lock)"
+        ) from exc
+    return mujoco
+
+
+def settings_digest(timestep: float | None = None) -> str:
+    """Short SHA-256 of every file in ``data/multibody`` and the timestep: which settings made
+    a row of ``open_multibody.csv``."""
+    from .anthropometry import MB_DATA
+
+    h = hashlib.sha256()
+    for path in sorted(MB_DATA.glob("*.csv")):
+        h.update(path.name.encode())
+        h.update(path.read_bytes().replace(b"\r\n", b"\n"))
+    h.update(repr(timestep).encode())
+    return h.hexdigest()[:12]
+
+
+@dataclass
+class RunResult:
+    """Outputs of :func:`simulate` (SI units; angles in degrees where the name says so)."""
+
+    vehicle: str
+    pedestrian: str
+    speed_kmh: float
+    timestep: float
+    separation: str
+    launch_speed: float
+    launch_angle_deg: float
+    throw_distance: float
+    vehicle_speed_at_separation: float
+    contact_time: float
+    contact_distance: float
+    peak_contact_force: float
+    max_penetration: float
+    separation_time: float
+    alt_launch_speed: float
+    alt_launch_angle_deg: float
+    alt_separation_time: float
+    alt_vehicle_speed_at_separation: float
+    vehicle_mass: float
+    pedestrian_mass: float
+    cg_height: float
+    ble_height: float
+    bonnet_angle_deg: float
+    vehicle_decel_g: float
+    vehicle_rest_position: float
+    vehicle_momentum_loss: float
+    braking_impulse: float
+    pedestrian_momentum: float
+    ground_impulse: float
+    vehicle_contact_impulse: float
+    momentum_residual: float
+    flags: tuple[str, ...]
+    mujoco_version: str
+    settings_digest: str
+    frames: dict = field(default_factory=dict, repr=False)
+
+    def as_dict(self) -> dict:
+        """Plain-JSON summary (the keys of ``pedthrow simulate --json``)."""
+        d = asdict(self)
+        d.pop("frames")
+        d["flags"] = list(self.flags)
+        return d
+
+
+def _ids(m, mujoco):
+    body = {mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, i): i for i in range(m.nbody)}
+    ped_root, veh_root = body[PED_ROOT], body[VEHICLE_ROOT]
+
+    def under(b, root):
+        while b not in (0, root):
+            b = m.body_parentid[b]
+        return b == root
+
+    geom_kind = np.zeros(m.ngeom, dtype=int)  # 0 ground, 1 pedestrian, 2 vehicle
+    foot = np.zeros(m.ngeom, dtype=bool)
+    for g in range(m.ngeom):
+        b = m.geom_bodyid[g]
+        if under(b, ped_root):
+            geom_kind[g] = 1
+            foot[g] = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, b).startswith("foot")
+        elif under(b, veh_root):
+            geom_kind[g] = 2
+    return ped_root, veh_root, geom_kind, foot
+
+
+def _place_vehicle(m, d, mujoco, geom_kind, gap) -> float:
+    """Shift of the vehicle (m, along x) that leaves ``gap`` to the nearest pedestrian part."""
+    mujoco.mj_forward(m, d)
+    best = math.inf
+    fromto = np.zeros(6)
+    for gv in np.flatnonzero(geom_kind == 2):
+        for gp in np.flatnonzero(geom_kind == 1):
+            # distance along x: the vehicle moves only in x, so measure the x gap of the
+            # nearest points, found by mj_geomDistance (exact for these convex geoms)
+            dist = mujoco.mj_geomDistance(m, d, int(gv), int(gp), 10.0, fromto)
+            best = min(best, dist)
+    return best - gap
+
+
+def simulate(
+    vehicle: str,
+    pedestrian: str,
+    speed_kmh: float,
+    *,
+    timestep: float | None = None,
+    max_time: float | None = None,
+    frames_every: float | None = None,
+) -> RunResult:
+    """Run the open multibody model for one vehicle front, pedestrian and impact speed.
+
+    Parameters
+    ----------
+    vehicle : str
+        A front of ``data/multibody/fronts.csv`` (``SUV``, ``average``, ``OneBox``,
+        ``low-sedan``).
+    pedestrian : str
+        A pedestrian of ``data/multibody/pedestrians.csv`` (``male50``, ``child6``).
+    speed_kmh : float
+        Vehicle speed at release, km/h, in [5, 80].
+    timestep : float, optional
+        Integration step, s, in [5e-5, 2e-3] (default ``settings.csv`` ``timestep_s``).
+    max_time : float, optional
+        Simulated time after the release, s (default ``settings.csv`` ``max_time_s``); a
+        pedestrian not at rest by then is flagged ``no_rest`` and its throw distance is its
+        position at that time.
+    frames_every : float, optional
+        If given, keep the world positions of every body's geom ends every ``frames_every``
+        seconds (for drawing) in ``result.frames``.
+
+    Returns
+    -------
+    RunResult
+    """
+    from .._validate import check
+
+    check("speed_kmh", speed_kmh, 5, 80, unit="km/h")
+    mujoco = _mujoco()
+    s = settings()
+    dt = float(s["timestep_s"] if timestep is None else check("timestep", timestep, 5e-5, 2e-3))
+    t_max = float(s["max_time_s"] if max_time is None else check("max_time", max_time, 0.05, 30))
+    fr = build_front(vehicle)
+    ped = build_pedestrian(pedestrian)
+    m = mujoco.MjModel.from_xml_string(build_mjcf(fr, ped, timestep=dt))
+    d = mujoco.MjData(m)
+    ped_root, veh_root, geom_kind, foot = _ids(m, mujoco)
+    veh_dof = m.jnt_dofadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "vehicle_x")]
+    veh_qpos = m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "vehicle_x")]
+    m_veh = float(m.body_subtreemass[veh_root])
+    m_ped = float(m.body_subtreemass[ped_root])
+    flags: list[str] = []
+
+    # 1. fixed settle, vehicle away
+    mujoco.mj_forward(m, d)
+    cg0 = float(d.subtree_com[ped_root][2])
+    for _ in range(round(s["settle_s"] / dt)):
+        mujoco.mj_step(m, d)
+    mujoco.mj_forward(m, d)
+    if cg0 - float(d.subtree_com[ped_root][2]) > 0.02:
+        flags.append("failed_to_stand")
+    # 2. place the vehicle at the gap, give it its speed
+    d.qpos[veh_qpos] += _place_vehicle(m, d, mujoco, geom_kind, s["initial_gap_m"])
+    v0 = speed_kmh / 3.6
+    d.qvel[veh_dof] = v0
+    d.time = 0.0
+    mujoco.mj_forward(m, d)
+
+    n_max = round(t_max / dt) + 1
+    rec = {
+        k: np.full(n_max, np.nan)
+        for k in ("cgx", "cgz", "vx", "vz", "vc", "xc", "pc", "pp", "jb", "jg", "jv", "fv")
+    }
+    veh_contact = np.zeros(n_max, dtype=bool)
+    ground_body = np.zeros(n_max, dtype=bool)  # a non-foot part on the ground
+    f6 = np.zeros(6)
+    j_brake = j_ground = j_veh = 0.0
+    max_pen = 0.0
+    f_brake = -fr.decel_g * GRAVITY * m_veh
+    rest_steps, hold = 0, round(s["rest_hold_s"] / dt)
+    every = None if frames_every is None else max(1, round(frames_every / dt))
+    frames = {"t": [], "segments": []}
+    seg_names = [sg.name for sg in ped.segments]
+    geom_ids = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, n) for n in seg_names]
+    part_geoms = [
+        mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"front_{p.name}") for p in fr.parts
+    ]
+    n = 0
+    for n in range(n_max):
+        mujoco.mj_step1(m, d)
+        mujoco.mj_subtreeVel(m, d)
+        rec["cgx"][n], rec["cgz"][n] = d.subtree_com[ped_root][0], d.subtree_com[ped_root][2]
+        rec["vx"][n], rec["vz"][n] = d.subtree_linvel[ped_root][0], d.subtree_linvel[ped_root][2]
+        vc = float(d.subtree_linvel[veh_root][0])
+        rec["vc"][n], rec["xc"][n] = vc, float(d.qpos[veh_qpos])
+        rec["pc"][n], rec["pp"][n] = m_veh * vc, m_ped * rec["vx"][n]
+        rec["jb"][n], rec["jg"][n], rec["jv"][n] = j_brake, j_ground, j_veh
+        if every and n % every == 0:
+            frames["t"].append(n * dt)
+            frames["segments"].append(_geom_ends(m, d, geom_ids, part_geoms))
+        # brake: constant deceleration while moving, never reversing the vehicle
+        v_root = float(d.qvel[veh_dof])
+        f = 0.0 if v_root <= 0 else max(f_brake, -m_veh * v_root / dt)
+        d.qfrc_applied[veh_dof] = f
+        mujoco.mj_step2(m, d)
+        j_brake += f * dt
+        fv = 0.0
+        for i in range(d.ncon):
+            c = d.contact[i]
+            k1, k2 = geom_kind[c.geom1], geom_kind[c.geom2]
+            if 1 not in (k1, k2):
+                continue
+            mujoco.mj_contactForce(m, d, i, f6)
+            fw = c.frame.reshape(3, 3).T @ f6[:3]  # force on geom2 from geom1, world frame
+            on_ped = fw if k2 == 1 else -fw
+            other = k1 if k2 == 1 else k2
+            if other == 2:
+                veh_contact[n] = True
+                j_veh += on_ped[0] * dt
+                fv += float(np.linalg.norm(on_ped))
+                max_pen = max(max_pen, -float(c.dist))
+            else:
+                j_ground += on_ped[0] * dt
+                g_ped = c.geom2 if k2 == 1 else c.geom1
+                if not foot[g_ped]:
+                    ground_body[n] = True
+        rec["fv"][n] = fv
+        speed = math.hypot(rec["vx"][n], rec["vz"][n])
+        contact_seen = veh_contact[: n + 1].any()
+        rest_steps = rest_steps + 1 if (speed < s["rest_speed_m_per_s"] and contact_seen) else 0
+        if rest_steps >= hold and abs(vc) < 1e-6:
+            break
+    last = n
+    if rest_steps < hold:
+        flags.append("no_rest")
+    res = _analyse(rec, veh_contact, ground_body, last, dt, s, v0, m_veh, flags)
+    version = mujoco.__version__
+    return RunResult(
+        vehicle=vehicle,
+        pedestrian=pedestrian,
+        speed_kmh=float(speed_kmh),
+        timestep=dt,
+        separation="primary",
+        **res,
+        max_penetration=max_pen,
+        vehicle_mass=m_veh,
+        pedestrian_mass=m_ped,
+        cg_height=float(ped.cg[2]),
+        ble_height=fr.ble_height,
+        bonnet_angle_deg=math.degrees(fr.bonnet_angle),
+        vehicle_decel_g=fr.decel_g,
+        flags=tuple(sorted(set(flags + (["penetration"] if max_pen > s["penetration_flag_m"] else [])))),
+        mujoco_version=version,
+        settings_digest=settings_digest(dt),
+        frames={"segment_names": seg_names, "part_names": [p.name for p in fr.parts], **frames},
+    )
+
+
+def _geom_ends(m, d, geom_ids, part_geoms):
+    """(x, z) of both ends of each pedestrian geom and of each front plate, world frame."""
+    out = []
+    for g in list(geom_ids) + list(part_geoms):
+        c, rot = d.geom_xpos[g], d.geom_xmat[g].reshape(3, 3)
+        if m.geom_type[g] == 2:  # sphere
+            half = np.zeros(3)
+        elif m.geom_type[g] == 6:  # box: along its local x
+            half = rot[:, 0] * m.geom_size[g][0]
+        else:  # capsule: along its local z
+            half = rot[:, 2] * m.geom_size[g][1]
+        a, b = c - half, c + half
+        out.append((float(a[0]), float(a[2]), float(b[0]), float(b[2]), float(m.geom_size[g][0])))
+    return out
+
+
+def _analyse(rec, veh_contact, ground_body, last, dt, s, v0, m_veh, flags) -> dict:
+    idx = np.flatnonzero(veh_contact[: last + 1])
+    if idx.size == 0:
+        raise RuntimeError("the vehicle never touched the pedestrian")
+    k0 = int(idx[0])
+    gap_steps = round(s["primary_gap_s"] / dt)
+    breaks = np.flatnonzero(np.diff(idx) > gap_steps)
+    k_end = int(idx[breaks[0]]) if breaks.size else int(idx[-1])
+    ks = k_end + 1  # the state after the last contact step
+    landing = np.flatnonzero(ground_body[ks : last + 1])
+    if landing.size:
+        k_land = ks + int(landing[0])
+        before = idx[idx < k_land]
+        ka = int(before[-1]) + 1
+        if (idx >= k_land).any():
+            flags.append("restrike")  # the vehicle touches the pedestrian after landing
+        if ((idx > ks) & (idx < k_land)).any():
+            flags.append("secondary_contact")  # contact again after the primary phase
+    else:
+        flags.append("no_landing")
+        ka = None
+
+    def launch(k):
+        vx, vz = rec["vx"][k], rec["vz"][k]
+        return float(math.hypot(vx, vz)), float(math.degrees(math.atan2(vz, vx)))
+
+    vp, th = launch(ks)
+    loss = m_veh * v0 - rec["pc"][ks]
+    lhs = loss + rec["jb"][ks]
+    rhs = rec["pp"][ks] - rec["pp"][0] - rec["jg"][ks]
+    out = dict(
+        launch_speed=vp,
+        launch_angle_deg=th,
+        throw_distance=float(rec["cgx"][last] - rec["cgx"][k0]),
+        vehicle_speed_at_separation=float(rec["vc"][ks]),
+        contact_time=(ks - k0) * dt,
+        contact_distance=float(rec["xc"][ks] - rec["xc"][k0]),
+        peak_contact_force=float(np.nanmax(rec["fv"][k0:ks])),
+        separation_time=ks * dt,
+        vehicle_rest_position=float(rec["xc"][last] - rec["xc"][k0]),
+        vehicle_momentum_loss=float(loss),
+        braking_impulse=float(rec["jb"][ks]),
+        pedestrian_momentum=float(rec["pp"][ks] - rec["pp"][0]),
+        ground_impulse=float(rec["jg"][ks]),
+        vehicle_contact_impulse=float(rec["jv"][ks]),
+        momentum_residual=float(lhs - rhs),
+    )
+    if ka is None:
+        out.update(
+            alt_launch_speed=math.nan,
+            alt_launch_angle_deg=math.nan,
+            alt_separation_time=math.nan,
+            alt_vehicle_speed_at_separation=math.nan,
+        )
+    else:
+        va, tha = launch(ka)
+        out.update(
+            alt_launch_speed=va,
+            alt_launch_angle_deg=tha,
+            alt_separation_time=ka * dt,
+            alt_vehicle_speed_at_separation=float(rec["vc"][ka]),
+        )
+    return out
+
+
+def as_json(result: RunResult) -> str:
+    """``result`` as indented JSON (NaN written as null)."""
+    d = result.as_dict()
+    d = {k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in d.items()}
+    return json.dumps(d, indent=2)
