@@ -17,7 +17,7 @@ export PYTHONHASHSEED := 0
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
 .DEFAULT_GOAL := help
-.PHONY: help venv all notebooks test unit nbval sync lint format lab run report bench lock clean
+.PHONY: help venv all notebooks test unit nbval sync lint format lab run report bench lock clean simulate
 
 help: ## list every target
 	@grep -hE '^[a-zA-Z_-]+:.*## ' $(MAKEFILE_LIST) | awk 'BEGIN {FS = ":.*## "}; {printf "  make %-10s %s\n", $$1, $$2}'
@@ -73,6 +73,12 @@ report: $(STAMP) ## static HTML report of every executed notebook, with an index
 
 bench: $(STAMP) ## benchmarks: 10^6-sample reconstruction, forward model vs a Python loop, make all vs its floor
 	$(BIN)/python benchmarks/bench.py
+
+simulate: $(STAMP) ## re-run the open multibody grid (MuJoCo, ~2 min on 2 cores) into data/generated/open_multibody*.csv
+	$(BIN)/pedthrow simulate --grid data/generated/open_multibody.csv \
+	  --details data/generated/open_multibody_details.csv
+	$(BIN)/pedthrow simulate --vehicle SUV --pedestrian male50 --speed-kmh 40 \
+	  --frames data/generated/open_frames_SUV_male50_40.csv > /dev/null
 
 lock: ## regenerate requirements.lock from a fresh venv of pyproject.toml's pins (then update environment.yml)
 	rm -rf build/lockenv && $(PYTHON) -m venv build/lockenv

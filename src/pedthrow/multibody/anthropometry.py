@@ -17,7 +17,7 @@ import numpy as np
 from ..data import read_csv
 from ..paths import DATA
 
-__all__ = ["Segment", "Pedestrian", "pedestrian", "pedestrian_names", "standing_cg_height"]
+__all__ = ["Pedestrian", "Segment", "pedestrian", "pedestrian_names", "standing_cg_height"]
 
 MB_DATA = DATA / "multibody"
 REFERENCE_STATURE_M = {"male": 1.741, "female": 1.735}  # de Leva (1996) reference subjects
@@ -156,7 +156,9 @@ def pedestrian(name: str) -> Pedestrian:
             )
         )
 
-    add("lower_trunk", None, None, "lower_trunk", (0, 0, z_omph), (0, 0, z_hip), comf("lower_trunk"))
+    add(
+        "lower_trunk", None, None, "lower_trunk", (0, 0, z_omph), (0, 0, z_hip), comf("lower_trunk")
+    )
     add(
         "middle_trunk",
         "lower_trunk",

@@ -126,7 +126,10 @@ def front(name: str) -> Front:
         float(row["bumper_top_m"]),
         float(row["bumper_lead_m"]),
     )
-    bonnet_end = (-np.sin(gamma) * float(row["bonnet_length_m"]), b + np.cos(gamma) * float(row["bonnet_length_m"]))
+    bonnet_end = (
+        -np.sin(gamma) * float(row["bonnet_length_m"]),
+        b + np.cos(gamma) * float(row["bonnet_length_m"]),
+    )
     w = np.radians(float(row["windscreen_angle_deg"]))
     ws_len = float(row["windscreen_length_m"])
     ws_end = (bonnet_end[0] - np.sin(w) * ws_len, bonnet_end[1] + np.cos(w) * ws_len)

@@ -18,7 +18,7 @@ import numpy as np
 from .anthropometry import Pedestrian
 from .fronts import Front, settings
 
-__all__ = ["build_mjcf", "PED_ROOT", "VEHICLE_ROOT", "VEHICLE_START_X"]
+__all__ = ["PED_ROOT", "VEHICLE_ROOT", "VEHICLE_START_X", "build_mjcf"]
 
 PED_ROOT = "lower_trunk"
 VEHICLE_ROOT = "vehicle"
@@ -45,7 +45,6 @@ def build_mjcf(front: Front, ped: Pedestrian, *, timestep: float | None = None) 
         Integration step, s (default ``settings.csv`` ``timestep_s``).
     """
     from .anthropometry import _pedestrian_table
-    from .fronts import _table as _front_table  # noqa: F401  (fronts are already resolved)
 
     s = settings()
     dt = s["timestep_s"] if timestep is None else float(timestep)
@@ -189,7 +188,9 @@ def _vehicle(world, front: Front, s) -> None:
     body = ET.SubElement(world, "body", name=VEHICLE_ROOT, pos=_f(VEHICLE_START_X, 0, 0))
     ET.SubElement(body, "joint", name="vehicle_x", type="slide", axis="1 0 0")
     root_mass = front.mass - part_mass * len(front.parts)
-    ET.SubElement(body, "inertial", pos="-1.5 0 0.6", mass=_f(root_mass), diaginertia="500 2000 2000")
+    ET.SubElement(
+        body, "inertial", pos="-1.5 0 0.6", mass=_f(root_mass), diaginertia="500 2000 2000"
+    )
     t = PLATE_HALF_THICKNESS
     for p in front.parts:
         a, b, n = np.array(p.start), np.array(p.end), np.array(p.normal)

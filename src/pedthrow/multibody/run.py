@@ -40,7 +40,7 @@ from .fronts import front as build_front
 from .fronts import settings
 from .mjcf import PED_ROOT, VEHICLE_ROOT, build_mjcf
 
-__all__ = ["RunResult", "SEPARATIONS", "simulate", "settings_digest"]
+__all__ = ["SEPARATIONS", "RunResult", "settings_digest", "simulate"]
 
 SEPARATIONS = ("primary", "last_before_landing")
 GRAVITY = 9.81
@@ -302,7 +302,9 @@ def simulate(
         ble_height=fr.ble_height,
         bonnet_angle_deg=math.degrees(fr.bonnet_angle),
         vehicle_decel_g=fr.decel_g,
-        flags=tuple(sorted(set(flags + (["penetration"] if max_pen > s["penetration_flag_m"] else [])))),
+        flags=tuple(
+            sorted(set(flags + (["penetration"] if max_pen > s["penetration_flag_m"] else [])))
+        ),
         mujoco_version=version,
         settings_digest=settings_digest(dt),
         frames={"segment_names": seg_names, "part_names": [p.name for p in fr.parts], **frames},

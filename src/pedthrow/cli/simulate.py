@@ -1,0 +1,168 @@
+"""``pedthrow simulate``: the open multibody model (MuJoCo), one case or a grid.
+
+The results are the open model's, not MADYMO's, and are not validated (README, "The open
+multibody model").
+"""
+
+from __future__ import annotations
+
+import json
+import math
+
+from .common import UsageError
+
+DEFAULT_GRID = {
+    "fronts": ("SUV", "average", "OneBox", "low-sedan"),
+    "pedestrians": ("male50", "child6"),
+    "speeds_kmh": (20.0, 30.0, 40.0, 50.0),
+}
+
+
+def register(sub) -> None:
+    p = sub.add_parser(
+        "simulate", help="open multibody model (MuJoCo): one case, or a grid into a CSV"
+    )
+    p.add_argument("--vehicle", metavar="NAME", help="front of data/multibody/fronts.csv")
+    p.add_argument(
+        "--pedestrian", metavar="NAME", help="pedestrian of data/multibody/pedestrians.csv"
+    )
+    p.add_argument("--speed-kmh", type=float, metavar="V", help="vehicle speed [km/h], 5-80")
+    p.add_argument("--timestep", type=float, metavar="S", help="integration step [s]")
+    p.add_argument("--json", action="store_true", help="print one JSON object (SI units)")
+    p.add_argument(
+        "--frames", metavar="CSV", help="single case: also write body positions every 0.05 s"
+    )
+    g = p.add_argument_group("grid")
+    g.add_argument(
+        "--grid",
+        metavar="CSV",
+        help="run the grid (fronts x pedestrians x speeds) and write the run table to CSV",
+    )
+    g.add_argument("--fronts", metavar="A,B", help="grid fronts (default: all four)")
+    g.add_argument("--pedestrians", metavar="A,B", help="grid pedestrians (default: both)")
+    g.add_argument("--speeds-kmh", metavar="V,W", help="grid speeds (default: 20,30,40,50)")
+    g.add_argument("--details", metavar="CSV", help="also write the per-run bookkeeping CSV")
+    g.add_argument("--workers", type=int, metavar="N", help="local processes (default: cores)")
+    g.add_argument(
+        "--scheduler", metavar="ADDRESS", help="run on a Dask distributed scheduler instead"
+    )
+    p.set_defaults(func=run)
+
+
+def _names(text, default, known, option):
+    names = tuple(t.strip() for t in text.split(",")) if text else default
+    for n in names:
+        if n not in known:
+            raise UsageError(f"pedthrow: error: {option}={n!r} is not one of {', '.join(known)}")
+    return names
+
+
+def _speeds(text):
+    try:
+        speeds = tuple(float(t) for t in text.split(",")) if text else DEFAULT_GRID["speeds_kmh"]
+    except ValueError:
+        raise UsageError(
+            f"pedthrow: error: --speeds-kmh={text!r} is not a list of numbers"
+        ) from None
+    for v in speeds:
+        _check_speed(v, "--speeds-kmh")
+    return speeds
+
+
+def _check_speed(v, option):
+    if not (math.isfinite(v) and 5 <= v <= 80):
+        raise UsageError(
+            f"pedthrow: error: {option}={v:g} is outside the allowed range [5, 80] km/h"
+        )
+
+
+def _check_timestep(dt):
+    if dt is not None and not (math.isfinite(dt) and 5e-5 <= dt <= 2e-3):
+        raise UsageError(
+            f"pedthrow: error: --timestep={dt:g} is outside the allowed range [5e-05, 0.002] s"
+        )
+
+
+def run(args) -> int:
+    from ..multibody.anthropometry import pedestrian_names
+    from ..multibody.fronts import front_names
+
+    _check_timestep(args.timestep)
+    if args.grid:
+        from ..multibody.grid import cases, details_table, run_grid, run_table, write_csv
+
+        fronts = _names(args.fronts, DEFAULT_GRID["fronts"], front_names(), "--fronts")
+        peds = _names(
+            args.pedestrians, DEFAULT_GRID["pedestrians"], pedestrian_names(), "--pedestrians"
+        )
+        if args.workers is not None and args.workers < 1:
+            raise UsageError(f"pedthrow: error: --workers={args.workers} must be at least 1")
+        results = run_grid(
+            cases(fronts, peds, _speeds(args.speeds_kmh)),
+            workers=args.workers,
+            scheduler=args.scheduler,
+            timestep=args.timestep,
+        )
+        write_csv(run_table(results), args.grid)
+        if args.details:
+            write_csv(details_table(results), args.details)
+        print(f"{len(results)} open-model runs written to {args.grid}")
+        return 0
+    for opt, value in (
+        ("--vehicle", args.vehicle),
+        ("--pedestrian", args.pedestrian),
+        ("--speed-kmh", args.speed_kmh),
+    ):
+        if value is None:
+            raise UsageError(f"pedthrow: error: {opt} is required (or --grid CSV)")
+    _names(args.vehicle, (), front_names(), "--vehicle")
+    _names(args.pedestrian, (), pedestrian_names(), "--pedestrian")
+    _check_speed(args.speed_kmh, "--speed-kmh")
+    from ..multibody.run import as_json, simulate
+
+    r = simulate(
+        args.vehicle,
+        args.pedestrian,
+        args.speed_kmh,
+        timestep=args.timestep,
+        frames_every=0.05 if args.frames else None,
+    )
+    if args.frames:
+        from ..multibody.grid import frames_table, write_csv
+
+        header = (
+            f"# Body positions of one open-model run ({r.vehicle} / {r.pedestrian} / "
+            f"{r.speed_kmh:g} km/h; MuJoCo {r.mujoco_version}; settings {r.settings_digest}), "
+            "every 0.05 s from the vehicle's release.",
+            "# Written by `make simulate`; x0,z0 and x1,z1: the geom's two ends (m, world "
+            "frame); r: radius or half-thickness (m). The open model's, not validated.",
+        )
+        write_csv(frames_table(r), args.frames, header)
+    if args.json:
+        print(as_json(r))
+        return 0
+    d = json.loads(as_json(r))
+    print(
+        f"Open multibody model (MuJoCo {r.mujoco_version}; not MADYMO, not validated): "
+        f"{r.vehicle} / {r.pedestrian} / {r.speed_kmh:g} km/h"
+    )
+    rows = (
+        ("launch speed (primary separation)", "launch_speed", "m/s"),
+        ("launch angle", "launch_angle_deg", "deg"),
+        ("throw distance", "throw_distance", "m"),
+        ("vehicle speed at separation", "vehicle_speed_at_separation", "m/s"),
+        ("contact time", "contact_time", "s"),
+        ("vehicle travel during contact", "contact_distance", "m"),
+        ("launch speed (last contact before landing)", "alt_launch_speed", "m/s"),
+        ("launch angle (last contact before landing)", "alt_launch_angle_deg", "deg"),
+        ("vehicle momentum loss", "vehicle_momentum_loss", "N s"),
+        ("braking impulse", "braking_impulse", "N s"),
+        ("pedestrian momentum at separation", "pedestrian_momentum", "N s"),
+        ("ground impulse on pedestrian", "ground_impulse", "N s"),
+        ("momentum residual", "momentum_residual", "N s"),
+    )
+    for label, key, unit in rows:
+        v = d[key]
+        print(f"  {label:<44}{'n/a' if v is None else f'{v:10.3f}':>10}  {unit}")
+    print(f"  flags: {', '.join(r.flags) or 'none'}")
+    return 0
