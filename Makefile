@@ -76,7 +76,8 @@ bench: $(STAMP) ## benchmarks: 10^6-sample reconstruction, forward model vs a Py
 
 simulate: $(STAMP) ## re-run the open multibody grid (MuJoCo, ~2 min on 2 cores) into data/generated/open_multibody*.csv
 	$(BIN)/pedthrow simulate --grid data/generated/open_multibody.csv \
-	  --details data/generated/open_multibody_details.csv
+	  --details data/generated/open_multibody_details.csv \
+	  --sensitivity data/generated/open_multibody_sensitivity.csv
 	$(BIN)/pedthrow simulate --vehicle SUV --pedestrian male50 --speed-kmh 40 \
 	  --frames data/generated/open_frames_SUV_male50_40.csv > /dev/null
 

@@ -42,6 +42,11 @@ def register(sub) -> None:
     g.add_argument("--pedestrians", metavar="A,B", help="grid pedestrians (default: both)")
     g.add_argument("--speeds-kmh", metavar="V,W", help="grid speeds (default: 20,30,40,50)")
     g.add_argument("--details", metavar="CSV", help="also write the per-run bookkeeping CSV")
+    g.add_argument(
+        "--sensitivity",
+        metavar="CSV",
+        help="also run SUV/male50/40 km/h with other front stiffness and ground friction",
+    )
     g.add_argument("--workers", type=int, metavar="N", help="local processes (default: cores)")
     g.add_argument(
         "--scheduler", metavar="ADDRESS", help="run on a Dask distributed scheduler instead"
@@ -106,6 +111,13 @@ def run(args) -> int:
         write_csv(run_table(results), args.grid)
         if args.details:
             write_csv(details_table(results), args.details)
+        if args.sensitivity:
+            from ..multibody.grid import sensitivity_table
+
+            sens = sensitivity_table(
+                workers=args.workers, scheduler=args.scheduler, timestep=args.timestep
+            )
+            write_csv(sens, args.sensitivity)
         print(f"{len(results)} open-model runs written to {args.grid}")
         return 0
     for opt, value in (

@@ -100,9 +100,9 @@ def cases(
     return [(f, p, float(s)) for f, p, s in itertools.product(fronts, pedestrians, speeds_kmh)]
 
 
-def _one(case: tuple[str, str, float], timestep: float | None = None) -> RunResult:
-    front, ped, speed = case
-    return simulate(front, ped, speed, timestep=timestep)
+def _one(case: tuple, timestep: float | None = None) -> RunResult:
+    front, ped, speed, *extra = case
+    return simulate(front, ped, speed, timestep=timestep, **(extra[0] if extra else {}))
 
 
 def run_grid(
@@ -116,7 +116,8 @@ def run_grid(
 
     Parameters
     ----------
-    case_list : iterable of (front, pedestrian, speed_kmh)
+    case_list : iterable of (front, pedestrian, speed_kmh) or (front, pedestrian, speed_kmh,
+        keywords of :func:`pedthrow.multibody.run.simulate`)
     workers : int, optional
         Local processes (default: one per core, ``os.cpu_count()``); 1 runs in this process.
     scheduler : str or distributed.Client, optional
@@ -216,6 +217,44 @@ def frames_table(result: RunResult) -> pd.DataFrame:
         for name, (x0, z0, x1, z1, r) in zip(names, geoms, strict=True):
             rows.append({"t": t, "geom": name, "x0": x0, "z0": z0, "x1": x1, "z1": z1, "r": r})
     return pd.DataFrame(rows, columns=["t", "geom", "x0", "z0", "x1", "z1", "r"])
+
+
+# Sensitivity of one case (SUV / male50 / 40 km/h): front stiffness and ground friction.
+SENSITIVITY = (
+    {"stiffness_scale": 0.5},
+    {"stiffness_scale": 1.0},
+    {"stiffness_scale": 2.0},
+    {"stiffness_scale": 4.0},
+    {"ground_friction": 0.4},
+    {"ground_friction": 0.8},
+)
+
+
+def sensitivity_table(case=("SUV", "male50", 40.0), variations=SENSITIVITY, **kw) -> pd.DataFrame:
+    """Run ``case`` once per variation; one row per run with the variation's settings."""
+    results = run_grid([(*case, v) for v in variations], **kw)
+    det = details_table(results)
+    det.insert(1, "stiffness_scale", [v.get("stiffness_scale", 1.0) for v in variations])
+    det.insert(2, "ground_friction", [v.get("ground_friction", float("nan")) for v in variations])
+    det["run_id"] = [
+        f"{rid}-k{k:g}-f{f:g}"
+        for rid, k, f in zip(det.run_id, det.stiffness_scale, det.ground_friction, strict=True)
+    ]
+    tab = run_table(results)
+    tab["run_id"] = det["run_id"]
+    return tab.merge(
+        det[
+            [
+                "run_id",
+                "stiffness_scale",
+                "ground_friction",
+                "alt_launch_speed",
+                "alt_launch_angle_deg",
+                "momentum_residual",
+            ]
+        ],
+        on="run_id",
+    )
 
 
 PROVENANCE = (

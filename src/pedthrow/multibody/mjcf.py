@@ -32,7 +32,13 @@ def _f(*values) -> str:
     return " ".join(f"{float(v):.9g}" for v in values)
 
 
-def build_mjcf(front: Front, ped: Pedestrian, *, timestep: float | None = None) -> str:
+def build_mjcf(
+    front: Front,
+    ped: Pedestrian,
+    *,
+    timestep: float | None = None,
+    overrides: dict[str, float] | None = None,
+) -> str:
     """MJCF text of ``front`` striking ``ped`` (planar scene, SI units, angles in radians).
 
     Parameters
@@ -43,10 +49,12 @@ def build_mjcf(front: Front, ped: Pedestrian, *, timestep: float | None = None) 
         From :func:`pedthrow.multibody.anthropometry.pedestrian`.
     timestep : float, optional
         Integration step, s (default ``settings.csv`` ``timestep_s``).
+    overrides : dict, optional
+        Values replacing those of ``settings.csv`` (e.g. ``{"ground_friction": 0.8}``).
     """
     from .anthropometry import _pedestrian_table
 
-    s = settings()
+    s = {**settings(), **(overrides or {})}
     dt = s["timestep_s"] if timestep is None else float(timestep)
     tau = s["contact_timeconst_s"]
     root = ET.Element("mujoco", model=f"open_{front.name}_{ped.name}")

@@ -31,7 +31,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 
 import numpy as np
 
@@ -56,7 +56,7 @@ def _mujoco():
     return mujoco
 
 
-def settings_digest(timestep: float | None = None) -> str:
+def settings_digest(timestep: float | None = None, extra: dict | None = None) -> str:
     """Short SHA-256 of every file in ``data/multibody`` and the timestep: which settings made
     a row of ``open_multibody.csv``."""
     from .anthropometry import MB_DATA
@@ -66,6 +66,8 @@ def settings_digest(timestep: float | None = None) -> str:
         h.update(path.name.encode())
         h.update(path.read_bytes().replace(b"\r\n", b"\n"))
     h.update(repr(timestep).encode())
+    if extra:
+        h.update(repr(sorted(extra.items())).encode())
     return h.hexdigest()[:12]
 
 
@@ -160,6 +162,8 @@ def simulate(
     timestep: float | None = None,
     max_time: float | None = None,
     frames_every: float | None = None,
+    stiffness_scale: float = 1.0,
+    ground_friction: float | None = None,
 ) -> RunResult:
     """Run the open multibody model for one vehicle front, pedestrian and impact speed.
 
@@ -182,6 +186,12 @@ def simulate(
         If given, keep the world positions of every body's geom ends every ``frames_every``
         seconds (for drawing) in ``result.frames``.
 
+    stiffness_scale : float, optional
+        Factor on every front part's spring stiffness and damping, in [0.1, 10] (a
+        sensitivity study; 1 = ``fronts.csv``).
+    ground_friction : float, optional
+        Pedestrian-ground Coulomb friction, in [0.1, 1.5] (default ``settings.csv``).
+
     Returns
     -------
     RunResult
@@ -193,9 +203,23 @@ def simulate(
     s = settings()
     dt = float(s["timestep_s"] if timestep is None else check("timestep", timestep, 5e-5, 2e-3))
     t_max = float(s["max_time_s"] if max_time is None else check("max_time", max_time, 0.05, 30))
+    check("stiffness_scale", stiffness_scale, 0.1, 10)
     fr = build_front(vehicle)
+    if stiffness_scale != 1.0:
+        fr = replace(
+            fr,
+            parts=tuple(
+                replace(p, k=p.k * stiffness_scale, c=p.c * stiffness_scale) for p in fr.parts
+            ),
+        )
+    overrides = {}
+    if ground_friction is not None:
+        overrides["ground_friction"] = float(check("ground_friction", ground_friction, 0.1, 1.5))
+    variation = {k: v for k, v in overrides.items()}
+    if stiffness_scale != 1.0:
+        variation["stiffness_scale"] = float(stiffness_scale)
     ped = build_pedestrian(pedestrian)
-    m = mujoco.MjModel.from_xml_string(build_mjcf(fr, ped, timestep=dt))
+    m = mujoco.MjModel.from_xml_string(build_mjcf(fr, ped, timestep=dt, overrides=overrides))
     d = mujoco.MjData(m)
     ped_root, veh_root, geom_kind, foot = _ids(m, mujoco)
     veh_dof = m.jnt_dofadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "vehicle_x")]
@@ -306,7 +330,7 @@ def simulate(
             sorted(set(flags + (["penetration"] if max_pen > s["penetration_flag_m"] else [])))
         ),
         mujoco_version=version,
-        settings_digest=settings_digest(dt),
+        settings_digest=settings_digest(dt, variation),
         frames={"segment_names": seg_names, "part_names": [p.name for p in fr.parts], **frames},
     )
 
