@@ -44,8 +44,8 @@ def fit_runs(runs: pd.DataFrame, *, launch_speed="launch_speed_m_per_s", angle="
     pandas.DataFrame
         One row per run: ``run_id``, ``front`` (from ``notes``), ``pedestrian``,
         ``speed_kmh``, ``gamma_deg``, ``status`` ("fitted" or why not), ``restitution``,
-        ``impulse_ratio``, ``ground_drag``, ``critical_impulse_ratio``, ``ke_loss_percent``,
-        ``residual_ssq``, ``active_bounds``. The fixed inputs are the run's own: vehicle and
+        ``impulse_ratio``, ``ground_drag``, ``critical_impulse_ratio``, ``ke_loss`` (J, Eq 5),
+        ``ke_loss_percent``, ``residual_ssq``, ``active_bounds``. The fixed inputs are the run's own: vehicle and
         pedestrian mass, cg height as launch height, deceleration, and the vehicle's travel
         during the primary contact as ``x_L``.
     """
@@ -95,6 +95,7 @@ def fit_runs(runs: pd.DataFrame, *, launch_speed="launch_speed_m_per_s", angle="
                 "impulse_ratio": fit.impulse_ratio,
                 "ground_drag": fit.ground_drag,
                 "critical_impulse_ratio": fit.critical_impulse_ratio,
+                "ke_loss": float(fit.result.ke_loss),
                 "ke_loss_percent": float(fit.result.ke_loss_percent),
                 "residual_ssq": fit.residual_ssq,
                 "active_bounds": "; ".join(fit.active_bounds),
@@ -111,6 +112,7 @@ def fit_runs(runs: pd.DataFrame, *, launch_speed="launch_speed_m_per_s", angle="
         "impulse_ratio",
         "ground_drag",
         "critical_impulse_ratio",
+        "ke_loss",
         "ke_loss_percent",
         "residual_ssq",
         "active_bounds",

@@ -232,29 +232,18 @@ SENSITIVITY = (
 
 def sensitivity_table(case=("SUV", "male50", 40.0), variations=SENSITIVITY, **kw) -> pd.DataFrame:
     """Run ``case`` once per variation; one row per run with the variation's settings."""
+    from .fronts import settings
+
     results = run_grid([(*case, v) for v in variations], **kw)
+    k = [float(v.get("stiffness_scale", 1.0)) for v in variations]
+    f = [float(v.get("ground_friction", settings()["ground_friction"])) for v in variations]
+    ids = [f"{run_id(r)}-k{a:g}-ground{b:g}" for r, a, b in zip(results, k, f, strict=True)]
     det = details_table(results)
-    det.insert(1, "stiffness_scale", [v.get("stiffness_scale", 1.0) for v in variations])
-    det.insert(2, "ground_friction", [v.get("ground_friction", float("nan")) for v in variations])
-    det["run_id"] = [
-        f"{rid}-k{k:g}-f{f:g}"
-        for rid, k, f in zip(det.run_id, det.stiffness_scale, det.ground_friction, strict=True)
-    ]
     tab = run_table(results)
-    tab["run_id"] = det["run_id"]
-    return tab.merge(
-        det[
-            [
-                "run_id",
-                "stiffness_scale",
-                "ground_friction",
-                "alt_launch_speed",
-                "alt_launch_angle_deg",
-                "momentum_residual",
-            ]
-        ],
-        on="run_id",
-    )
+    tab["run_id"] = det["run_id"] = ids
+    det["stiffness_scale"], det["ground_friction"] = k, f
+    extra = ["stiffness_scale", "ground_friction", "alt_launch_speed", "alt_launch_angle_deg"]
+    return tab.merge(det[["run_id", *extra, "momentum_residual"]], on="run_id")
 
 
 PROVENANCE = (
