@@ -45,9 +45,9 @@ def fit_runs(runs: pd.DataFrame, *, launch_speed="launch_speed_m_per_s", angle="
         One row per run: ``run_id``, ``front`` (from ``notes``), ``pedestrian``,
         ``speed_kmh``, ``gamma_deg``, ``status`` ("fitted" or why not), ``restitution``,
         ``impulse_ratio``, ``ground_drag``, ``critical_impulse_ratio``, ``ke_loss`` (J, Eq 5),
-        ``ke_loss_percent``, ``residual_ssq``, ``active_bounds``. The fixed inputs are the run's own: vehicle and
-        pedestrian mass, cg height as launch height, deceleration, and the vehicle's travel
-        during the primary contact as ``x_L``.
+        ``ke_loss_percent``, ``residual_ssq``, ``active_bounds``. The fixed inputs are the
+        run's own: vehicle and pedestrian mass, cg height as launch height, deceleration, and
+        the vehicle's travel during the primary contact as ``x_L``.
     """
     out = []
     for _, r in runs.iterrows():
