@@ -92,7 +92,7 @@ display(
 # %%
 one = details[details.run_id == "open-SUV-male50-40kmh"].iloc[0]
 with plotting.style():
-    fig, axes = plt.subplots(1, len(frame_times_s), figsize=(12, 3.2), sharey=True)
+    fig, axes = plt.subplots(1, len(frame_times_s), figsize=(12, 2.9), sharey=True)
     for ax, t in zip(axes, frame_times_s, strict=True):
         f = frames[np.isclose(frames.t, t)]
         x_mid = f[~f.geom.str.startswith("front")][["x0", "x1"]].to_numpy().mean()
@@ -104,8 +104,8 @@ with plotting.style():
             else:
                 ax.plot([g.x0, g.x1], [g.z0, g.z1], color="C0", lw=4, solid_capstyle="round")
         ax.axhline(0, color="k", lw=0.8)
-        ax.set_xlim(x_mid - 1.3, x_mid + 1.3)
-        ax.set_ylim(-0.05, 2.3)
+        ax.set_xlim(x_mid - 1.0, x_mid + 1.0)
+        ax.set_ylim(-0.05, 2.0)
         ax.set_aspect("equal")
         ax.set_title(f"t = {t:.2f} s", fontsize=9)
         ax.set_xticks([])
@@ -114,7 +114,9 @@ with plotting.style():
     fig.suptitle(
         "Open multibody model (MuJoCo), SUV / 50th male / 40 km/h: frames from body positions",
         fontsize=10,
+        y=0.93,
     )
+    fig.subplots_adjust(wspace=0.08)
     plotting.save_figure(fig, "ext_open_frames", frames, out_dir)
     plt.show()
 display(
@@ -123,8 +125,8 @@ display(
         f"{one.launch_speed:.2f} m/s at {one.launch_angle_deg:.1f}°, throw "
         f"{one.throw_distance:.2f} m. The last contact before landing is at "
         f"{one.alt_separation_time:.3f} s ({one.alt_launch_speed:.2f} m/s at "
-        f"{one.alt_launch_angle_deg:.1f}°): the upper body falls back onto the bonnet after the "
-        f"first, leg-and-pelvis contact (flag `{one.flags}`)."
+        f"{one.alt_launch_angle_deg:.1f}°): the vehicle touches the body again after a gap in "
+        f"contact (flags: `{one['flags']}`), so the two definitions differ."
     )
 )
 
@@ -213,12 +215,23 @@ fits.drop(columns=["run_id"]).round(3)
 #
 # The point-mass model launches along the launch surface turned down by the friction angle:
 # θ = γ − atan μ with μ ≥ 0. With the OneBox's γ = 0 it cannot launch upwards, yet the open
-# OneBox launches adults 9–11° upwards (the body rotates about the contact and its cg rises):
-# the same limit the paper met with MADYMO's 9.7–10.4° for the child, which it bracketed by
-# fitting with 0° and 10°. Where the best fit needs a contact that creates energy (μ beyond the
-# energy limit), the run's launch speed is too high for its angle under this γ.
+# OneBox launches the adult upwards (its angles below): the body rotates about the contact
+# and its cg rises. The paper met the same limit with MADYMO's OneBox child (launch angles
+# printed in its OneBox section, shown below), which it bracketed by fitting with γ = 0° and
+# 10°. Where the best fit needs a contact that creates energy (μ beyond the energy limit), the
+# run's launch speed is too high for its angle under this γ.
 
 # %%
+up = runs[(runs.front == "OneBox") & (runs.pedestrian == "male50")].launch_angle_deg
+text = pd.read_csv(ROOT / "data/published/text_values.csv", comment="#")
+madymo = text[text.case == "OneBox + child (MADYMO)"].set_index("quantity").printed
+display(
+    Markdown(
+        f"Open OneBox / 50th male launch angles: {', '.join(f'{a:.1f}°' for a in up)} "
+        f"at {', '.join(f'{v:g}' for v in runs.speed_kmh.unique())} km/h; MADYMO's OneBox "
+        f"child (the paper): {madymo['launch_angle_min']:g}–{madymo['launch_angle_max']:g}°."
+    )
+)
 fits[fits.status != "fitted"][["front", "pedestrian", "speed_kmh", "status"]]
 
 # %% [markdown]
@@ -396,16 +409,23 @@ alt_runs = runs.copy()
 alt_runs["launch_speed_m_per_s"] = details.alt_launch_speed
 alt_runs["launch_angle_deg"] = details.alt_launch_angle_deg
 alt_fits = analysis.fit_runs(alt_runs)
-compare = fits[["front", "pedestrian", "speed_kmh", "status", "restitution", "impulse_ratio"]].join(
-    alt_fits[["status", "restitution", "impulse_ratio"]], rsuffix=" (alt)"
+compare = pd.concat(
+    [
+        fits[["front", "pedestrian", "speed_kmh", "status", "restitution", "impulse_ratio"]],
+        alt_fits[["status", "restitution", "impulse_ratio"]].add_suffix(" (alt)"),
+    ],
+    axis=1,
 )
 n_alt = int((alt_fits.status == "fitted").sum())
+why_alt = alt_fits.status[alt_fits.status != "fitted"].str.extract(r"\((.*)\)$")[0]
+moved = (compare["restitution (alt)"] - compare["restitution"]).abs()
 display(
     Markdown(
         f"Under the alternative separation (last contact before landing), **{n_alt} of "
-        f"{len(alt_fits)}** runs can be fitted, against {n_fit} under the primary one: the "
-        "late brushes give negative launch angles that need a large μ, often beyond the "
-        "energy limit. The separation definition decides much of what the fit says."
+        f"{len(alt_fits)}** runs can be fitted, against {n_fit} under the primary one. "
+        "Why the others cannot: "
+        + "; ".join(f"{n} × {why}" for why, n in why_alt.value_counts(sort=False).items())
+        + f". Where both fit, e moves by up to {moved.max():.2f} between the definitions."
     )
 )
 compare.round(3)

@@ -175,9 +175,10 @@ def claims(fits: pd.DataFrame) -> pd.DataFrame:
                 "model": "open multibody (MuJoCo)",
                 "front": front,
                 "claim": "mean fitted f_p (paper: 0.42 over the MADYMO fits)",
-                "holds": np.nan,
+                "holds": pd.NA,
                 "of": len(g),
                 "verdict": f"{g.ground_drag.mean():.2f}",
             }
         )
-    return pd.DataFrame(rows, columns=["model", "front", "claim", "holds", "of", "verdict"])
+    out = pd.DataFrame(rows, columns=["model", "front", "claim", "holds", "of", "verdict"])
+    return out.astype({"holds": "Int64", "of": "Int64"})
