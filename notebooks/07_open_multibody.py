@@ -229,7 +229,8 @@ display(
     Markdown(
         f"Open OneBox / 50th male launch angles: {', '.join(f'{a:.1f}°' for a in up)} "
         f"at {', '.join(f'{v:g}' for v in runs.speed_kmh.unique())} km/h; MADYMO's OneBox "
-        f"child (the paper): {madymo['launch_angle_min']:g}–{madymo['launch_angle_max']:g}°."
+        f"child (the paper): {float(madymo['launch_angle_min']):g}–"
+        f"{float(madymo['launch_angle_max']):g}°."
     )
 )
 fits[fits.status != "fitted"][["front", "pedestrian", "speed_kmh", "status"]]
@@ -252,10 +253,16 @@ def by_speed(ax, frame, column, fronts, *, title=""):
             g = g[g.status == "fitted"]
             if g.empty:
                 continue
-            ax.plot(g.speed_kmh, g[column], color=f"C{i}", ls="-:"[j], label=f"{fr} / {ped}")
+            ax.plot(
+                g.speed_kmh,
+                g[column],
+                color=f"C{i}",
+                ls="-:"[j],
+                marker="os"[j],
+                label=f"{fr} / {ped}",
+            )
             bound = g.active_bounds.fillna("") != ""
-            ax.plot(g.speed_kmh[~bound], g[column][~bound], "os"[j], color=f"C{i}")
-            ax.plot(g.speed_kmh[bound], g[column][bound], "os"[j], color=f"C{i}", mfc="none")
+            ax.plot(g.speed_kmh[bound], g[column][bound], "os"[j], color=f"C{i}", mfc="white")
     ax.set_xlabel("vehicle speed (km/h)")
     ax.set_title(title, fontsize=9)
 
@@ -275,7 +282,13 @@ with plotting.style():
     by_speed(ax_mu, fits, "impulse_ratio", FRONTS, title="Open model: f_pc = μ (Fig 5's quantity)")
     ax_e.set_ylabel("coefficient of restitution e")
     ax_mu.set_ylabel("impulse ratio f_pc")
-    ax_mu.legend(fontsize=7, ncol=2)
+    fig5.legend(
+        *ax_mu.get_legend_handles_labels(),
+        loc="lower center",
+        ncol=4,
+        fontsize=8,
+        bbox_to_anchor=(0.5, -0.1),
+    )
     plotting.save_figure(fig5, "ext_open_fig5_coefficients", fits, out_dir)
     plt.show()
 
