@@ -77,7 +77,14 @@ def test_no_initial_overlap(f):
     gap = settings()["initial_gap_m"]
     d.qpos[m.jnt_qposadr[m.joint("vehicle_x").id]] += _place_vehicle(m, d, mujoco, kind, gap)
     mujoco.mj_forward(m, d)
-    assert _place_vehicle(m, d, mujoco, kind, 0.0) == pytest.approx(gap, abs=1e-9)
+    assert _place_vehicle(m, d, mujoco, kind, gap) == pytest.approx(0.0, abs=1e-6)
+    fromto = np.zeros(6)
+    nearest = min(
+        mujoco.mj_geomDistance(m, d, int(a), int(b), 1.0, fromto)
+        for a in np.flatnonzero(kind == 2)
+        for b in np.flatnonzero(kind == 1)
+    )
+    assert nearest == pytest.approx(gap, abs=1e-6)
     pairs = {(kind[c.geom1], kind[c.geom2]) for c in d.contact[: d.ncon]}
     assert not ({(1, 2), (2, 1)} & pairs)  # no pedestrian-vehicle contact at release
     ground_pen = [-c.dist for c in d.contact[: d.ncon] if 0 in (kind[c.geom1], kind[c.geom2])]

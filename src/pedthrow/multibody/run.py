@@ -141,17 +141,32 @@ def _ids(m, mujoco):
 
 
 def _place_vehicle(m, d, mujoco, geom_kind, gap) -> float:
-    """Shift of the vehicle (m, along x) that leaves ``gap`` to the nearest pedestrian part."""
-    mujoco.mj_forward(m, d)
-    best = math.inf
+    """Shift of the vehicle (m, along x) that leaves ``gap`` (m) between it and the nearest
+    pedestrian part, measured by ``mj_geomDistance`` (exact for these convex geoms).
+
+    The vehicle moves only along x, and the nearest points need not be level, so it is moved
+    by the remaining distance until the measured gap is within 1e-7 m of ``gap`` (the distance
+    falls by at most the shift, so this never overshoots).
+    """
+    qadr = m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "vehicle_x")]
+    q0 = float(d.qpos[qadr])
     fromto = np.zeros(6)
-    for gv in np.flatnonzero(geom_kind == 2):
-        for gp in np.flatnonzero(geom_kind == 1):
-            # distance along x: the vehicle moves only in x, so measure the x gap of the
-            # nearest points, found by mj_geomDistance (exact for these convex geoms)
-            dist = mujoco.mj_geomDistance(m, d, int(gv), int(gp), 10.0, fromto)
-            best = min(best, dist)
-    return best - gap
+    vehicle_geoms = np.flatnonzero(geom_kind == 2)
+    ped_geoms = np.flatnonzero(geom_kind == 1)
+    for _ in range(200):
+        mujoco.mj_forward(m, d)
+        dist = min(
+            mujoco.mj_geomDistance(m, d, int(gv), int(gp), 10.0, fromto)
+            for gv in vehicle_geoms
+            for gp in ped_geoms
+        )
+        if dist - gap < 1e-7:
+            break
+        d.qpos[qadr] += dist - gap
+    shift = float(d.qpos[qadr]) - q0
+    d.qpos[qadr] = q0
+    mujoco.mj_forward(m, d)
+    return shift
 
 
 def simulate(
