@@ -143,8 +143,9 @@ def run(args) -> int:
         from ..multibody.grid import frames_table, write_csv
 
         header = (
-            f"# Body positions of one open-model run ({r.vehicle} / {r.pedestrian} / "
-            f"{r.speed_kmh:g} km/h; MuJoCo {r.mujoco_version}; settings {r.settings_digest}), "
+            "# Body positions of one open-model run, not MADYMO's nor Brach (2016)'s "
+            f"({r.vehicle} / {r.pedestrian} / {r.speed_kmh:g} km/h; MuJoCo {r.mujoco_version}; "
+            f"settings {r.settings_digest}), "
             "every 0.05 s from the vehicle's release.",
             "# Written by `make simulate`; x0,z0 and x1,z1: the geom's two ends (m, world "
             "frame); r: radius or half-thickness (m). The open model's, not validated.",

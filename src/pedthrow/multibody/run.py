@@ -57,14 +57,15 @@ def _mujoco():
 
 
 def settings_digest(timestep: float | None = None, extra: dict | None = None) -> str:
-    """Short SHA-256 of every file in ``data/multibody`` and the timestep: which settings made
-    a row of ``open_multibody.csv``."""
+    """Short SHA-256 of the values (not the comments) of every file in ``data/multibody``, the
+    timestep and any variation: which settings made a row of ``open_multibody.csv``."""
     from .anthropometry import MB_DATA
 
     h = hashlib.sha256()
-    for path in sorted(MB_DATA.glob("*.csv")):
+    for path in sorted(MB_DATA.glob("*.csv")):  # the values, not the # comment lines
         h.update(path.name.encode())
-        h.update(path.read_bytes().replace(b"\r\n", b"\n"))
+        lines = path.read_text(encoding="utf-8").splitlines()
+        h.update("\n".join(ln for ln in lines if not ln.startswith("#")).encode())
     h.update(repr(timestep).encode())
     if extra:
         h.update(repr(sorted(extra.items())).encode())
