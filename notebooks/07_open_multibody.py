@@ -247,7 +247,8 @@ fits[fits.status != "fitted"][["front", "pedestrian", "speed_kmh", "status"]]
 
 # %%
 def by_speed(ax, frame, column, fronts, *, title=""):
-    for i, fr in enumerate(fronts):
+    for fr in fronts:
+        i = FRONTS.index(fr)  # one colour per front in every figure
         for j, ped in enumerate(PEDS):
             g = frame[(frame.front == fr) & (frame.pedestrian == ped)].sort_values("speed_kmh")
             g = g[g.status == "fitted"]
@@ -402,6 +403,8 @@ with plotting.style():
     for col, lab in (("restitution", "e"), ("impulse_ratio", "μ"), ("ground_drag", "f_p")):
         axes[0].plot(k.stiffness_scale, k[col], marker="o", label=lab)
     axes[0].set_xscale("log")
+    axes[0].set_xticks(k.stiffness_scale, [f"{v:g}" for v in k.stiffness_scale])
+    axes[0].minorticks_off()
     axes[0].set_xlabel("front stiffness and damping × (fronts.csv = 1)")
     axes[0].legend()
     f = sens_view[sens_view.stiffness_scale == 1].sort_values("ground_friction")
