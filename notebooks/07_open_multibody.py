@@ -456,10 +456,19 @@ compare.round(3)
 # * **Guessed fronts.** Only the mass, the bonnet leading-edge height, the bonnet angle and
 #   (where printed) the deceleration come from the paper; bumper, windscreen, stiffness,
 #   damping and crush are marked `assumed` in `data/multibody/fronts.csv`. The peak contact
-#   forces (tens to over a hundred kN) come from the crush limits of stiff plates on a body
-#   without soft tissue and are not injury-relevant.
+#   forces (their range is printed below) come from the crush limits of stiff plates on a
+#   body without soft tissue and are not injury-relevant.
 # * **Separation is a definition.** Two reasonable ones give very different launch angles for
 #   wrap-type fronts, and hence different e and μ.
 # * **Never use it** for accident reconstruction, injury assessment, vehicle design or as a
 #   stand-in for MADYMO or for tests; it is a teaching and research scaffold to show how the
 #   impulse-momentum analysis behaves on a multibody model whose every assumption is visible.
+
+# %%
+display(
+    Markdown(
+        f"Peak vehicle-pedestrian contact force over the grid: "
+        f"{details.peak_contact_force.min() / 1e3:.0f}–{details.peak_contact_force.max() / 1e3:.0f}"
+        f" kN; deepest penetration {1e3 * details.max_penetration.max():.0f} mm."
+    )
+)
