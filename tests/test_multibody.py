@@ -22,7 +22,7 @@ from pedthrow.multibody import analysis, grid  # noqa: E402
 from pedthrow.multibody.anthropometry import pedestrian, pedestrian_names  # noqa: E402
 from pedthrow.multibody.fronts import front, front_names, settings  # noqa: E402
 from pedthrow.multibody.mjcf import PED_ROOT, build_mjcf  # noqa: E402
-from pedthrow.multibody.run import _ids, _place_vehicle, simulate  # noqa: E402
+from pedthrow.multibody.run import _ids, _place_vehicle, as_json, simulate  # noqa: E402
 from pedthrow.paths import DATA  # noqa: E402
 
 GENERATED = DATA / "generated"
@@ -179,7 +179,9 @@ def test_grid_in_processes_and_on_dask_agree():
         distributed.Client(cluster) as client,
     ):
         remote = grid.run_grid(cases, scheduler=client)
-    for a, b, c in zip(local, procs, remote, strict=True):
+        by_address = grid.run_grid(cases[::-1], scheduler=cluster.scheduler_address)[::-1]
+    for a, b, c, e in zip(local, procs, remote, by_address, strict=True):
+        assert as_json(e) == as_json(a)  # every output, NaN as null
         assert (a.vehicle, a.speed_kmh) == (b.vehicle, b.speed_kmh) == (c.vehicle, c.speed_kmh)
         assert a.launch_speed == b.launch_speed == c.launch_speed
         assert a.momentum_residual == b.momentum_residual == c.momentum_residual
