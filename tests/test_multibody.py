@@ -236,3 +236,15 @@ def test_cli_bad_input_one_line_exit_2(args, needle):
     assert out.returncode == 2
     assert out.stderr.count("\n") == 1 and needle in out.stderr
     assert "Traceback" not in out.stderr
+
+
+def test_nothing_of_the_open_model_in_the_checks_against_the_paper():
+    """The open model's results stay out of figures/checks and the reproduction status."""
+    from pedthrow.build import status_markdown
+    from pedthrow.paths import FIGURES, ROOT
+
+    checks_dir = FIGURES / "checks"
+    assert not [p for p in checks_dir.glob("*") if "open" in p.name or p.name.startswith("07")]
+    assert "07_open" not in status_markdown(checks_dir)
+    assert "multibody" not in (ROOT / "src/pedthrow/checks.py").read_text(encoding="utf-8")
+    assert (FIGURES / "ext_open_claims.csv").exists()
