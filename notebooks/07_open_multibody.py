@@ -44,7 +44,7 @@
 # **Produces.** `figures/ext_open_frames`, `ext_open_grid`, `ext_open_fig4_energy_loss`,
 # `ext_open_fig5_coefficients`, `ext_open_fig6_percent_loss`, `ext_open_fig7_percent_loss`,
 # `ext_open_momentum`, `ext_open_sensitivity` (PNG, PDF, CSV) and `ext_open_claims.csv`.
-# Runs in a few seconds.
+# Runs in about half a minute (the fits; it does not simulate).
 
 # %% tags=["parameters"]
 runs_csv: str = "data/generated/open_multibody.csv"  # run table written by make simulate
