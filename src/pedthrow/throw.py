@@ -117,37 +117,54 @@ class ThrowResult:
         return {f.name: getattr(self, f.name) for f in fields(self) if f.name != "impact"}
 
 
-def _flight_and_slide(vpx, vpy, f_p, h, g):
-    """Phases 2-4: ``(v_y, t_f, R, v_g, s, t_s)`` from the launch velocity (unchecked)."""
-    v_y = np.sqrt(vpy**2 + 2.0 * g * h)
-    t_f = (vpy + v_y) / g
-    v_g = np.maximum(vpx - f_p * v_y, 0.0)
-    return v_y, t_f, vpx * t_f, v_g, v_g**2 / (2.0 * f_p * g), v_g / (f_p * g)
+def _flight_and_slide(vpx, vpy, f_p, h, g, phi=0.0):
+    """Phases 2-4: ``(v_y, t_f, R, v_g, s, t_s)`` from the launch velocity (unchecked).
+
+    On a road of grade ``φ`` (radians, positive uphill in the direction of travel) the
+    frame is the road's: ``x`` along it, ``y`` normal to it, so gravity has the parts
+    ``-g sin φ`` along and ``-g cos φ`` normal to the road. Flight from ``y = h``:
+    ``v_y = √(V_py² + 2 g cos φ h)``, ``t_f = (V_py + v_y) / (g cos φ)``,
+    ``R = V_px t_f - ½ g sin φ t_f²`` (along the road); the ground impact removes
+    ``f_p v_y`` of the along-road speed ``V_px - g sin φ t_f`` (never more than all of it);
+    the slide decelerates at ``g (f_p cos φ + sin φ)``. ``φ = 0`` gives the paper's sheets
+    exactly (the same floating-point operations).
+    """
+    c, s_phi = np.cos(phi), np.sin(phi)
+    g_n = g * c
+    v_y = np.sqrt(vpy**2 + 2.0 * g_n * h)
+    t_f = (vpy + v_y) / g_n
+    along = vpx - (g * s_phi) * t_f
+    v_g = np.maximum(along - f_p * v_y, 0.0)
+    f_eff = f_p * c + s_phi  # f_p exactly when φ = 0
+    rng = vpx * t_f - (0.5 * g * s_phi) * t_f**2
+    return v_y, t_f, rng, v_g, v_g**2 / (2.0 * f_eff * g), v_g / (f_eff * g)
 
 
-def _throw_distance(v_c, m_c, m_p, cos_g, sin_g, e, mu, f_p, h, x_l, g, f_c):
+def _throw_distance(v_c, m_c, m_p, cos_g, sin_g, e, mu, f_p, h, x_l, g, f_c, phi=0.0):
     """Lean kernel for sweeps: ``(s_p, P_n, V_cx)`` without the full sheet (unchecked).
 
-    Takes ``cos γ`` and ``sin γ`` (computed once per sweep) instead of ``γ``.
+    Takes ``cos γ`` and ``sin γ`` (computed once per sweep) instead of ``γ``; ``phi`` is
+    the road grade, radians.
     """
     p_n, vpx, vpy, vcx = _launch(v_c, m_c, m_p, cos_g, sin_g, e, mu, -f_c * m_c * g * x_l / v_c)
-    _, _, rng, _, s, _ = _flight_and_slide(vpx, vpy, f_p, h, g)
+    _, _, rng, _, s, _ = _flight_and_slide(vpx, vpy, f_p, h, g, phi)
     return x_l + rng + s, p_n, vcx
 
 
-def _throw(v_c, m_c, m_p, gamma, e, mu, f_p, h, a_2, x_l, s_1, g, f_c) -> ThrowResult:
-    """Unchecked kernel of :func:`throw` (broadcasting arrays)."""
+def _throw(v_c, m_c, m_p, gamma, e, mu, f_p, h, a_2, x_l, s_1, g, f_c, phi=0.0) -> ThrowResult:
+    """Unchecked kernel of :func:`throw` (broadcasting arrays); ``phi`` road grade, rad."""
     t_0 = x_l / v_c
     p_b = -f_c * m_c * g * t_0
     imp = _impact(v_c, m_c, m_p, gamma, e, mu, p_b)
     vpx, vcx = imp.pedestrian_vx, imp.vehicle_vx
-    v_y, t_f, rng, v_g, s, t_s = _flight_and_slide(vpx, imp.pedestrian_vy, f_p, h, g)
+    v_y, t_f, rng, v_g, s, t_s = _flight_and_slide(vpx, imp.pedestrian_vy, f_p, h, g, phi)
     s_p = x_l + rng + s
     t_p1 = t_0 + t_f
     t_c1 = (x_l + s_1) / vcx
-    s_2 = vcx**2 / (2.0 * a_2 * g)
+    a_eff = a_2 * np.cos(phi) + np.sin(phi)  # a_2 exactly when φ = 0
+    s_2 = vcx**2 / (2.0 * a_eff * g)
     s_veh = x_l + s_1 + s_2
-    t_c = t_c1 + vcx / (a_2 * g)
+    t_c = t_c1 + vcx / (a_eff * g)
     shape = np.broadcast_shapes(np.shape(rng), np.shape(s_veh))
 
     def full(x):  # every field has the case's shape (read-only views, no copies)
@@ -220,6 +237,7 @@ def throw(
     uniform_distance=0.0,
     gravity=GRAVITY,
     contact_decel=None,
+    road_grade=0.0,
 ) -> ThrowResult:
     """Run the enhanced Han-Brach throw model: contact, flight, ground impact, slide, vehicle path.
 
@@ -252,6 +270,16 @@ def throw(
     contact_decel : array_like, optional
         ``f_c`` of Eq 7, braking during contact, in g, >= 0. Default: ``vehicle_decel``,
         as in the paper's sheets. 0 switches braking during contact off.
+    road_grade : array_like, optional
+        ``φ``, road grade, radians, positive uphill in the direction of travel, in
+        [-π/6, π/6]. Default 0 (the sheets' φ row). The frame turns with the road: the
+        launch height ``h`` is normal to it and every distance is measured along it.
+        Gravity's along-road part ``g sin φ`` acts in the flight and the slide (see
+        ``_flight_and_slide``), and the vehicle brakes at ``(a_2 cos φ + sin φ) g``:
+        ``a_2`` and ``f_p`` are then friction (drag) coefficients on the road surface. The
+        contact phase is not changed (over ``t_0`` of about 0.1 s gravity's along-road
+        impulse is neglected, as in the point-mass impact). Both effective decelerations
+        must stay positive (on a steep downhill nothing would stop).
 
     Returns
     -------
@@ -276,7 +304,17 @@ def throw(
         gravity,
         contact_decel,
     )
-    res = _throw(v_c, m_c, m_p, gamma, e, mu, f_p, h, a_2, x_l, s_1, g, f_c)
+    phi = check("road_grade", road_grade, -np.pi / 6, np.pi / 6, unit="rad")
+    for name, coeff in (("ground_drag", f_p), ("vehicle_decel", a_2)):
+        sliding_on = coeff * np.cos(phi) + np.sin(phi) <= 0
+        if np.any(sliding_on):
+            raise ParameterError(
+                "road_grade",
+                _at_first(phi, sliding_on),
+                f"(-atan({name}), π/6] rad",
+                f"on this downhill grade {name} cannot bring the motion to rest",
+            )
+    res = _throw(v_c, m_c, m_p, gamma, e, mu, f_p, h, a_2, x_l, s_1, g, f_c, phi)
     stopped = (res.impact.normal_impulse <= 0) | (res.vehicle_speed_after <= 0)
     if np.any(stopped):
         raise ParameterError(

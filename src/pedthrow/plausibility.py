@@ -1,0 +1,224 @@
+"""Projection type and plausibility flags: what a reconstructionist must be told about a case.
+
+Projection type
+---------------
+Brach (2016), after Figure 2: "If the center of gravity of the pedestrian (modeled as a
+point mass) lies below the height, *b*, of the hood/bonnet leading edge (see Figure 3),
+the launch angle can be zero and pedestrian is launched horizontally (typically referred
+to as a frontal projection)." The rule here: cg height ``h <= b`` is a **forward
+projection**, ``h > b`` a **wrap**. The rule is a threshold on two heights that are each
+known to a few centimetres (a standing cg height, a leading edge that is rounded on many
+fronts), so within :data:`PROJECTION_MARGIN` of ``b`` the classification is marked
+uncertain. Without ``b`` the projection is ``"unknown"``.
+
+In a wrap, the point-mass impact's ``e`` and ``μ`` are effective values that re-express
+the launch angle and the ratio of launch to impact speed (Brach 2016 fits ``e = 1.00``,
+``μ = 1.67`` to the SUV case of Table 1); they are not a restitution and a friction.
+
+The model does not cover fender vault, roof vault, somersault or carry (Brach 2016,
+Introduction: "Most Type I and Type II models are limited to application to wrap and
+forward projection collisions. This is true for the Type II model developed here.").
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+__all__ = [
+    "NOT_COVERED",
+    "PROJECTION_MARGIN",
+    "Projection",
+    "classify_projection",
+    "plausibility_warnings",
+]
+
+PROJECTION_MARGIN = 0.05  # m: |h - b| within this is "uncertain" (both heights known to a few cm)
+NOT_COVERED = (
+    "The model covers wrap and forward projection only (Brach 2016, Introduction); it does "
+    "not cover fender vault, roof vault, somersault or carry."
+)
+RULE_SOURCE = "Brach (2016), text after Figure 2: cg below the leading edge b, launch can be horizontal"
+
+
+@dataclass(frozen=True)
+class Projection:
+    """Result of :func:`classify_projection`.
+
+    Attributes
+    ----------
+    kind : str
+        ``"forward"``, ``"wrap"`` or ``"unknown"`` (no leading-edge height).
+    uncertain : bool
+        True when ``|h - b|`` is within the margin (or ``b`` is missing).
+    launch_height, bonnet_edge_height : float or None
+        ``h`` and ``b``, m.
+    reason : str
+        The rule as applied, in words.
+    """
+
+    kind: str
+    uncertain: bool
+    launch_height: float
+    bonnet_edge_height: float | None
+    reason: str
+
+    def as_dict(self) -> dict:
+        return {
+            "kind": self.kind,
+            "uncertain": self.uncertain,
+            "launch_height_m": self.launch_height,
+            "bonnet_edge_height_m": self.bonnet_edge_height,
+            "reason": self.reason,
+            "rule_source": RULE_SOURCE,
+        }
+
+
+def classify_projection(launch_height, bonnet_edge_height=None, margin=PROJECTION_MARGIN):
+    """Forward projection (``h <= b``) or wrap (``h > b``), with the rule's uncertainty.
+
+    Parameters
+    ----------
+    launch_height : float
+        ``h``, the pedestrian's cg height, m (a range: pass its largest value for the
+        most wrap-like case, or its median).
+    bonnet_edge_height : float, optional
+        ``b``, the bonnet leading-edge height, m. ``None``: the projection is unknown.
+    margin : float
+        m; ``|h - b| <= margin`` marks the classification uncertain.
+
+    Returns
+    -------
+    Projection
+    """
+    h = float(launch_height)
+    if bonnet_edge_height is None or not math.isfinite(float(bonnet_edge_height)):
+        return Projection(
+            "unknown",
+            True,
+            h,
+            None,
+            "no bonnet leading-edge height b given (--bonnet-edge-height or a vehicle preset)",
+        )
+    b = float(bonnet_edge_height)
+    kind = "forward" if h <= b else "wrap"
+    near = abs(h - b) <= margin
+    reason = (
+        f"cg height h = {h:.3f} m {'<=' if kind == 'forward' else '>'} leading edge "
+        f"b = {b:.3f} m: {'forward projection' if kind == 'forward' else 'wrap'}"
+    )
+    if near:
+        reason += f" (uncertain: |h - b| = {abs(h - b):.3f} m is within {margin:g} m)"
+    return Projection(kind, near, h, b, reason)
+
+
+def plausibility_warnings(
+    *,
+    projection: Projection | None = None,
+    restitution=None,
+    impulse_ratio=None,
+    critical_impulse_ratio=None,
+    ground_drag=None,
+    impact_angle=None,
+    target_launch_angle=None,
+    bonnet_angle_deg_given=None,
+    uses_forward_formula=False,
+) -> list[str]:
+    """The plausibility flags of a case or a fit, one sentence each.
+
+    Every argument is optional (a flag is raised only from what is given). Scalars, or
+    ``(low, high)`` pairs for ranges.
+
+    Parameters
+    ----------
+    projection : Projection
+        From :func:`classify_projection`.
+    restitution : float or (float, float)
+        ``e``; flagged on a bound (0 or 1).
+    impulse_ratio, critical_impulse_ratio : float
+        ``μ`` and ``μ_c``; flagged when ``μ > μ_c`` and when ``μ > 1``.
+    ground_drag : float or (float, float)
+        ``f_p``; flagged outside 0.3 to 1.0.
+    impact_angle : float
+        ``γ``, radians.
+    target_launch_angle : float
+        A target or measured launch angle, radians; flagged above ``γ``
+        (``θ = γ - atan μ`` with ``μ >= 0`` cannot exceed ``γ``).
+    bonnet_angle_deg_given : float
+        The bonnet angle as typed, degrees from the vertical; flagged below 45° for a
+        wrap (a near-vertical front on a wrap is usually an angle measured from the
+        horizontal).
+    uses_forward_formula : bool
+        A forward-projection formula (Toor-Araszewski) is offered.
+
+    Returns
+    -------
+    list of str
+    """
+    out: list[str] = []
+
+    def span(x):
+        if x is None:
+            return None
+        if isinstance(x, tuple | list):
+            return float(min(x)), float(max(x))
+        return float(x), float(x)
+
+    if projection is not None:
+        if projection.kind == "unknown":
+            out.append(
+                "projection unknown: no bonnet leading-edge height b; give --bonnet-edge-height"
+            )
+        elif projection.kind == "wrap":
+            out.append(
+                "wrap projection (h > b): e and μ are effective values that re-express the "
+                "launch angle and speed ratio, not a restitution and a friction; give a measured "
+                "or multibody launch angle (--launch-angle)"
+            )
+            if uses_forward_formula:
+                out.append(
+                    "a forward-projection formula (Toor-Araszewski, Eq 8) is not applicable to "
+                    "a wrap case"
+                )
+        if projection.uncertain and projection.kind != "unknown":
+            out.append(f"projection type uncertain: {projection.reason}")
+    e = span(restitution)
+    if e is not None and (e[0] <= 0.0 or e[1] >= 1.0):
+        bound = "1 (perfectly elastic)" if e[1] >= 1.0 else "0 (perfectly plastic)"
+        out.append(f"e on a bound: {bound}")
+    mu = span(impulse_ratio)
+    if mu is not None and critical_impulse_ratio is not None:
+        mu_c = float(critical_impulse_ratio)
+        if mu[1] > mu_c * (1 + 1e-9) + 1e-12:
+            out.append(
+                f"μ = {mu[1]:.3g} above the critical impulse ratio μ_c = {mu_c:.3g} "
+                "(tangential sliding reverses; outside the paper's regime μ <= μ_c)"
+            )
+    if mu is not None and mu[1] > 1.0:
+        out.append(f"μ = {mu[1]:.3g} > 1: an effective value, not a friction coefficient")
+    fp = span(ground_drag)
+    if fp is not None and (fp[0] < 0.3 or fp[1] > 1.0):
+        out.append(
+            f"f_p {fp[0]:.3g}{'' if fp[0] == fp[1] else f' to {fp[1]:.3g}'} outside 0.3 to 1.0 "
+            "(the usual pedestrian-ground drag; Brach's fits average 0.42)"
+        )
+    if target_launch_angle is not None and impact_angle is not None:
+        th, g = span(target_launch_angle), span(impact_angle)
+        if th[1] > g[1] + 1e-12:
+            out.append(
+                f"target launch angle {math.degrees(th[1]):.1f}° above the surface angle γ = "
+                f"{math.degrees(g[1]):.1f}°: the model cannot reach it (θ = γ - atan μ with "
+                "μ >= 0)"
+            )
+    if (
+        bonnet_angle_deg_given is not None
+        and projection is not None
+        and projection.kind == "wrap"
+        and float(bonnet_angle_deg_given) < 45.0
+    ):
+        out.append(
+            f"bonnet angle {float(bonnet_angle_deg_given):g}° from the vertical with h > b: a "
+            "near-vertical front on a wrap is usually an angle measured from the horizontal "
+            "(use --bonnet-angle-from-horizontal)"
+        )
+    return out
