@@ -29,6 +29,7 @@ __all__ = [
     "NOT_COVERED",
     "PROJECTION_MARGIN",
     "Projection",
+    "bonnet_angle_warning",
     "classify_projection",
     "plausibility_warnings",
 ]
@@ -185,7 +186,8 @@ def plausibility_warnings(
     e = span(restitution)
     if e is not None and (e[0] <= 0.0 or e[1] >= 1.0):
         bound = "1 (perfectly elastic)" if e[1] >= 1.0 else "0 (perfectly plastic)"
-        out.append(f"e on a bound: {bound}")
+        what = "e on a bound" if e[0] == e[1] else "e range reaches a bound"
+        out.append(f"{what}: {bound}")
     mu = span(impulse_ratio)
     if mu is not None and critical_impulse_ratio is not None:
         mu_c = float(critical_impulse_ratio)
@@ -210,15 +212,24 @@ def plausibility_warnings(
                 f"{math.degrees(g[1]):.1f}°: the model cannot reach it (θ = γ - atan μ with "
                 "μ >= 0)"
             )
-    if (
-        bonnet_angle_deg_given is not None
-        and projection is not None
-        and projection.kind == "wrap"
-        and float(bonnet_angle_deg_given) < 45.0
-    ):
-        out.append(
-            f"bonnet angle {float(bonnet_angle_deg_given):g}° from the vertical with h > b: a "
-            "near-vertical front on a wrap is usually an angle measured from the horizontal "
-            "(use --bonnet-angle-from-horizontal)"
-        )
+    flag = bonnet_angle_warning(projection, bonnet_angle_deg_given)
+    if flag:
+        out.append(flag)
     return out
+
+
+def bonnet_angle_warning(projection: Projection | None, bonnet_angle_deg) -> str | None:
+    """A bonnet angle under 45° from the vertical on a wrap (``h > b``): the usual mistake of
+    typing the angle from the horizontal. ``None`` when there is nothing to flag."""
+    if (
+        bonnet_angle_deg is None
+        or projection is None
+        or projection.kind != "wrap"
+        or float(bonnet_angle_deg) >= 45.0
+    ):
+        return None
+    return (
+        f"bonnet angle {float(bonnet_angle_deg):g}° from the vertical with h > b: a "
+        "near-vertical front on a wrap is usually an angle measured from the horizontal "
+        "(use --bonnet-angle-from-horizontal)"
+    )

@@ -1,16 +1,30 @@
-"""``pedthrow speed``: impact speed from a measured throw distance (Monte Carlo)."""
+"""``pedthrow speed``: impact speed from a measured throw distance (Monte Carlo, bounds)."""
 
 from __future__ import annotations
 
 import json
 import math
+import shlex
+import sys
 
 from .common import add_case_options, distribution, resolve_case
+from .scene import NOT_COVERED_HELP, add_scene_options, apply_scene, input_sources, prepare_scene
+
+DESCRIPTION = (
+    "Impact speed from a measured throw distance: the enhanced Han-Brach model solved over a "
+    "seeded Monte Carlo of the uncertain inputs. Samples with μ above the critical impulse "
+    "ratio are rejected and counted (--allow-sliding-reversal keeps them). The 5th-95th "
+    "percentiles are the input ranges propagated through the model (inputs independent, "
+    "model assumed exact), not a confidence interval; --bounds adds the deterministic "
+    "minimum and maximum over the input box. " + NOT_COVERED_HELP
+)
 
 
 def register(sub) -> None:
     p = sub.add_parser(
-        "speed", help="impact speed from a measured throw distance, with an uncertainty range"
+        "speed",
+        help="impact speed from a measured throw distance, with input-propagated percentiles",
+        description=DESCRIPTION,
     )
     p.add_argument(
         "--throw-distance",
@@ -39,6 +53,31 @@ def register(sub) -> None:
         help="accepted difference from --vehicle-travel [m] (default 0.5)",
     )
     p.add_argument(
+        "--rest-gap",
+        type=float,
+        metavar="M",
+        help="measured rest gap d = vehicle rest minus pedestrian rest along the road [m] "
+        "(negative when the vehicle stops short of the pedestrian)",
+    )
+    p.add_argument(
+        "--rest-gap-tolerance",
+        type=float,
+        default=0.5,
+        metavar="M",
+        help="accepted difference from --rest-gap [m] (default 0.5)",
+    )
+    p.add_argument(
+        "--bounds",
+        action="store_true",
+        help="also the deterministic minimum and maximum impact speed over the input box",
+    )
+    p.add_argument(
+        "--allow-sliding-reversal",
+        action="store_true",
+        help="keep samples with μ above the critical impulse ratio μ_c (outside the paper's "
+        "regime)",
+    )
+    p.add_argument(
         "--samples",
         type=int,
         default=100_000,
@@ -47,52 +86,131 @@ def register(sub) -> None:
     )
     p.add_argument("--seed", type=int, default=0, metavar="S", help="random seed (default 0)")
     add_case_options(p, skip=("speed_kmh",), uncertain=True)
+    add_scene_options(p, uncertain=True)
     p.set_defaults(func=run)
 
 
-def run(args) -> int:
-    from ..reconstruct import RANGES, reconstruct, sensitivity
+def analyse(args) -> dict:
+    """Run the reconstruction of ``args``: result, bounds (if asked), inputs and their sources."""
+    from ..reconstruct import reconstruct, speed_bounds
+    from .scene import bonnet_edge_height
 
+    prepare_scene(args)
     not_needed = ("speed_kmh",) + (("impulse_ratio",) if args.launch_angle is not None else ())
     kw = resolve_case(args, not_needed=not_needed)
+    apply_scene(args, kw)
+    sources = input_sources(args)
     if args.launch_angle is not None:
         kw["launch_angle"] = args.launch_angle.scaled(math.pi / 180)
         kw.setdefault("impulse_ratio", 0.0)  # replaced per sample by tan(γ - θ)
+        sources["launch_angle"] = "user"
+        sources["impulse_ratio"] = "from the launch angle: μ = tan(γ - θ)"
+    sources["throw_distance"] = "user"
+    b, _ = bonnet_edge_height(args)
     result = reconstruct(
         args.throw_distance,
         **kw,
         vehicle_travel=args.vehicle_travel,
         vehicle_travel_tolerance=args.vehicle_travel_tolerance,
+        rest_gap=args.rest_gap,
+        rest_gap_tolerance=args.rest_gap_tolerance,
+        allow_sliding_reversal=args.allow_sliding_reversal,
+        bonnet_edge_height=b,
         samples=args.samples,
         seed=args.seed,
     )
+    angle = getattr(args, "bonnet_angle", None)
+    if (
+        getattr(args, "bonnet_angle_from_horizontal", None) is None
+        and angle is not None
+        and result.projection.kind == "wrap"
+    ):
+        from ..plausibility import bonnet_angle_warning
+
+        hi = angle.params[-1] if hasattr(angle, "kind") else float(angle)
+        flag = bonnet_angle_warning(result.projection, hi)
+        if flag:
+            result.warnings.append(flag)
+    for dest in ("contact_distance", "vehicle_decel"):
+        src = sources.get(dest, "")
+        if src.startswith("preset") and "Appendix" in src:
+            result.warnings.append(
+                f"{dest} comes from {src}: the value of one published case, not measured for "
+                "this one"
+            )
+    bounds = None
+    if args.bounds and result.valid.any():
+        bounds = speed_bounds(result)
+    return {"result": result, "bounds": bounds, "kw": kw, "sources": sources}
+
+
+def as_json(out: dict) -> dict:
+    d = out["result"].as_dict()
+    if out["bounds"] is not None:
+        d.update(out["bounds"].as_dict())
+    d["input_sources"] = out["sources"]
+    return d
+
+
+def command_line(argv) -> str:
+    return "pedthrow " + " ".join(shlex.quote(a) for a in argv)
+
+
+def run(args) -> int:
+    from ..reconstruct import RANGES, sensitivity
+
+    out = analyse(args)
+    result, bounds, sources = out["result"], out["bounds"], out["sources"]
+    for w in result.warnings:
+        print(f"pedthrow: warning: {w}", file=sys.stderr)
     if args.json:
-        print(json.dumps(result.as_dict(), indent=2))
+        print(json.dumps(as_json(out), indent=2))
         return 0
-    p = result.percentiles
+    p, se = result.percentiles, result.percentile_se
     print("Impact speed from throw distance (enhanced Han-Brach model, Monte Carlo)")
     for name, d in result.inputs.items():
-        if name in ("impact_angle", "launch_angle"):
+        if name in ("impact_angle", "launch_angle", "road_grade"):
             d, unit = d.scaled(180 / math.pi), "deg"
         else:
             unit = RANGES[name][4]
-        print(f"  {name:<18} {d.describe(unit)}")
+        src = sources.get({"impact_angle": "bonnet_angle"}.get(name, name), "")
+        print(f"  {name:<18} {d.describe(unit):<40} {src}")
+    print(f"  projection: {result.projection.kind} ({result.projection.reason})")
     print(
-        f"  samples {result.samples}, seed {result.seed}; without a physical solution: "
+        f"  samples {result.samples}, seed {result.seed}; without an admissible solution: "
         f"{result.samples_without_solution}"
     )
     for reason, count in result.reasons.items():
         print(f"    {count:>8}  {reason}")
-    print(
-        f"  speed, km/h: 5th {p.get(5, float('nan')):.1f}   median {p.get(50, float('nan')):.1f}"
-        f"   95th {p.get(95, float('nan')):.1f}"
-    )
+
+    def at(q):
+        return f"{p.get(q, float('nan')):.1f} ± {se.get(q, float('nan')):.2f}"
+
+    print(f"  speed, km/h: 5th {at(5)}   median {at(50)}   95th {at(95)}  (± Monte Carlo SE)")
+    print("  meaning: " + result.as_dict()["interval_meaning"])
+    if bounds is not None:
+        print(
+            f"  bounds over the input box, km/h: min {bounds.speed_kmh_min:.1f}, "
+            f"max {bounds.speed_kmh_max:.1f}"
+        )
+    th = result.launch_angle_percentiles_deg()
+    print(f"  launch angle of the accepted samples: {th[5]:.1f} to {th[95]:.1f} deg (5th-95th)")
     f = result.formulas
-    print(
-        f"  Type I, same throw distance: Toor-Araszewski {f['toor_araszewski_kmh']:.1f} km/h; "
-        f"Searle {f['searle_min_kmh']:.1f} to {f['searle_max_kmh']:.1f} km/h "
-        f"(friction {f['searle_friction'][0]:.2f} to {f['searle_friction'][1]:.2f})"
+    toor = (
+        f"{f['toor_araszewski_kmh']:.1f} km/h ({f['toor_araszewski_applies']})"
+        if f["toor_araszewski_kmh"] is not None
+        else f["toor_araszewski_applies"]
     )
+    print(f"  Type I, same throw distance: Toor-Araszewski {toor}")
+    print(
+        f"    Searle {f['searle_min_kmh']:.1f} to {f['searle_max_kmh']:.1f} km/h: "
+        f"{f['searle_is']} (friction {f['searle_friction'][0]:.2f} to "
+        f"{f['searle_friction'][1]:.2f}, launch height {f['searle_launch_height_m'][0]:.2f} to "
+        f"{f['searle_launch_height_m'][1]:.2f} m)"
+    )
+    if f["searle_impact_kmh"] is not None:
+        lo, hi = f["searle_impact_kmh"]
+        print(f"    as impact speed: {lo:.1f} to {hi:.1f} km/h ({f['searle_impact_note']})")
     if result.draws and result.valid.sum() > 2:
         print(
             "  sensitivity (speed with each input at its 5th / 95th percentile, others at median):"
