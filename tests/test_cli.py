@@ -111,7 +111,13 @@ def test_presets_print_the_appendix_sheet(capsys, args, name):
 def test_sheet_option_equals_presets(capsys):
     _, a, _ = run(capsys, "case", "--sheet", "A", "--json")
     _, b, _ = run(capsys, "case", *APPENDIX_A, "--json")
-    assert json.loads(a) == json.loads(b)
+    a, b = json.loads(a), json.loads(b)
+    # Same numbers; the sources say where they came from ("sheet A" against the presets).
+    assert a["input_sources"]["vehicle_mass"] == "sheet A"
+    assert b["input_sources"]["vehicle_mass"] == "preset SUV (Appendix A, Table 1)"
+    for d in (a, b):
+        d.pop("input_sources"), d.pop("warnings")
+    assert a == b
 
 
 def test_explicit_option_overrides_preset(capsys):

@@ -122,7 +122,7 @@ def searle_speed_limits(throw_distance, friction, gravity=9.81, launch_height=0.
 
 
 def forward_impact_speed(launch_speed, vehicle_mass, pedestrian_mass, restitution):
-    """Impact speed giving a forward-projection launch speed: ``v_c = v_p (m_c + m_p) / ((1 + e) m_c)``.
+    """Impact speed for a forward-projection launch speed, ``v_c = v_p (m_c+m_p) / ((1+e) m_c)``.
 
     From the point-mass impact (Eq 2) with a vertical front (``γ = 0``, ``μ = 0``) and no
     braking during contact: ``V_p = (1 + e) m_c v_c / (m_c + m_p)``.

@@ -11,6 +11,13 @@ known to a few centimetres (a standing cg height, a leading edge that is rounded
 fronts), so within :data:`PROJECTION_MARGIN` of ``b`` the classification is marked
 uncertain. Without ``b`` the projection is ``"unknown"``.
 
+The paper's condition is necessary for a forward projection, not sufficient: the launch is
+horizontal only off a near-vertical front. So the launch surface counts too (this
+project's rule, not the paper's): a surface angle ``γ >= 45°`` from the vertical is a
+bonnet, and the pedestrian launched off it is wrapped whatever ``h`` and ``b`` say (the
+SUV of Table 1: ``h = 0.959 m`` just below ``b = 0.965 m``, ``γ = 76.6°``, is a wrap,
+uncertain by the height rule). Forward projection: ``h <= b`` and ``γ < 45°``.
+
 In a wrap, the point-mass impact's ``e`` and ``μ`` are effective values that re-express
 the launch angle and the ratio of launch to impact speed (Brach 2016 fits ``e = 1.00``,
 ``μ = 1.67`` to the SUV case of Table 1); they are not a restitution and a friction.
@@ -35,11 +42,14 @@ __all__ = [
 ]
 
 PROJECTION_MARGIN = 0.05  # m: |h - b| within this is "uncertain" (both heights known to a few cm)
+BONNET_SURFACE = math.radians(45.0)  # γ at or above this: the launch surface is a bonnet (wrap)
 NOT_COVERED = (
     "The model covers wrap and forward projection only (Brach 2016, Introduction); it does "
     "not cover fender vault, roof vault, somersault or carry."
 )
-RULE_SOURCE = "Brach (2016), text after Figure 2: cg below the leading edge b, launch can be horizontal"
+RULE_SOURCE = (
+    "Brach (2016), text after Figure 2: cg below the leading edge b, launch can be horizontal"
+)
 
 
 @dataclass(frozen=True)
@@ -75,8 +85,11 @@ class Projection:
         }
 
 
-def classify_projection(launch_height, bonnet_edge_height=None, margin=PROJECTION_MARGIN):
-    """Forward projection (``h <= b``) or wrap (``h > b``), with the rule's uncertainty.
+def classify_projection(
+    launch_height, bonnet_edge_height=None, impact_angle=None, margin=PROJECTION_MARGIN
+):
+    """Forward projection (``h <= b`` off a front, ``γ < 45°``) or wrap, with the rule's
+    uncertainty.
 
     Parameters
     ----------
@@ -85,6 +98,9 @@ def classify_projection(launch_height, bonnet_edge_height=None, margin=PROJECTIO
         most wrap-like case, or its median).
     bonnet_edge_height : float, optional
         ``b``, the bonnet leading-edge height, m. ``None``: the projection is unknown.
+    impact_angle : float, optional
+        ``γ``, the launch surface's angle from the vertical, radians; ``>= 45°`` (a bonnet)
+        makes the case a wrap. ``None``: the height rule alone.
     margin : float
         m; ``|h - b| <= margin`` marks the classification uncertain.
 
@@ -108,6 +124,16 @@ def classify_projection(launch_height, bonnet_edge_height=None, margin=PROJECTIO
         f"cg height h = {h:.3f} m {'<=' if kind == 'forward' else '>'} leading edge "
         f"b = {b:.3f} m: {'forward projection' if kind == 'forward' else 'wrap'}"
     )
+    if kind == "forward" and impact_angle is not None and float(impact_angle) >= BONNET_SURFACE:
+        kind = "wrap"
+        reason = (
+            f"cg height h = {h:.3f} m <= leading edge b = {b:.3f} m, but the launch surface "
+            f"γ = {math.degrees(float(impact_angle)):.1f}° from the vertical is a bonnet "
+            "(γ >= 45°): launched off the bonnet, a wrap"
+        )
+        if near:
+            reason += f" (h is within {abs(h - b):.3f} m of b)"
+        near = False  # the surface angle decides, not the heights
     if near:
         reason += f" (uncertain: |h - b| = {abs(h - b):.3f} m is within {margin:g} m)"
     return Projection(kind, near, h, b, reason)
@@ -172,7 +198,7 @@ def plausibility_warnings(
             )
         elif projection.kind == "wrap":
             out.append(
-                "wrap projection (h > b): e and μ are effective values that re-express the "
+                "wrap projection: e and μ are effective values that re-express the "
                 "launch angle and speed ratio, not a restitution and a friction; give a measured "
                 "or multibody launch angle (--launch-angle)"
             )

@@ -58,8 +58,8 @@ __all__ = [
     "fixed",
     "normal",
     "parse_distribution",
-    "reconstruct",
     "percentile_standard_error",
+    "reconstruct",
     "sensitivity",
     "speed_bounds",
     "triangular",
@@ -424,11 +424,7 @@ def _solve(args: dict, target, allow_sliding_reversal=True):
     p_n, vpx, vpy, v_cx = _launch(vv, m_c, m_p, cos_g, sin_g, e, mu, p_b)
     theta = np.where(solved, np.arctan2(vpy, vpx), np.nan)
     stopped = solved & ((p_n <= 0) | (v_cx <= 0))
-    energy = (
-        solved
-        & ~stopped
-        & np.broadcast_to(_ke_bracket(e, mu, sin_g / cos_g) < -1e-12, shape)
-    )
+    energy = solved & ~stopped & np.broadcast_to(_ke_bracket(e, mu, sin_g / cos_g) < -1e-12, shape)
     reasons = {
         REASON_BRACKET: ~bracketed,
         REASON_STOPPED: stopped,
@@ -623,13 +619,12 @@ def reconstruct(
     speed_kmh = speed * KMH
     ok = np.isfinite(speed_kmh)
     ordered = np.sort(speed_kmh[ok])
-    pct = {
-        q: (float(np.percentile(ordered, q)) if ok.any() else float("nan")) for q in percentiles
-    }
+    pct = {q: (float(np.percentile(ordered, q)) if ok.any() else float("nan")) for q in percentiles}
     pct_se = {q: percentile_standard_error(ordered, q) for q in percentiles}
 
     h_draws = np.broadcast_to(draws["launch_height"], (n,))
-    projection = classify_projection(float(np.median(h_draws)), bonnet_edge_height)
+    gamma_med = float(np.median(np.broadcast_to(draws["impact_angle"], (n,))))
+    projection = classify_projection(float(np.median(h_draws)), bonnet_edge_height, gamma_med)
     formulas = _formulas(draws, n, g, projection)
     uncertain = {k: v for k, v in draws.items() if np.ndim(v)}
     result = Reconstruction(
@@ -979,6 +974,7 @@ def speed_bounds(result: Reconstruction, starts: int = 4) -> Bounds:
 
     def polish(z):
         """The optimiser's inputs with the speed solved to the root finder's tolerance."""
+
         def g(v):
             return equality(np.concatenate([[v / v_scale], z[1:]]))[0]
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 
 from .common import add_case_options, resolve_case
+from .scene import add_scene_options, apply_scene, case_checks, prepare_scene
 
 FITTED = ("restitution", "impulse_ratio", "ground_drag")
 
@@ -35,6 +36,7 @@ def register(sub) -> None:
         help="multibody throw distance [m]",
     )
     add_case_options(p, skip=FITTED)
+    add_scene_options(p, grade=False)
     p.set_defaults(func=run)
 
 
@@ -42,10 +44,19 @@ def run(args) -> int:
     from ..data import round_printed
     from ..fit import fit_throw
 
+    prepare_scene(args)
     kw = {k: v for k, v in resolve_case(args, not_needed=FITTED).items() if k not in FITTED}
+    kw = apply_scene(args, kw)
     fit = fit_throw(args.launch_speed, args.launch_angle, args.throw_distance, **kw)
+    fitted = {k: getattr(fit, k) for k in FITTED}
+    checks = case_checks(
+        args,
+        {**kw, **fitted},
+        critical_impulse_ratio=fit.critical_impulse_ratio,
+        target_launch_angle_deg=args.launch_angle,
+    )
     if args.json:
-        print(json.dumps(fit.as_dict(), indent=2))
+        print(json.dumps({**fit.as_dict(), **checks}, indent=2))
         return 0
     print("Least-squares fit of the enhanced Han-Brach model to a multibody result")
     print(f"  e    = {round_printed(fit.restitution, 3)}   (bounds [0, 1])")

@@ -17,6 +17,7 @@ from .common import CASE_OPTIONS, UsageError, distribution
 __all__ = [
     "add_scene_options",
     "apply_scene",
+    "case_checks",
     "case_warnings",
     "input_sources",
     "prepare_scene",
@@ -127,22 +128,29 @@ def bonnet_edge_height(args) -> tuple[float | None, str]:
     if getattr(args, "sheet", None):
         from ..data import sheet
 
-        rows = {r["key"]: r["printed"] for r in sheet({"A": "appendix_a", "B": "appendix_b"}[args.sheet])}
+        rows = {
+            r["key"]: r["printed"]
+            for r in sheet({"A": "appendix_a", "B": "appendix_b"}[args.sheet])
+        }
         if rows.get("ble_height"):
             return float(rows["ble_height"]), f"sheet {args.sheet}"
     return None, "missing"
 
 
-def projection_of(args, launch_height):
+def _middle(x, name):
+    if hasattr(x, "kind"):  # a range: its midpoint (a normal: its mean)
+        lo, hi = x.box(name)
+        return 0.5 * (lo + hi) if x.kind != "normal" else x.params[0]
+    return float(x)
+
+
+def projection_of(args, kw):
     """The projection check of a case: :func:`pedthrow.plausibility.classify_projection`."""
     from ..plausibility import classify_projection
 
-    h = launch_height
-    if hasattr(h, "kind"):  # a range: its midpoint (a normal: its mean)
-        lo, hi = h.box("launch_height")
-        h = 0.5 * (lo + hi) if h.kind != "normal" else h.params[0]
     b, _ = bonnet_edge_height(args)
-    return classify_projection(float(h), b)
+    h = _middle(kw["launch_height"], "launch_height")
+    return classify_projection(h, b, _middle(kw["impact_angle"], "impact_angle"))
 
 
 def _preset_label(kind: str, preset) -> str:
@@ -218,3 +226,29 @@ def case_warnings(args, kw: dict, projection, *, critical_impulse_ratio=None, ex
                 "this one"
             )
     return out
+
+
+def case_checks(args, kw: dict, *, critical_impulse_ratio=None, target_launch_angle_deg=None):
+    """Projection and plausibility flags of ``case`` / ``fit``: printed to stderr (one line
+    each) and returned as the JSON keys ``projection``, ``projection_detail``, ``warnings``
+    and ``input_sources``."""
+    import sys
+
+    projection = projection_of(args, kw)
+    extra = {}
+    if target_launch_angle_deg is not None:
+        extra = {
+            "target_launch_angle": math.radians(target_launch_angle_deg),
+            "impact_angle": kw["impact_angle"],
+        }
+    warnings = case_warnings(
+        args, kw, projection, critical_impulse_ratio=critical_impulse_ratio, extra=extra
+    )
+    for w in warnings:
+        print(f"pedthrow: warning: {w}", file=sys.stderr)
+    return {
+        "projection": projection.kind,
+        "projection_detail": projection.as_dict(),
+        "warnings": warnings,
+        "input_sources": input_sources(args),
+    }
