@@ -7,12 +7,20 @@ import pytest
 
 from pedthrow.cli import main
 from pedthrow.formulas import searle_speed_limits
+from pedthrow.impact import critical_impulse_ratio
 from pedthrow.reconstruct import (
+    INTERVAL_MEANING,
+    REASON_BRACKET,
+    REASON_REVERSAL,
+    XATOL,
+    XRTOL,
     Distribution,
     normal,
     parse_distribution,
+    percentile_standard_error,
     reconstruct,
     sensitivity,
+    speed_bounds,
     triangular,
     uniform,
 )
@@ -46,12 +54,10 @@ def test_point_values_return_appendix_b_speed():
     assert r.samples_without_solution == 0 and np.ptp(r.speed_kmh) == 0
 
 
-def test_solution_reproduces_the_throw_distance():
-    r = reconstruct(18.76, **RANGES, samples=2000, seed=3)
-    i = 17
-    args = {k: (v[i] if np.ndim(v) else v) for k, v in {**r.fixed_inputs, **r.draws}.items()}
-    s = throw(
-        r.speed_kmh[i] / 3.6,
+def _throw_at(r, i, v):
+    args = {k: (x[i] if np.ndim(x) else x) for k, x in {**r.fixed_inputs, **r.draws}.items()}
+    return throw(
+        v,
         args["vehicle_mass"],
         args["pedestrian_mass"],
         args["impact_angle"],
@@ -60,8 +66,29 @@ def test_solution_reproduces_the_throw_distance():
         args["ground_drag"],
         args["launch_height"],
         args["vehicle_decel"],
+        contact_distance=args.get("contact_distance", 0.0),
+        contact_decel=args.get("contact_decel"),
+        road_grade=args.get("road_grade", 0.0),
     )
-    assert float(s.throw_distance) == pytest.approx(18.76, abs=1e-6)
+
+
+def test_solution_reproduces_the_throw_distance():
+    """Every accepted sample, to the tolerance the root finder stops at.
+
+    The solver stops within ``XATOL + XRTOL v`` of the root in speed, so the throw distance
+    is within ``|ds_p/dv|`` times that (``ds_p/dv`` by central differences, 1e-4 m/s).
+    """
+    r = reconstruct(18.76, **RANGES, samples=400, seed=3)
+    idx = np.flatnonzero(r.valid)
+    assert idx.size > 200
+    for i in idx:
+        v = r.speed_kmh[i] / 3.6
+        s = float(_throw_at(r, i, v).throw_distance)
+        slope = (
+            float(_throw_at(r, i, v + 1e-4).throw_distance)
+            - float(_throw_at(r, i, v - 1e-4).throw_distance)
+        ) / 2e-4
+        assert abs(s - 18.76) <= abs(slope) * (XATOL + XRTOL * v) * (1 + 1e-6) + 1e-12, i
 
 
 def test_ranges_contain_50_kmh_and_seed_reproduces():
@@ -74,18 +101,177 @@ def test_ranges_contain_50_kmh_and_seed_reproduces():
 
 
 def test_samples_without_solution_are_counted_with_reasons():
-    # Contact distance larger than the throw distance: no speed can give it.
+    # Contact distance larger than the throw distance, no braking during contact: every
+    # speed throws the pedestrian past 2 m, so no speed can give it.
     r = reconstruct(
-        2.0, **dict(APPENDIX_B, contact_distance=uniform(0.0, 4.0)), samples=1000, seed=0
+        2.0,
+        **dict(APPENDIX_B, contact_distance=uniform(0.0, 4.0)),
+        contact_decel=0.0,
+        samples=1000,
+        seed=0,
     )
     assert 0 < r.samples_without_solution < 1000
+    assert set(r.reasons) == {REASON_BRACKET}
     assert sum(r.reasons.values()) == r.samples_without_solution
     assert int(np.isnan(r.speed_kmh).sum()) == r.samples_without_solution
+    assert np.all(r.draws["contact_distance"][~r.valid] > 2.0 - 0.5)
     # An impulse ratio that would create energy at a vertical front is refused per sample.
     e = reconstruct(
-        18.76, **dict(APPENDIX_B, impulse_ratio=uniform(0.0, 2.0)), samples=1000, seed=0
+        18.76,
+        **dict(APPENDIX_B, impulse_ratio=uniform(0.0, 2.0)),
+        allow_sliding_reversal=True,
+        samples=1000,
+        seed=0,
     )
     assert any("create energy" in k for k in e.reasons)
+
+
+def test_throw_beyond_reach_is_counted_not_dropped():
+    """Distances no speed up to 252 km/h reaches: each counted under its reason."""
+    r = reconstruct(
+        uniform(18.0, 800.0), **APPENDIX_B, allow_sliding_reversal=True, samples=2000, seed=5
+    )
+    far = r.draws["throw_distance"] > 467.0  # 70 m/s throws Appendix B's child 466.9 m
+    assert r.reasons[REASON_BRACKET] == int((~r.valid).sum()) > 0
+    assert np.all(~r.valid[far]) and sum(r.reasons.values()) == r.samples_without_solution
+
+
+NOTEBOOK_05 = dict(RANGES, ground_drag=uniform(0.40, 0.75))
+
+
+def test_samples_above_the_critical_ratio_are_rejected_and_counted():
+    """Notebook 05's ranges: about a third of the samples have μ > μ_c; they are rejected."""
+    kept = reconstruct(18.76, **NOTEBOOK_05, samples=20_000, seed=1)
+    loose = reconstruct(18.76, **NOTEBOOK_05, samples=20_000, seed=1, allow_sliding_reversal=True)
+    n_rev = kept.reasons[REASON_REVERSAL]
+    assert 0.25 < n_rev / 20_000 < 0.40
+    assert REASON_REVERSAL not in loose.reasons and loose.samples_without_solution == 0
+    assert kept.samples_without_solution == n_rev
+    # every accepted sample has μ <= μ_c (Appendix B: no braking during contact, x_L = 0)
+    ok = kept.valid
+    mu_c = critical_impulse_ratio(
+        kept.speed_kmh[ok] / 3.6,
+        2350.0,
+        kept.draws["impact_angle"][ok],
+        kept.draws["restitution"][ok],
+    )
+    assert np.all(kept.draws["impulse_ratio"][ok] <= mu_c * (1 + 1e-12))
+    # the rejected ones are exactly those the loose run solves with μ > μ_c
+    rej = ~ok
+    mu_c_rej = critical_impulse_ratio(
+        loose.speed_kmh[rej] / 3.6,
+        2350.0,
+        loose.draws["impact_angle"][rej],
+        loose.draws["restitution"][rej],
+    )
+    assert np.all(loose.draws["impulse_ratio"][rej] > mu_c_rej)
+    assert kept.percentiles[50] != loose.percentiles[50]  # the result moves
+    assert any("rejected" in w for w in kept.warnings)
+    # rejected samples had launched the child downwards, or nearly
+    assert np.nanmax(np.degrees(kept.launch_angle)) <= 10.0
+
+
+def test_percentiles_are_those_of_the_accepted_samples():
+    r = reconstruct(18.76, **RANGES, samples=5000, seed=2)
+    v = r.speed_kmh[r.valid]
+    for q in (5, 50, 95):
+        assert r.percentiles[q] == np.percentile(v, q)
+    assert r.as_dict()["interval_meaning"] == INTERVAL_MEANING
+    assert "not a confidence interval" in INTERVAL_MEANING
+
+
+def test_default_seed_is_zero():
+    a = reconstruct(18.76, **RANGES, samples=500)
+    b = reconstruct(18.76, **RANGES, samples=500, seed=0)
+    assert a.seed == 0 and np.array_equal(a.speed_kmh, b.speed_kmh, equal_nan=True)
+
+
+def test_percentile_standard_errors_match_replicates():
+    """The order-statistic SE against the spread of the percentile over 40 seeds."""
+    reps = [reconstruct(18.76, **RANGES, samples=2000, seed=s) for s in range(40)]
+    for q in (5, 50, 95):
+        spread = np.std([r.percentiles[q] for r in reps], ddof=1)
+        se = np.median([r.percentile_se[q] for r in reps])
+        assert 0.6 < se / spread < 1.6, (q, se, spread)
+    d = reps[0].as_dict()
+    for key in ("speed_kmh_p05_se", "speed_kmh_p50_se", "speed_kmh_p95_se"):
+        assert d[key] > 0
+    assert np.isnan(percentile_standard_error(np.array([1.0]), 50))
+
+
+@pytest.mark.parametrize(
+    "extra",
+    [
+        {},
+        {"throw_distance": normal(18.76, 0.3)},
+        {"allow_sliding_reversal": True},
+    ],
+)
+def test_bounds_contain_every_sample(extra):
+    kw = dict(RANGES)
+    s_p = extra.pop("throw_distance", 18.76) if "throw_distance" in extra else 18.76
+    r = reconstruct(s_p, **kw, **extra, samples=20_000, seed=4)
+    b = speed_bounds(r)
+    v = r.speed_kmh[r.valid]
+    tol = (XATOL + XRTOL * v.max() / 3.6) * 3.6  # the root finder's, in km/h
+    assert b.speed_kmh_min - tol <= v.min() and v.max() <= b.speed_kmh_max + tol
+    assert b.converged == (True, True)
+    # The optimiser's answer, not a sample: strictly outside the samples' range here.
+    assert b.speed_kmh_min < v.min() - tol and b.speed_kmh_max > v.max() + tol
+    for at in (b.at_min, b.at_max):
+        for k, x in at.items():
+            lo, hi = b.box[k]
+            assert lo - 1e-12 <= x <= hi + 1e-12
+
+
+def test_bounds_at_their_inputs_reproduce_the_speed():
+    r = reconstruct(18.76, **RANGES, samples=5000, seed=4)
+    b = speed_bounds(r)
+    fixed = {**r.fixed_inputs, **b.at_min}
+    s = throw(
+        b.speed_kmh_min / 3.6,
+        fixed["vehicle_mass"],
+        fixed["pedestrian_mass"],
+        fixed["impact_angle"],
+        fixed["restitution"],
+        fixed["impulse_ratio"],
+        fixed["ground_drag"],
+        fixed["launch_height"],
+        fixed["vehicle_decel"],
+    )
+    assert float(s.throw_distance) == pytest.approx(18.76, abs=1e-9)
+    # Appendix B's monotonic inputs: least speed at most e, least f_p, most h, steepest front
+    assert b.at_min["restitution"] == pytest.approx(0.3)
+    assert b.at_min["ground_drag"] == pytest.approx(0.45)
+
+
+def test_rest_gap_filters_samples():
+    point = reconstruct(18.76, **APPENDIX_B, samples=3, rest_gap=-5.008, rest_gap_tolerance=0.05)
+    assert point.samples_without_solution == 0
+    far = reconstruct(18.76, **APPENDIX_B, samples=3, rest_gap=0.0, rest_gap_tolerance=0.5)
+    assert far.samples_without_solution == 3 and any("rest gap" in k for k in far.reasons)
+
+
+def test_road_grade_and_contact_decel_reach_the_model():
+    for kw in ({"road_grade": np.radians(4.0)}, {"contact_decel": 0.0}):
+        suv = dict(
+            vehicle_mass=1700.0,
+            pedestrian_mass=75.7,
+            impact_angle=np.radians(76.6),
+            restitution=1.0,
+            impulse_ratio=1.673,
+            ground_drag=0.491,
+            launch_height=0.959,
+            vehicle_decel=0.8,
+            contact_distance=1.11,
+        )
+        r = reconstruct(12.4, **suv, **kw, samples=2)
+        base = reconstruct(12.4, **suv, samples=2)
+        assert r.percentiles[50] != pytest.approx(base.percentiles[50], abs=0.05)
+        s = throw(
+            r.speed_kmh[0] / 3.6, *[suv[k] for k in list(suv)[:-1]], contact_distance=1.11, **kw
+        )
+        assert float(s.throw_distance) == pytest.approx(12.4, abs=1e-4)
 
 
 def test_launch_angle_sets_the_impulse_ratio():
@@ -118,12 +304,23 @@ def test_vehicle_rest_position_filters_samples():
     assert np.ptp(kept.speed_kmh[kept.valid]) < np.ptp(free.speed_kmh[free.valid])
 
 
+def test_vehicle_travel_of_appendix_b_keeps_its_own_sample():
+    """Appendix B's own vehicle travel (13.76 m) must keep the point sample."""
+    r = reconstruct(
+        18.76, **APPENDIX_B, samples=3, vehicle_travel=13.76, vehicle_travel_tolerance=0.05
+    )
+    assert r.samples_without_solution == 0
+
+
 def test_distributions_and_truncation():
     rng = np.random.default_rng(0)
     x = normal(0.05, 0.1).sample(rng, 10_000, "restitution")
     assert x.min() >= 0.0 and x.max() <= 1.0
     g = normal(0.5, 0.5).sample(rng, 10_000, "ground_drag")
     assert g.min() > 0.0
+    n = normal(0.6, 0.05).sample(rng, 100_000, "ground_drag")
+    assert 0.45 <= n.min() and n.max() <= 0.75  # truncated at mean ± 3 sd
+    assert normal(0.6, 0.05).box("ground_drag") == pytest.approx((0.45, 0.75))
     t = triangular(0.1, 0.2, 0.4).sample(rng, 10_000, "restitution")
     assert 0.1 <= t.min() and t.max() <= 0.4
     assert parse_distribution("0.3") == Distribution("fixed", (0.3,))
@@ -163,17 +360,55 @@ def test_sensitivity_ranks_the_inputs():
 
 def test_type_i_formulas_reported():
     r = reconstruct(18.76, **APPENDIX_B, samples=5)
-    v_min, v_max = searle_speed_limits(18.76, 0.6)
+    v_min, v_max = searle_speed_limits(18.76, 0.6, launch_height=0.666)
     assert r.formulas["searle_min_kmh"] == pytest.approx(float(v_min) * 3.6)
     assert r.formulas["searle_max_kmh"] == pytest.approx(float(v_max) * 3.6)
+    assert "projection (launch) speed" in r.formulas["searle_is"]
     assert r.formulas["toor_araszewski_kmh"] == pytest.approx(50.0, abs=0.05)
+    assert "projection unknown" in r.formulas["toor_araszewski_applies"]
     assert v_min < v_max
 
 
-def test_searle_formulas():
-    v_min, v_max = searle_speed_limits(20.0, 0.7, 9.81)
-    assert float(v_max) == pytest.approx(np.sqrt(2 * 0.7 * 9.81 * 20.0))
-    assert float(v_min) == pytest.approx(np.sqrt(2 * 0.7 * 9.81 * 20.0 / (1 + 0.49)))
+def test_forward_case_gets_toor_and_the_impact_equivalent():
+    r = reconstruct(18.76, **APPENDIX_B, samples=5, bonnet_edge_height=1.021)
+    assert r.projection.kind == "forward"
+    f = r.formulas
+    assert f["toor_araszewski_applies"] == "forward projection"
+    lo, hi = f["searle_impact_kmh"]
+    k = (2350.0 + 23.0) / (1.069 * 2350.0)  # (m_c + m_p) / ((1 + e) m_c)
+    assert lo == pytest.approx(f["searle_min_kmh"] * k) and hi == pytest.approx(
+        f["searle_max_kmh"] * k
+    )
+    # A vertical front with μ = 0 launches horizontally: the model is Searle at θ = 0, so
+    # its speed is Searle's maximum, as impact speed, to the root finder's tolerance.
+    assert hi == pytest.approx(r.percentiles[50], abs=(XATOL + XRTOL * 14.0) * 3.6)
+    assert lo < hi
+
+
+def test_wrap_case_is_flagged_and_gets_no_forward_formula():
+    """SUV / 50th male / 12.4 m (Table 1), with a 'plausible' restitution range."""
+    r = reconstruct(
+        12.4,
+        vehicle_mass=1700.0,
+        pedestrian_mass=75.7,
+        impact_angle=np.radians(76.6),
+        restitution=uniform(0.2, 0.6),
+        impulse_ratio=uniform(0.0, 2.0),
+        ground_drag=0.491,
+        launch_height=0.959,
+        vehicle_decel=0.8,
+        contact_distance=1.11,
+        bonnet_edge_height=0.965,
+        samples=5000,
+    )
+    assert r.projection.kind == "wrap"
+    assert r.formulas["toor_araszewski_kmh"] is None
+    assert "not applicable" in r.formulas["toor_araszewski_applies"]
+    assert r.formulas["searle_impact_kmh"] is None
+    assert any("effective values" in w for w in r.warnings)
+    implied = [w for w in r.warnings if "imply launch angles" in w]
+    assert implied and r.as_dict()["launch_angle_deg_accepted"]["max"] > 40.0
+    assert r.percentiles[5] > 45.0  # biased high against MADYMO's 40 km/h, hence the warnings
 
 
 SPEED = ["speed", "--vehicle", "OneBox", "--pedestrian", "child6", "--throw-distance", "18.76"]
