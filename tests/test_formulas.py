@@ -4,7 +4,15 @@ import numpy as np
 import pytest
 
 from pedthrow.data import read_csv
-from pedthrow.formulas import TOOR_A, TOOR_B, toor_araszewski_distance, toor_araszewski_speed
+from pedthrow.formulas import (
+    SEARLE_IS,
+    TOOR_A,
+    TOOR_B,
+    forward_impact_speed,
+    searle_speed_limits,
+    toor_araszewski_distance,
+    toor_araszewski_speed,
+)
 from pedthrow.paths import PUBLISHED
 
 
@@ -31,3 +39,53 @@ def test_bad_input(bad):
         toor_araszewski_speed(bad)
     with pytest.raises(ValueError, match="vehicle_speed"):
         toor_araszewski_distance(bad)
+
+
+# --- Searle's bounds (Searle & Searle 1983), with the launch height ----------------------
+
+
+def _distance(v, theta, mu, h, g=9.81, sliding=False):
+    """Flight from height h at (v, θ), ground impulse μ v_y, slide at μ g: by hand.
+    ``sliding=True`` returns the speed left after the ground impact instead."""
+    vx, vy = v * np.cos(theta), v * np.sin(theta)
+    v_y = np.sqrt(vy**2 + 2 * g * h)
+    t_f = (vy + v_y) / g
+    v_g = vx - mu * v_y
+    if sliding:
+        return v_g
+    return vx * t_f + max(v_g, 0.0) ** 2 / (2 * mu * g)
+
+
+@pytest.mark.parametrize(("s", "mu", "h"), [(18.76, 0.6, 0.666), (12.4 - 1.11, 0.491, 0.959)])
+def test_searle_bounds_are_the_least_and_horizontal_launch_speeds(s, mu, h):
+    from scipy.optimize import brentq
+
+    v_min, v_max = (float(x) for x in searle_speed_limits(s, mu, 9.81, h))
+    # Each bound throws exactly s: v_min at tan θ = μ, v_max horizontally.
+    assert _distance(v_min, np.arctan(mu), mu, h) == pytest.approx(s, rel=1e-12)
+    assert _distance(v_max, 0.0, mu, h) == pytest.approx(s, rel=1e-12)
+    # Over launch angles from 0 to 1.5 atan μ the speed that throws s lies between them.
+    for theta in np.linspace(0.0, 1.5 * np.arctan(mu), 21):
+        v = brentq(lambda x, t=theta: _distance(x, t, mu, h) - s, 1.0, 100.0, xtol=1e-13)
+        assert _distance(v, theta, mu, h, sliding=True) > 0  # Searle's regime: it slides
+        assert v_min * (1 - 1e-10) <= v <= v_max * (1 + 1e-10)
+    # Without H the old formula is 1-3 % high here.
+    assert 1.005 < float(searle_speed_limits(s, mu, 9.81)[1]) / v_max < 1.03
+
+
+def test_searle_labels_and_bad_input():
+    assert "pedestrian's projection" in SEARLE_IS and "not the vehicle" in SEARLE_IS
+    with pytest.raises(ValueError, match="throw_distance"):
+        searle_speed_limits(0.2, 0.6, 9.81, 0.666)  # shorter than μ H
+    with pytest.raises(ValueError, match="launch_height"):
+        searle_speed_limits(10.0, 0.6, 9.81, -1.0)
+
+
+def test_forward_impact_speed_inverts_the_impact():
+    from pedthrow.impact import impact
+
+    r = impact(13.89, 2350.0, 23.0, 0.0, 0.069, 0.0)
+    v_c = forward_impact_speed(float(r.launch_speed), 2350.0, 23.0, 0.069)
+    assert float(v_c) == pytest.approx(13.89, rel=1e-14)
+    with pytest.raises(ValueError, match="restitution"):
+        forward_impact_speed(10.0, 2350.0, 23.0, 1.5)

@@ -484,3 +484,104 @@ def test_speed_cli_bad_input(capsys, extra, message):
     )
     err = capsys.readouterr().err
     assert code == 2 and message in err and err.count("\n") == 1, err
+
+
+def test_speed_cli_json_names_its_interval_bounds_projection_and_sources(capsys):
+    code = main(
+        [
+            *SPEED,
+            "--restitution",
+            "0:0.3",
+            "--ground-drag",
+            "0.40:0.75",
+            "--bonnet-angle",
+            "0:10",
+            "--impulse-ratio",
+            "0:0.1",
+            "--samples",
+            "4000",
+            "--bounds",
+            "--json",
+        ]
+    )
+    captured = capsys.readouterr()
+    out = json.loads(captured.out)
+    assert code == 0
+    assert out["interval_meaning"] == INTERVAL_MEANING
+    for key in ("speed_kmh_p05_se", "speed_kmh_p50_se", "speed_kmh_p95_se"):
+        assert 0 < out[key] < 1.0
+    assert out["projection"] == "forward"
+    assert out["speed_kmh_min"] < out["speed_kmh_p05"] < out["speed_kmh_p95"] < out["speed_kmh_max"]
+    assert set(out["at_min"]) == {"restitution", "ground_drag", "impact_angle", "impulse_ratio"}
+    assert out["input_sources"]["vehicle_mass"] == "preset OneBox (Appendix B)"
+    assert out["input_sources"]["restitution"] == "user"
+    assert out["formulas"]["toor_araszewski_applies"] == "forward projection"
+    assert REASON_REVERSAL in out["reasons_without_solution"]
+    assert "fender vault" in out["not_covered"]
+    assert "pedthrow: warning:" in captured.err
+
+
+def test_speed_cli_wrap_case_warns_and_drops_toor(capsys):
+    code = main(
+        [
+            "speed",
+            "--vehicle",
+            "SUV",
+            "--pedestrian",
+            "male50",
+            "--throw-distance",
+            "12.4",
+            "--restitution",
+            "0.2:0.6",
+            "--launch-angle",
+            "15:20",
+            "--ground-drag",
+            "0.491",
+            "--samples",
+            "2000",
+        ]
+    )
+    captured = capsys.readouterr()
+    assert code == 0
+    assert "projection: wrap" in captured.out
+    assert "Toor-Araszewski not applicable" in captured.out
+    assert "effective values" in captured.err and "imply launch angles" in captured.err
+    assert "from preset SUV (Appendix A, Table 1)" in captured.err
+
+
+def test_speed_cli_bonnet_angle_from_horizontal(capsys):
+    base = [*SPEED, "--restitution", "0.069", "--ground-drag", "0.6", "--impulse-ratio", "0"]
+    base += ["--samples", "2", "--json"]
+    main([*base, "--bonnet-angle-from-horizontal", "90"])
+    a = json.loads(capsys.readouterr().out)
+    main([*base, "--bonnet-angle", "0"])
+    b = json.loads(capsys.readouterr().out)
+    assert a["speed_kmh_p50"] == b["speed_kmh_p50"]
+    assert a["input_sources"]["bonnet_angle"] == "user (--bonnet-angle-from-horizontal)"
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        (["--road-grade", "45"], "--road-grade=45 is outside the allowed range [-30, 30] deg"),
+        (
+            ["--bonnet-angle", "10", "--bonnet-angle-from-horizontal", "80"],
+            "not both",
+        ),
+        (["--contact-decel", "-1"], "--contact-decel=-1 is outside"),
+    ],
+)
+def test_speed_cli_scene_bad_input(capsys, extra, message):
+    code = main(
+        [*SPEED, "--restitution", "0.1", "--impulse-ratio", "0", "--ground-drag", "0.6", *extra]
+    )
+    err = capsys.readouterr().err
+    assert code == 2 and message in err and err.count("\n") == 1, err
+
+
+def test_help_states_what_the_model_does_not_cover(capsys):
+    with pytest.raises(SystemExit):
+        main(["speed", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    for word in ("fender vault", "roof vault", "somersault", "carry", "not a confidence interval"):
+        assert word in text
