@@ -1,4 +1,4 @@
-"""Command line: ``pedthrow case | fit | speed | toor`` (also ``python -m pedthrow``).
+"""Command line: ``pedthrow case | fit | speed | toor | report`` (also ``python -m pedthrow``).
 
 One module per command, each with ``register(subparsers)`` and ``run(args)``; what they
 share (case options, presets, the one-line error) is in :mod:`pedthrow.cli.common`.
@@ -14,13 +14,13 @@ from collections.abc import Sequence
 from .. import __version__
 from .._validate import ParameterError
 from ..data import PresetError
-from . import case, fit, speed, toor
+from . import case, fit, report, speed, toor
 from .common import Parser, UsageError, one_line
 
 __all__ = ["build_parser", "main"]
 
 # Each command module, in the order ``pedthrow --help`` lists them.
-COMMANDS = (case, fit, speed, toor)
+COMMANDS = (case, fit, speed, toor, report)
 
 
 def build_parser() -> Parser:

@@ -1,0 +1,86 @@
+"""``pedthrow report CASE.toml``: a case report (one self-contained HTML file and a PDF).
+
+The case file holds a title and the options of ``pedthrow speed`` under ``[speed]`` (names
+without the leading dashes; ``true`` for a flag). The report always includes the bounds.
+Example files: ``examples/*.toml``.
+"""
+
+from __future__ import annotations
+
+import tomllib
+from pathlib import Path
+
+from .common import UsageError
+
+DEFAULT_OUT = "build/case-reports"
+
+
+def register(sub) -> None:
+    p = sub.add_parser(
+        "report",
+        help="case report from a case file: one self-contained HTML file and a PDF",
+        description=__doc__.splitlines()[0],
+    )
+    p.add_argument("case", type=Path, metavar="CASE.toml", help="case file (see examples/)")
+    p.add_argument(
+        "--out",
+        type=Path,
+        default=None,
+        metavar="DIR",
+        help=f"output folder (default {DEFAULT_OUT}/ under the project root)",
+    )
+    p.set_defaults(func=run)
+
+
+def speed_argv(case: dict, source: str) -> list[str]:
+    """The ``pedthrow speed`` arguments of a case file's ``[speed]`` table."""
+    table = case.get("speed")
+    if not isinstance(table, dict) or not table:
+        raise UsageError(f"pedthrow: error: {source}: no [speed] table of options")
+    argv = ["speed"]
+    for key, value in table.items():
+        opt = "--" + str(key).replace("_", "-")
+        if value is True:
+            argv.append(opt)
+        elif value is False:
+            continue
+        elif isinstance(value, int | float | str):
+            argv += [opt, str(value)]
+        else:
+            raise UsageError(f"pedthrow: error: {source}: [speed] {key} must be a number or text")
+    if "--bounds" not in argv:
+        argv.append("--bounds")
+    return argv
+
+
+def run(args) -> int:
+    from ..casereport import write_case_report
+    from ..paths import ROOT
+    from . import build_parser
+    from .speed import analyse
+
+    try:
+        case = tomllib.loads(args.case.read_text(encoding="utf-8"))
+    except OSError as exc:
+        raise UsageError(f"pedthrow: error: cannot read {args.case}: {exc.strerror}") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise UsageError(f"pedthrow: error: {args.case}: {exc}") from None
+    argv = speed_argv(case, str(args.case))
+    speed_args = build_parser().parse_args(argv)
+    analysis = analyse(speed_args)
+    if not analysis["result"].valid.any():
+        raise UsageError(f"pedthrow: error: {args.case}: no sample has an admissible solution")
+    out = args.out if args.out is not None else ROOT / DEFAULT_OUT
+    command = f"pedthrow report {args.case.as_posix()}"
+    if args.out is not None:
+        command += f" --out {args.out.as_posix()}"
+    html_path, pdf_path = write_case_report(
+        analysis,
+        out,
+        name=args.case.stem,
+        title=str(case.get("title", args.case.stem)),
+        command=command,
+    )
+    print(f"wrote {html_path}")
+    print(f"wrote {pdf_path}")
+    return 0
