@@ -268,6 +268,16 @@ def _png(fig) -> bytes:
     return buf.getvalue()
 
 
+def _table_html(table: list[tuple]) -> list[str]:
+    """A block of row tuples as an HTML table (the first row is the header)."""
+    if not table:
+        return []
+    head, *body = table
+    out = ["<table>", "<tr>" + "".join(f"<th>{html.escape(c)}</th>" for c in head) + "</tr>"]
+    out += ["<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in row) + "</tr>" for row in body]
+    return [*out, "</table>"]
+
+
 def _html(sections, figs) -> str:
     parts = [
         "<!DOCTYPE html>",
@@ -289,28 +299,17 @@ def _html(sections, figs) -> str:
             continue
         table: list[tuple] = []
 
-        def flush():
-            if table:
-                parts.append("<table>")
-                head, *body = table
-                parts.append("<tr>" + "".join(f"<th>{html.escape(c)}</th>" for c in head) + "</tr>")
-                for row in body:
-                    parts.append(
-                        "<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in row) + "</tr>"
-                    )
-                parts.append("</table>")
-                table.clear()
-
         for row in rows:
             if isinstance(row, tuple):
                 table.append(row)
             else:
-                flush()
+                parts.extend(_table_html(table))
+                table = []
                 text = html.escape(row)
                 if row.startswith("Reproduce: "):
                     text = "Reproduce: <code>" + html.escape(row[len("Reproduce: ") :]) + "</code>"
                 parts.append(f"<p>{text}</p>")
-        flush()
+        parts.extend(_table_html(table))
     parts.append("<h2>Figures</h2>")
     for caption, png in figs:
         data = base64.b64encode(png).decode("ascii")

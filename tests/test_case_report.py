@@ -1,0 +1,110 @@
+"""pedthrow report CASE.toml: a self-contained HTML file and a PDF, byte-identical on rerun,
+that open in Chromium (issue 9, item 10)."""
+
+import re
+import shutil
+import tomllib
+from html.parser import HTMLParser
+from pathlib import Path
+
+import pytest
+
+from pedthrow.cli import build_parser, main
+from pedthrow.cli.report import speed_argv
+from pedthrow.paths import ROOT
+
+EXAMPLES = sorted((ROOT / "examples").glob("*.toml"))
+CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
+
+
+class Assets(HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.refs = []
+
+    def handle_starttag(self, tag, attrs):
+        for k, v in attrs:
+            if k in ("src", "href"):
+                self.refs.append(v)
+
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("case")
+    case = tmp / "child.toml"
+    text = (ROOT / "examples" / "onebox_child_appendix_b.toml").read_text(encoding="utf-8")
+    case.write_text(re.sub(r"samples = \d+", "samples = 5000", text), encoding="utf-8")
+    out = tmp / "out"
+    assert main(["report", str(case), "--out", str(out)]) == 0
+    first = {p.name: p.read_bytes() for p in out.iterdir()}
+    assert main(["report", str(case), "--out", str(out)]) == 0
+    second = {p.name: p.read_bytes() for p in out.iterdir()}
+    return out, first, second
+
+
+def test_examples_are_valid_speed_cases():
+    assert {p.stem for p in EXAMPLES} >= {
+        "onebox_child_appendix_b",
+        "suv_male50_table1",
+        "adult_wrap_average_vehicle",
+    }
+    for path in EXAMPLES:
+        argv = speed_argv(tomllib.loads(path.read_text(encoding="utf-8")), path.name)
+        args = build_parser().parse_args(argv)
+        assert args.bounds and args.command == "speed"
+
+
+def test_report_files_are_self_contained_and_reproducible(report):
+    _, first, second = report
+    assert set(first) == {"child.html", "child.pdf"}
+    assert first == second  # byte-identical rerun
+    html = first["child.html"].decode("utf-8")
+    parser = Assets()
+    parser.feed(html)
+    assert parser.refs and all(r.startswith("data:image/png;base64,") for r in parser.refs)
+    assert "<script" not in html
+    for needle in (
+        "Inputs and their sources",
+        "preset OneBox (Appendix B)",
+        "Projection: forward",
+        "not a confidence interval",
+        "Monte Carlo SE",
+        "Bounds over the input box",
+        "Toor-Araszewski",
+        "projection (launch) speed",
+        "Sensitivity",
+        "Trajectory of the accepted sample nearest the median",
+        "Warnings",
+        "fender vault",
+        "seed 1",
+        "pedthrow report",
+    ):
+        assert needle in html, needle
+    pdf = first["child.pdf"]
+    assert pdf.startswith(b"%PDF") and b"CreationDate" not in pdf
+
+
+def test_bad_case_file_is_one_line(tmp_path, capsys):
+    bad = tmp_path / "bad.toml"
+    bad.write_text('title = "x"\n', encoding="utf-8")
+    assert main(["report", str(bad)]) == 2
+    err = capsys.readouterr().err
+    assert "no [speed] table" in err and err.count("\n") == 1
+    assert main(["report", str(tmp_path / "missing.toml")]) == 2
+    assert capsys.readouterr().err.count("\n") == 1
+
+
+@pytest.mark.skipif(not Path(CHROMIUM).exists(), reason="Debian chromium is not installed")
+def test_report_opens_in_chromium(report):
+    from playwright.sync_api import sync_playwright
+
+    out, _, _ = report
+    with sync_playwright() as pw:
+        browser = pw.chromium.launch(executable_path=CHROMIUM, args=["--no-sandbox"])
+        page = browser.new_page()
+        page.goto((out / "child.html").as_uri())
+        assert "OneBox" in page.title()
+        widths = page.eval_on_selector_all("img", "els => els.map(e => e.naturalWidth)")
+        assert len(widths) == 3 and all(w > 100 for w in widths)
+        assert page.locator("h2", has_text="Warnings").count() == 1
+        browser.close()
