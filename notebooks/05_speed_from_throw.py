@@ -12,7 +12,7 @@
 # ---
 
 # %% [markdown]
-# # 05 · Impact speed from a measured throw distance, with an honest uncertainty range
+# # 05 · Impact speed from a measured throw distance: admissible samples, percentiles, bounds
 #
 # **Paper section.** Brach (EVU 2016), *Introduction*: "reconstruction uncertainty is a matter
 # of how closely the model's parameters match the specific accident being reconstructed". This
@@ -23,15 +23,20 @@
 #
 # **Model.** The enhanced Han–Brach model solved for the impact speed
 # (`pedthrow.reconstruct.reconstruct`): every input may be a fixed value or a range; a seeded
-# Monte Carlo draws the inputs and solves every sample at once; samples with no physical
-# solution are counted by reason. The Type I formulas (Toor–Araszewski Eq 8; Searle's minimum and
-# maximum speeds) are shown on the same axis. The ranges below are this notebook's
-# illustration, not the paper's: a reconstructionist replaces them with what fits the accident.
+# Monte Carlo draws the inputs and solves every sample at once. Samples with no admissible
+# solution are counted by reason; by default that includes every sample whose impulse ratio μ
+# exceeds the critical ratio μ_c (tangential sliding would reverse; the paper's own regime is
+# μ ≤ μ_c). The 5th–95th percentiles are the stated input ranges propagated through the model
+# (inputs independent, model assumed exact), **not a confidence interval**; the deterministic
+# bounds over the input box come from constrained optimisation
+# (`pedthrow.reconstruct.speed_bounds`). Searle's formula bounds the child's *projection* speed;
+# for this forward projection it converts to an impact speed. The model covers wrap and forward
+# projection only (not fender vault, roof vault, somersault or carry).
 #
 # **Produces.** `figures/ext_speed_from_throw.{png,pdf,csv}` (speed histogram with the
-# percentile band and the Type I marks) and `figures/ext_speed_sensitivity.{png,pdf,csv}`
-# (tornado chart); the checks table `figures/checks/05_speed_from_throw.csv`. Runs in a few
-# seconds.
+# percentile band, the bounds and the Type I marks) and
+# `figures/ext_speed_sensitivity.{png,pdf,csv}` (tornado chart); the checks table
+# `figures/checks/05_speed_from_throw.csv`. Runs in a few seconds.
 
 # %% tags=["parameters"]
 vehicle: str = "OneBox"  # vehicle preset from data/vehicles.csv
@@ -39,9 +44,10 @@ pedestrian: str = "child6"  # pedestrian preset from data/pedestrians.csv
 throw_distance_m: str = "18.76"  # measured throw distance, m (or a range, e.g. normal:18.76:0.2)
 restitution: str = "0:0.3"  # e: V, LOW:HIGH, tri:LOW:MODE:HIGH or normal:MEAN:SD
 impulse_ratio: str = "0:0.1"  # mu (f_pc)
-ground_drag: str = "0.45:0.75"  # f_p, pedestrian-ground drag
+ground_drag: str = "0.40:0.75"  # f_p, pedestrian-ground drag
 grille_angle_deg: str = "0:10"  # launch-surface slope from vertical, deg
 launch_height_m: str = "0.6:0.7"  # launch height h, m
+allow_sliding_reversal: bool = False  # keep samples with mu above the critical ratio mu_c
 samples: int = 200000  # Monte Carlo samples
 seed: int = 1  # seed of the random generator
 assert_against_paper: bool = True  # stop if a check against the paper changes (False: explore)
@@ -54,7 +60,15 @@ import pandas as pd
 from IPython.display import Markdown, display
 
 from pedthrow import checks, data, plotting
-from pedthrow.reconstruct import parse_distribution, reconstruct, sensitivity
+from pedthrow.reconstruct import (
+    INTERVAL_MEANING,
+    REASON_REVERSAL,
+    XATOL,
+    parse_distribution,
+    reconstruct,
+    sensitivity,
+    speed_bounds,
+)
 
 veh, ped = data.vehicle(vehicle), data.pedestrian(pedestrian)
 out_dir = plotting.figures_dir(figures_dir)
@@ -70,87 +84,217 @@ inputs = dict(
     contact_distance=veh.get("contact_distance_m"),
 )
 measured = parse_distribution(throw_distance_m)
-result = reconstruct(measured, **inputs, samples=samples, seed=seed, progress=False)
-p = result.percentiles
+result = reconstruct(
+    measured,
+    **inputs,
+    allow_sliding_reversal=allow_sliding_reversal,
+    bonnet_edge_height=veh.get("ble_height_m"),
+    samples=samples,
+    seed=seed,
+    progress=False,
+)
+bounds = speed_bounds(result)
+p, se = result.percentiles, result.percentile_se
 display(
     Markdown(
-        f"**Impact speed: {p[50]:.1f} km/h (median), {p[5]:.1f} to {p[95]:.1f} km/h (5th to 95th "
-        f"percentile)** from {result.samples} samples, seed {result.seed}; "
-        f"{result.samples_without_solution} without a physical solution"
-        + (
-            ""
-            if not result.reasons
-            else ": " + "; ".join(f"{n} {k}" for k, n in result.reasons.items())
-        )
-        + "."
+        f"**Impact speed: median {p[50]:.1f} km/h, 5th to 95th percentile {p[5]:.1f} to "
+        f"{p[95]:.1f} km/h** (Monte Carlo standard errors {se[5]:.2f}, {se[50]:.2f}, "
+        f"{se[95]:.2f} km/h); **bounds over the input box {bounds.speed_kmh_min:.1f} to "
+        f"{bounds.speed_kmh_max:.1f} km/h**. Projection: {result.projection.kind} "
+        f"({result.projection.reason}). {result.samples} samples, seed {result.seed}.\n\n"
+        f"*What the percentiles mean:* {INTERVAL_MEANING}."
     )
-)
-pd.DataFrame(
-    {"input": list(result.inputs), "as given": [d.describe() for d in result.inputs.values()]}
 )
 
 # %% [markdown]
-# ## The speed distribution, with the Type I formulas on the same axis
+# ## The priors, and where each comes from
+#
+# Each range either cites the paper or is marked illustrative: a reconstructionist replaces
+# the illustrative ones with what the scene and the vehicle say.
+
+# %%
+priors = pd.DataFrame(
+    [
+        ("throw_distance", throw_distance_m, "Appendix B row s_p (18.76 m at 50 km/h)"),
+        (
+            "restitution",
+            restitution,
+            "Brach's e for this pair to match Eq 8: 0.220 to 0.069 (0° grille), 0.175 to 0.008 "
+            "(10°), text of the OneBox section; the upper end 0.3 is an illustrative margin",
+        ),
+        (
+            "impulse_ratio",
+            impulse_ratio,
+            "text: μ 'approximately zero for all results'; the upper end 0.1 is illustrative",
+        ),
+        (
+            "ground_drag",
+            ground_drag,
+            "Brach's fitted mean f_p = 0.42 (text) and the 0.6 used for this pair (text, Appendix "
+            "B); the upper end 0.75 is illustrative",
+        ),
+        (
+            "grille_angle_deg",
+            grille_angle_deg,
+            "text: 0° and 10° 'bracket the vehicle's frontal slope at the contact area'",
+        ),
+        (
+            "launch_height_m",
+            launch_height_m,
+            "around the child's cg 0.666 m (text, Appendix B); the ±5 cm is illustrative",
+        ),
+    ],
+    columns=["input", "range", "source"],
+)
+priors
+
+# %% [markdown]
+# ## Which samples are rejected, and why
+#
+# With these ranges about a third of the samples have μ above the critical ratio
+# μ_c = tan γ / (1 + e) (no braking during contact here): the contact would reverse the
+# tangential sliding, and most of them would launch the child below the horizontal
+# (θ = γ − atan μ < 0 whenever μ > tan γ). Rejecting them moves the result; the run that keeps
+# them is shown for comparison.
+
+# %%
+loose = reconstruct(
+    measured,
+    **inputs,
+    allow_sliding_reversal=True,
+    bonnet_edge_height=veh.get("ble_height_m"),
+    samples=samples,
+    seed=seed,
+    progress=False,
+)
+rejected = pd.DataFrame(
+    {
+        "reason": list(result.reasons) or ["none"],
+        "samples": list(result.reasons.values()) or [0],
+    }
+)
+rejected["share, %"] = (100 * rejected.samples / result.samples).round(1)
+loose_down = float(np.mean(np.degrees(loose.launch_angle[loose.valid]) < 0) * 100)
+display(rejected)
+display(
+    pd.DataFrame(
+        {
+            "run": ["admissible (μ ≤ μ_c), default", "sliding reversal kept"],
+            "p05_kmh": [result.percentiles[5], loose.percentiles[5]],
+            "p50_kmh": [result.percentiles[50], loose.percentiles[50]],
+            "p95_kmh": [result.percentiles[95], loose.percentiles[95]],
+            "accepted": [int(result.valid.sum()), int(loose.valid.sum())],
+        }
+    ).round(2)
+)
+display(
+    Markdown(
+        f"Of the run that keeps them, {loose_down:.1f} % of the samples launch the child "
+        "downwards; the admissible run has none below "
+        f"{np.nanmin(np.degrees(result.launch_angle)):.2f}°."
+    )
+)
+
+# %% [markdown]
+# ## The speed distribution, with the bounds and the Type I formulas on the same axis
 
 # %%
 f = result.formulas
 with plotting.style():
     fig, ax = plt.subplots()
     speeds = result.speed_kmh[result.valid]
-    counts, edges, _ = ax.hist(speeds, bins=80, color="C0", alpha=0.6, label="Type II, Monte Carlo")
+    counts, edges, _ = ax.hist(
+        speeds, bins=80, color="C0", alpha=0.6, label="Type II, accepted samples"
+    )
     ax.axvspan(
         p[5], p[95], color="C0", alpha=0.12, label=f"5th–95th percentile, {p[5]:.1f}–{p[95]:.1f}"
     )
     ax.axvline(p[50], color="C0", lw=2, label=f"median {p[50]:.1f} km/h")
+    ax.axvline(bounds.speed_kmh_min, color="k", lw=1.2)
+    ax.axvline(
+        bounds.speed_kmh_max,
+        color="k",
+        lw=1.2,
+        label=f"bounds {bounds.speed_kmh_min:.1f}–{bounds.speed_kmh_max:.1f}",
+    )
     ax.axvline(
         f["toor_araszewski_kmh"],
         color="k",
         ls="--",
         label=f"Toor–Araszewski {f['toor_araszewski_kmh']:.1f} km/h",
     )
-    ax.axvline(
-        f["searle_min_kmh"], color="C3", ls=":", label=f"Searle min {f['searle_min_kmh']:.1f}"
-    )
-    ax.axvline(
-        f["searle_max_kmh"], color="C3", ls="-.", label=f"Searle max {f['searle_max_kmh']:.1f}"
-    )
+    s_lo, s_hi = f["searle_impact_kmh"]
+    ax.axvline(s_lo, color="C3", ls=":", label=f"Searle as impact speed {s_lo:.1f}–{s_hi:.1f}")
+    ax.axvline(s_hi, color="C3", ls=":")
     ax.set(
         xlabel="impact speed, km/h",
         ylabel="samples",
         title=f"{vehicle}, {pedestrian}: throw distance {measured.describe('m')}",
     )
-    ax.legend(loc="upper right", fontsize=8)
+    ax.legend(loc="upper right", fontsize=7)
+    fig.text(
+        0.01,
+        -0.04,
+        "Ranges: e, μ, f_p and h partly illustrative (see the priors table); "
+        f"{result.samples_without_solution} of {result.samples} samples rejected (μ > μ_c).",
+        fontsize=7,
+    )
     hist = pd.DataFrame({"bin_low_kmh": edges[:-1], "bin_high_kmh": edges[1:], "samples": counts})
     marks = pd.DataFrame(
         {
-            "bin_low_kmh": [np.nan] * 6,
+            "bin_low_kmh": [np.nan] * 8,
             "bin_high_kmh": np.nan,
             "samples": np.nan,
-            "mark": ["p05", "p50", "p95", "toor_araszewski", "searle_min", "searle_max"],
+            "mark": [
+                "p05",
+                "p50",
+                "p95",
+                "bound_min",
+                "bound_max",
+                "toor_araszewski",
+                "searle_impact_min",
+                "searle_impact_max",
+            ],
             "speed_kmh": [
                 p[5],
                 p[50],
                 p[95],
+                bounds.speed_kmh_min,
+                bounds.speed_kmh_max,
                 f["toor_araszewski_kmh"],
-                f["searle_min_kmh"],
-                f["searle_max_kmh"],
+                s_lo,
+                s_hi,
             ],
         }
     )
     plotting.save_figure(fig, "ext_speed_from_throw", pd.concat([hist, marks]), out_dir)
     plt.show()
 lo, hi = f["searle_friction"]
-display(Markdown(f"Searle's friction: {lo:.3f} (minimum speed) to {hi:.3f} (maximum speed)."))
+display(
+    Markdown(
+        f"Searle's projection-speed bounds {f['searle_min_kmh']:.1f} to {f['searle_max_kmh']:.1f} "
+        f"km/h ({f['searle_is']}), with friction {lo:.3f} to {hi:.3f} and launch height "
+        f"{f['searle_launch_height_m'][0]:.3f} to {f['searle_launch_height_m'][1]:.3f} m; as "
+        f"impact speed {s_lo:.1f} to {s_hi:.1f} km/h ({f['searle_impact_note']})."
+    )
+)
 
 # %% [markdown]
-# Searle's bounds use the pedestrian–ground friction's 5th and 95th percentiles (printed below
-# the figure); Toor–Araszewski needs only the distance. Neither says anything about
-# the vehicle's front, the impact, or the child, which is what the Type II interval adds.
-#
+# Toor–Araszewski needs only the distance and applies here because this is a forward
+# projection. Neither formula says anything about the vehicle's front, the impact, or the
+# child, which is what the Type II model adds. The bounds are the least and greatest speed any
+# combination of inputs in the box gives (at the inputs below); every sample lies inside them.
+
+# %%
+pd.DataFrame({"at the minimum": bounds.at_min, "at the maximum": bounds.at_max}).round(4)
+
+# %% [markdown]
 # ## Which input moves the speed most
 #
-# Each bar: the speed with one input at its 5th and 95th percentile and all others at their
-# medians. Spearman's rank correlation over the Monte Carlo samples gives the same order.
+# Each bar: the speed with one input at the 5th and 95th percentile of the accepted samples
+# and all others at their medians. Spearman's rank correlation over the Monte Carlo samples
+# gives the order over the whole admissible region. A missing bar end is inadmissible
+# (μ > μ_c there).
 
 # %%
 sens = sensitivity(result)
@@ -158,8 +302,10 @@ with plotting.style():
     fig, ax = plt.subplots(figsize=(7.0, 3.6))
     mid = p[50]
     for i, r in enumerate(sens.itertuples()):
-        ax.barh(i, r.speed_kmh_at_low - mid, left=mid, color="C1", alpha=0.8)
-        ax.barh(i, r.speed_kmh_at_high - mid, left=mid, color="C0", alpha=0.8)
+        if np.isfinite(r.speed_kmh_at_low):
+            ax.barh(i, r.speed_kmh_at_low - mid, left=mid, color="C1", alpha=0.8)
+        if np.isfinite(r.speed_kmh_at_high):
+            ax.barh(i, r.speed_kmh_at_high - mid, left=mid, color="C0", alpha=0.8)
     ax.set_yticks(
         range(len(sens)),
         [f"{n} (ρ = {r:+.2f})" for n, r in zip(sens.input, sens.spearman, strict=True)],
@@ -168,18 +314,63 @@ with plotting.style():
     ax.axvline(mid, color="k", lw=0.8)
     ax.set(
         xlabel="impact speed, km/h (orange: input at its 5th percentile, blue: at its 95th)",
-        title="Sensitivity of the impact speed",
+        title="Sensitivity of the impact speed (ranges partly illustrative)",
     )
     plotting.save_figure(fig, "ext_speed_sensitivity", sens, out_dir)
     plt.show()
 sens.round(3)
 
 # %% [markdown]
+# ## A wrap case: what the output warns
+#
+# The SUV of Table 1 with the 50th-percentile male, thrown 12.4 m (MADYMO: 40 km/h). The
+# launch surface is the bonnet (γ = 76.6°), so it is a wrap: e and μ are effective values that
+# re-express the launch angle and speed ratio. With a "plausible" restitution 0.2–0.6 and μ
+# 0–2 the interval misses 40 km/h and the accepted samples imply launch angles far from
+# MADYMO's 17.5°; given the measured (multibody) launch angle instead, the model returns the
+# multibody speed.
+
+# %%
+suv, male = data.vehicle("SUV"), data.pedestrian("male50")
+suv_case = dict(
+    vehicle_mass=suv.get("mass_kg"),
+    pedestrian_mass=male.get("mass_kg"),
+    impact_angle=np.radians(suv.get("impact_angle_deg")),
+    ground_drag=0.491,
+    launch_height=male.get("cg_height_m"),
+    vehicle_decel=suv.get("decel_g"),
+    contact_distance=suv.get("contact_distance_m"),
+    bonnet_edge_height=suv.get("ble_height_m"),
+    samples=20000,
+    seed=seed,
+)
+wrap = reconstruct(
+    12.4,
+    restitution=parse_distribution("0.2:0.6"),
+    impulse_ratio=parse_distribution("0:2"),
+    **suv_case,
+)
+measured_angle = reconstruct(
+    12.4, restitution=1.0, impulse_ratio=0.0, launch_angle=np.radians(17.5), **suv_case
+)
+display(
+    Markdown(
+        f"Projection: **{wrap.projection.kind}**. e 0.2–0.6, μ 0–2: {wrap.percentiles[5]:.1f} to "
+        f"{wrap.percentiles[95]:.1f} km/h. With the multibody launch angle 17.5° and e = 1: "
+        f"{measured_angle.percentiles[50]:.1f} km/h. Toor–Araszewski: "
+        f"{wrap.formulas['toor_araszewski_applies']}.\n\n**Warnings:**\n\n"
+        + "\n".join(f"* {w}" for w in wrap.warnings)
+    )
+)
+
+# %% [markdown]
 # ## Checks
 #
 # Run with the paper's own point values (Appendix B: e = 0.069, μ = 0, f_p = 0.60, γ = 0,
 # h = 0.666 m), the reconstruction must return Appendix B's speed, 50 km/h, for its 18.76 m
-# throw; and the ranges above must contain it.
+# throw; the ranges above must contain it; the bounds must contain every sample (to the root
+# finder's tolerance); the samples above μ_c must be rejected and counted; the wrap case must
+# be flagged and get no forward-projection formula.
 
 # %%
 sheet_b = {r["key"]: r["printed"] for r in data.sheet("appendix_b")}
@@ -196,6 +387,7 @@ point = reconstruct(
     samples=1,
     seed=0,
 )
+tol_kmh = XATOL * 3.6
 rows = [
     checks.check_within(
         "Appendix B speed from its throw distance (point values), ±0.1 km/h",
@@ -213,6 +405,26 @@ rows = [
         "every sample without a solution is counted",
         result.samples_without_solution == int(np.isnan(result.speed_kmh).sum())
         and sum(result.reasons.values()) == result.samples_without_solution,
+        "",
+    ),
+    checks.claim(
+        "samples above the critical impulse ratio are rejected and counted",
+        allow_sliding_reversal or result.reasons.get(REASON_REVERSAL, 0) > 0,
+        "",
+    ),
+    checks.claim(
+        "the bounds contain every accepted sample",
+        bool(
+            bounds.speed_kmh_min - tol_kmh <= speeds.min()
+            and speeds.max() <= bounds.speed_kmh_max + tol_kmh
+        ),
+        "",
+    ),
+    checks.claim(
+        "the SUV case is a wrap, warned, without Toor–Araszewski",
+        wrap.projection.kind == "wrap"
+        and wrap.formulas["toor_araszewski_kmh"] is None
+        and any("effective values" in w for w in wrap.warnings),
         "",
     ),
 ]
@@ -236,6 +448,9 @@ else:
 # * Narrow `ground_drag` to `"0.55:0.65"` (a well-characterised road surface): how much does
 #   the interval shrink, and which input now tops the tornado chart?
 # * Give the measurement its own uncertainty, `throw_distance_m = "normal:18.76:0.3"`: does a
-#   ±0.3 m tape measurement matter next to the restitution's range?
+#   ±0.3 m tape measurement matter next to the restitution's range? (A normal input is cut at
+#   mean ± 3 sd, so the bounds stay finite.)
+# * Set `allow_sliding_reversal = True`: the samples above μ_c come back; how far does the
+#   median move, and how many launch the child downwards?
 # * Widen `restitution` to `"0:1"`: a more elastic impact throws the child farther, so the same
-#   18.76 m needs less speed and the interval reaches far lower. Compare it with Searle's bounds.
+#   18.76 m needs less speed and the interval reaches far lower. Compare it with the bounds.
