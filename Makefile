@@ -74,6 +74,12 @@ report: $(STAMP) ## static HTML report of every executed notebook, with an index
 bench: $(STAMP) ## benchmarks: 10^6-sample reconstruction, forward model vs a Python loop, make all vs its floor
 	$(BIN)/python benchmarks/bench.py
 
+.PHONY: mutate
+mutate: $(STAMP) ## mutation testing (mutmut; config in pyproject): impact, throw, fit, reconstruct, formulas; MUTANTS='src.pedthrow.formulas*' for a subset; long, not in make test
+	rm -rf mutants
+	$(BIN)/mutmut run --max-children 2 $(MUTANTS)
+	$(BIN)/mutmut results --all true
+
 lock: ## regenerate requirements.lock from a fresh venv of pyproject.toml's pins (then update environment.yml)
 	rm -rf build/lockenv && $(PYTHON) -m venv build/lockenv
 	build/lockenv/bin/pip install --quiet --upgrade setuptools wheel -e '.[notebooks,multibody,dev]'
