@@ -585,3 +585,50 @@ def test_help_states_what_the_model_does_not_cover(capsys):
     text = " ".join(capsys.readouterr().out.split())
     for word in ("fender vault", "roof vault", "somersault", "carry", "not a confidence interval"):
         assert word in text
+
+
+def test_impulse_ratio_as_a_fraction_of_the_critical_ratio():
+    """μ = k μ_c at each sample's speed: never rejected for reversal, k = 1 is μ_c itself."""
+    kw = {k: v for k, v in RANGES.items() if k != "impulse_ratio"}
+    r = reconstruct(
+        18.76, **kw, impulse_ratio=0.0, impulse_ratio_fraction=uniform(0, 1), samples=5000
+    )
+    assert r.samples_without_solution == 0 and "impulse_ratio" not in r.inputs
+    ok = r.valid
+    mu_c = critical_impulse_ratio(
+        r.speed_kmh[ok] / 3.6, 2350.0, r.draws["impact_angle"][ok], r.draws["restitution"][ok]
+    )
+    k = r.draws["impulse_ratio_fraction"][ok]
+    assert r.draws["impulse_ratio"][ok] == pytest.approx(k * mu_c, rel=1e-12)
+    b = speed_bounds(r)
+    v = r.speed_kmh[ok]
+    tol = (XATOL + XRTOL * 20.0) * 3.6
+    assert b.speed_kmh_min - tol <= v.min() and v.max() <= b.speed_kmh_max + tol
+    # with braking during contact (x_L > 0) μ_c depends on the speed; k = 1 still sits on it
+    suv = dict(
+        vehicle_mass=1700.0,
+        pedestrian_mass=75.7,
+        impact_angle=np.radians(76.6),
+        restitution=1.0,
+        impulse_ratio=0.0,
+        ground_drag=0.491,
+        launch_height=0.959,
+        vehicle_decel=0.8,
+        contact_distance=1.11,
+    )
+    one = reconstruct(12.4, **suv, impulse_ratio_fraction=1.0, samples=2)
+    v = one.speed_kmh[0] / 3.6
+    s = throw(
+        v,
+        1700.0,
+        75.7,
+        np.radians(76.6),
+        1.0,
+        one.draws["impulse_ratio"][0],
+        0.491,
+        0.959,
+        0.8,
+        contact_distance=1.11,
+    )
+    assert float(s.throw_distance) == pytest.approx(12.4, abs=1e-4)
+    assert one.draws["impulse_ratio"][0] == pytest.approx(float(s.critical_impulse_ratio))

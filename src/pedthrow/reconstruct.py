@@ -104,6 +104,7 @@ RANGES = {
     "launch_angle": (-np.pi / 2, np.pi / 2, False, False, "rad"),
     "contact_decel": (0.0, np.inf, True, False, "g"),
     "road_grade": (-np.pi / 6, np.pi / 6, True, True, "rad"),
+    "impulse_ratio_fraction": (0.0, 1.0, True, True, ""),
 }
 ORDER = tuple(RANGES)  # new inputs go at the end: an existing seed keeps its numbers
 # The sampled inputs of the lean model kernel, in its argument order (gravity and f_c follow).
@@ -393,6 +394,23 @@ def _kernel_args(args: dict, g, f_c) -> tuple:
     )
 
 
+def _mu_from_fraction(v, k, cos_g, sin_g, e, x_l, g, f_c):
+    """``μ = k μ_c(v)``, with ``μ_c = tan γ (v + ΔV_B) / ((1 + e) v + ΔV_B)`` and
+    ``ΔV_B = P_B / m_c = -f_c g x_L / v`` (the critical ratio depends on the speed through the
+    braking impulse)."""
+    dv_b = -f_c * g * x_l / v
+    return k * (sin_g / cos_g) * (v + dv_b) / ((1.0 + e) * v + dv_b)
+
+
+def _model(v, a, fraction=False):
+    """The lean kernel at speed ``v``; in fraction mode ``a``'s μ slot is ``k`` of μ_c(v)."""
+    if fraction:
+        m_c, m_p, c, s_, e, k, f_p, h, x_l, g, f_c, phi = a
+        mu = _mu_from_fraction(v, k, c, s_, e, x_l, g, f_c)
+        a = (m_c, m_p, c, s_, e, mu, f_p, h, x_l, g, f_c, phi)
+    return _throw_distance(v, *a)
+
+
 def _solve(args: dict, target, allow_sliding_reversal=True):
     """Vectorised solve of ``s_p(v) = target``.
 
@@ -400,9 +418,10 @@ def _solve(args: dict, target, allow_sliding_reversal=True):
     its first reason) and the launch angle of each sample at its speed, radians.
     """
     a = _kernel_args(args, args["gravity"], args["contact_decel"])
+    fraction = bool(args.get("fraction_mode", False))
 
     def f(v, *p):
-        return _throw_distance(v, *p[:-1])[0] - p[-1]
+        return _model(v, p[:-1], fraction)[0] - p[-1]
 
     shape = np.broadcast_shapes(*(x.shape for x in a), np.shape(target))
     lo = np.full(shape, SPEED_BOUNDS[0])
@@ -420,6 +439,8 @@ def _solve(args: dict, target, allow_sliding_reversal=True):
     solved = np.isfinite(v)
     vv = np.where(solved, v, 1.0)
     m_c, m_p, cos_g, sin_g, e, mu, _, _, x_l, g, f_c, _ = a
+    if fraction:  # the kernel's μ slot holds the fraction k of μ_c
+        mu = _mu_from_fraction(vv, mu, cos_g, sin_g, e, x_l, g, f_c)
     p_b = -f_c * m_c * g * x_l / vv
     p_n, vpx, vpy, v_cx = _launch(vv, m_c, m_p, cos_g, sin_g, e, mu, p_b)
     theta = np.where(solved, np.arctan2(vpy, vpx), np.nan)
@@ -458,6 +479,7 @@ def reconstruct(
     contact_decel=None,
     road_grade=0.0,
     launch_angle=None,
+    impulse_ratio_fraction=None,
     vehicle_travel=None,
     vehicle_travel_tolerance=0.5,
     rest_gap=None,
@@ -491,6 +513,9 @@ def reconstruct(
     launch_angle : float or Distribution, optional
         Measured launch angle, radians: sets ``μ = tan(γ - θ)`` per sample, replacing
         ``impulse_ratio``.
+    impulse_ratio_fraction : float or Distribution, optional
+        ``k`` in [0, 1]: sets ``μ = k μ_c`` per sample at its own speed (for fronts near
+        vertical, where μ_c = tan γ / (1 + e) is small), replacing ``impulse_ratio``.
     vehicle_travel : float, optional
         Measured vehicle travel from first contact to rest, m: samples whose model
         vehicle travel is further than ``vehicle_travel_tolerance`` (m) from it are
@@ -532,13 +557,17 @@ def reconstruct(
         "uniform_distance": uniform_distance,
         "road_grade": road_grade,
     }
+    if launch_angle is not None and impulse_ratio_fraction is not None:
+        raise ValueError("give launch_angle or impulse_ratio_fraction, not both")
     if launch_angle is not None:
         given["launch_angle"] = launch_angle
+    if impulse_ratio_fraction is not None:
+        given["impulse_ratio_fraction"] = impulse_ratio_fraction
     if contact_decel is not None:
         given["contact_decel"] = contact_decel
     dists = {k: _as_distribution(v) for k, v in given.items()}
-    if launch_angle is not None:
-        dists.pop("impulse_ratio")  # set per sample by the launch angle
+    if launch_angle is not None or impulse_ratio_fraction is not None:
+        dists.pop("impulse_ratio")  # set per sample by the launch angle or the fraction of μ_c
     for name, d in dists.items():
         d.check(name)
     n = int(check("samples", samples, 1, 1e8))
@@ -573,6 +602,9 @@ def reconstruct(
         steep = np.broadcast_to(surface_minus_launch < 0, (n,))
     else:
         steep = np.zeros(n, dtype=bool)
+    fraction = impulse_ratio_fraction is not None
+    if fraction:
+        draws["impulse_ratio"] = draws["impulse_ratio_fraction"]  # the kernel's μ slot: k
 
     speed = np.full(n, np.nan)
     theta = np.full(n, np.nan)
@@ -584,6 +616,7 @@ def reconstruct(
         part = {k: (v[i0:i1] if np.ndim(v) else v) for k, v in draws.items()}
         part["gravity"] = g
         part["contact_decel"] = part.get("contact_decel", part["vehicle_decel"])
+        part["fraction_mode"] = fraction
         v, reasons, th = _solve(part, part["throw_distance"], allow_sliding_reversal)
         v = np.broadcast_to(v, (i1 - i0,))
         # A launch angle above the surface angle has no admissible μ: its own reason first.
@@ -603,6 +636,20 @@ def reconstruct(
             bar.update(i1 - i0)
     if bar is not None:
         bar.close()
+    if fraction:  # the μ each sample used, at its speed (NaN without a solution)
+        vv = np.where(np.isfinite(speed), speed, 1.0)
+        f_c = draws.get("contact_decel", draws["vehicle_decel"])
+        mu = _mu_from_fraction(
+            vv,
+            draws["impulse_ratio_fraction"],
+            np.cos(draws["impact_angle"]),
+            np.sin(draws["impact_angle"]),
+            draws["restitution"],
+            draws["contact_distance"],
+            g,
+            f_c,
+        )
+        draws["impulse_ratio"] = np.where(np.isfinite(speed), mu, np.nan)
     if vehicle_travel is not None or rest_gap is not None:
         s_veh = _vehicle_travel(speed, draws, g)
         for value, tol, label, model in (
@@ -646,6 +693,7 @@ def reconstruct(
         projection=projection,
         options={
             "launch_angle": launch_angle is not None,
+            "impulse_ratio_fraction": fraction,
             "contact_decel": contact_decel is not None,
             "vehicle_travel": vehicle_travel,
             "vehicle_travel_tolerance": vehicle_travel_tolerance,
@@ -778,7 +826,8 @@ def sensitivity(result: Reconstruction, low: float = 5.0, high: float = 95.0):
     import pandas as pd
     from scipy.stats import spearmanr
 
-    names = [k for k in result.draws if k != "impulse_ratio" or "launch_angle" not in result.draws]
+    derived = "launch_angle" in result.draws or result.options.get("impulse_ratio_fraction")
+    names = [k for k in result.draws if k != "impulse_ratio" or not derived]
     accepted = result.valid
     if not accepted.any():
         accepted = np.ones_like(accepted)
@@ -798,6 +847,9 @@ def sensitivity(result: Reconstruction, low: float = 5.0, high: float = 95.0):
             case["impulse_ratio"], steep = np.tan(np.clip(diff, 0, None)), diff < 0
         case["gravity"] = base["gravity"]
         case.setdefault("contact_decel", case["vehicle_decel"])
+        if result.options.get("impulse_ratio_fraction"):
+            case["impulse_ratio"] = case["impulse_ratio_fraction"]
+            case["fraction_mode"] = True
         v, _, _ = _solve(case, case["throw_distance"], allow)
         v = np.where(steep, np.nan, v)
         rho = (
@@ -922,6 +974,20 @@ def speed_bounds(result: Reconstruction, starts: int = 4) -> Bounds:
     def parts(z):
         case = inputs(z)
         v = z[0] * v_scale
+        if opt.get("impulse_ratio_fraction"):
+            gam = case["impact_angle"]
+            case["impulse_ratio"] = float(
+                _mu_from_fraction(
+                    v,
+                    case["impulse_ratio_fraction"],
+                    np.cos(gam),
+                    np.sin(gam),
+                    case["restitution"],
+                    case["contact_distance"],
+                    case["gravity"],
+                    case["contact_decel"],
+                )
+            )
         a = _kernel_args(case, case["gravity"], case["contact_decel"])
         s_p, p_n, v_cx = _throw_distance(v, *a)
         return case, v, float(s_p), float(p_n), float(v_cx)
@@ -1003,9 +1069,9 @@ def speed_bounds(result: Reconstruction, starts: int = 4) -> Bounds:
                 best, best_res = z, res
         if best is None:
             raise RuntimeError("speed_bounds: the optimiser found no point meeting the constraints")
-        case = inputs(best)
+        case = parts(best)[0]
         at = {k: case[k] for k in names}
-        if opt.get("launch_angle"):
+        if opt.get("launch_angle") or opt.get("impulse_ratio_fraction"):
             at["impulse_ratio"] = case["impulse_ratio"]
         found.append((best[0] * v_scale * KMH, at, bool(best_res.success), str(best_res.message)))
     (v_min, at_min, ok_min, msg_min), (v_max, at_max, ok_max, msg_max) = found

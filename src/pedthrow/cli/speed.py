@@ -7,7 +7,7 @@ import math
 import shlex
 import sys
 
-from .common import add_case_options, distribution, resolve_case
+from .common import UsageError, add_case_options, distribution, resolve_case
 from .scene import NOT_COVERED_HELP, add_scene_options, apply_scene, input_sources, prepare_scene
 
 DESCRIPTION = (
@@ -38,6 +38,13 @@ def register(sub) -> None:
         type=distribution,
         metavar="DEG|LOW:HIGH|...",
         help="measured launch angle [deg]: sets μ = tan(γ - θ)",
+    )
+    p.add_argument(
+        "--impulse-ratio-fraction",
+        type=distribution,
+        metavar="K|LOW:HIGH|...",
+        help="μ as a fraction k of the critical ratio μ_c of each sample (0 to 1; for fronts "
+        "near vertical): instead of --impulse-ratio",
     )
     p.add_argument(
         "--vehicle-travel",
@@ -96,7 +103,17 @@ def analyse(args) -> dict:
     from .scene import bonnet_edge_height
 
     prepare_scene(args)
-    not_needed = ("speed_kmh",) + (("impulse_ratio",) if args.launch_angle is not None else ())
+    derived_mu = args.launch_angle is not None or args.impulse_ratio_fraction is not None
+    if args.launch_angle is not None and args.impulse_ratio_fraction is not None:
+        raise UsageError(
+            "pedthrow: error: give --launch-angle or --impulse-ratio-fraction, not both"
+        )
+    if derived_mu and args.impulse_ratio is not None:
+        raise UsageError(
+            "pedthrow: error: --impulse-ratio is set by --launch-angle or --impulse-ratio-fraction;"
+            " give one of them"
+        )
+    not_needed = ("speed_kmh",) + (("impulse_ratio",) if derived_mu else ())
     kw = resolve_case(args, not_needed=not_needed)
     apply_scene(args, kw)
     sources = input_sources(args)
@@ -105,6 +122,11 @@ def analyse(args) -> dict:
         kw.setdefault("impulse_ratio", 0.0)  # replaced per sample by tan(γ - θ)
         sources["launch_angle"] = "user"
         sources["impulse_ratio"] = "from the launch angle: μ = tan(γ - θ)"
+    if args.impulse_ratio_fraction is not None:
+        kw["impulse_ratio_fraction"] = args.impulse_ratio_fraction
+        kw.setdefault("impulse_ratio", 0.0)  # replaced per sample by k μ_c
+        sources["impulse_ratio_fraction"] = "user"
+        sources["impulse_ratio"] = "from the fraction of the critical ratio: μ = k μ_c"
     sources["throw_distance"] = "user"
     b, _ = bonnet_edge_height(args)
     result = reconstruct(
