@@ -479,9 +479,8 @@ def test_speed_cli_json(capsys):
     ],
 )
 def test_speed_cli_bad_input(capsys, extra, message):
-    code = main(
-        [*SPEED, "--restitution", "0.1", "--impulse-ratio", "0", "--ground-drag", "0.6", *extra]
-    )
+    mu = [] if "--launch-angle" in extra else ["--impulse-ratio", "0"]  # the angle sets μ
+    code = main([*SPEED, "--restitution", "0.1", *mu, "--ground-drag", "0.6", *extra])
     err = capsys.readouterr().err
     assert code == 2 and message in err and err.count("\n") == 1, err
 
@@ -569,6 +568,7 @@ def test_speed_cli_bonnet_angle_from_horizontal(capsys):
             "not both",
         ),
         (["--contact-decel", "-1"], "--contact-decel=-1 is outside"),
+        (["--launch-angle", "17"], "--impulse-ratio is set by --launch-angle"),
     ],
 )
 def test_speed_cli_scene_bad_input(capsys, extra, message):
