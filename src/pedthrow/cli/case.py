@@ -7,11 +7,21 @@ import json
 from ..sheet import sheet_values
 from ..throw import throw
 from .common import add_case_options, input_values, print_sheet, resolve_case
-from .scene import add_scene_options, apply_scene, case_checks, prepare_scene
+from .scene import (
+    NOT_COVERED_HELP,
+    add_scene_options,
+    apply_scene,
+    case_checks,
+    prepare_scene,
+)
 
 
 def register(sub) -> None:
-    p = sub.add_parser("case", help="run one case and print the Appendix-style sheet")
+    p = sub.add_parser(
+        "case",
+        help="run one case and print the Appendix-style sheet",
+        description="Run one case and print the Appendix-style sheet. " + NOT_COVERED_HELP,
+    )
     add_case_options(p)
     add_scene_options(p)
     p.set_defaults(func=run)

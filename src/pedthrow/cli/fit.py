@@ -5,14 +5,23 @@ from __future__ import annotations
 import json
 
 from .common import add_case_options, resolve_case
-from .scene import add_scene_options, apply_scene, case_checks, prepare_scene
+from .scene import (
+    NOT_COVERED_HELP,
+    add_scene_options,
+    apply_scene,
+    case_checks,
+    prepare_scene,
+)
 
 FITTED = ("restitution", "impulse_ratio", "ground_drag")
 
 
 def register(sub) -> None:
     p = sub.add_parser(
-        "fit", help="fit e, f_pc and f_p to a multibody launch speed, angle and throw distance"
+        "fit",
+        help="fit e, f_pc and f_p to a multibody launch speed, angle and throw distance",
+        description="Fit e, f_pc and f_p to a multibody launch speed, angle and throw distance. "
+        + NOT_COVERED_HELP,
     )
     p.add_argument(
         "--launch-speed",

@@ -237,9 +237,13 @@ def run(args) -> int:
         print(
             "  sensitivity (speed with each input at its 5th / 95th percentile, others at median):"
         )
+
+        def kmh(x, width=7):
+            return f"{x:{width}.1f}" if math.isfinite(x) else "inadmissible".rjust(width)
+
         for r in sensitivity(result).itertuples():
             print(
-                f"    {r.input:<18} {r.speed_kmh_at_low:7.1f} {r.speed_kmh_at_high:7.1f}  "
-                f"swing {r.swing_kmh:5.1f} km/h"
+                f"    {r.input:<18} {kmh(r.speed_kmh_at_low)} {kmh(r.speed_kmh_at_high)}  "
+                f"swing {kmh(r.swing_kmh, 5)} km/h"
             )
     return 0
