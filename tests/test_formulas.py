@@ -89,3 +89,69 @@ def test_forward_impact_speed_inverts_the_impact():
     assert float(v_c) == pytest.approx(13.89, rel=1e-14)
     with pytest.raises(ValueError, match="restitution"):
         forward_impact_speed(10.0, 2350.0, 23.0, 1.5)
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (
+            (-1.0, 2350.0, 23.0, 0.1),
+            r"launch_speed=-1.0 is outside the allowed range \[0, inf\) m/s",
+        ),
+        ((10.0, 0.0, 23.0, 0.1), r"vehicle_mass=0.0 is outside the allowed range \(0, inf\) kg"),
+        (
+            (10.0, 2350.0, 0.0, 0.1),
+            r"pedestrian_mass=0.0 is outside the allowed range \(0, inf\) kg",
+        ),
+        ((10.0, 2350.0, 23.0, 1.5), r"restitution=1.5 is outside the allowed range \[0, 1\]$"),
+        ((10.0, 2350.0, 23.0, -0.1), r"restitution=-0.1 is outside the allowed range \[0, 1\]$"),
+    ],
+)
+def test_forward_impact_speed_bad_input_names_parameter_and_range(args, message):
+    with pytest.raises(ValueError, match=message):
+        forward_impact_speed(*args)
+
+
+def test_forward_impact_speed_edges():
+    # A launch speed of 0 is allowed (0 impact speed); e = 0 and e = 1 are allowed.
+    assert float(forward_impact_speed(0.0, 2350.0, 23.0, 0.0)) == 0.0
+    assert float(forward_impact_speed(10.0, 1.0, 1.0, 1.0)) == pytest.approx(10.0)
+    assert float(forward_impact_speed(10.0, 1.0, 1.0, 0.0)) == pytest.approx(20.0)
+    assert float(forward_impact_speed(0.5, 1.0, 3.0, 0.0)) == pytest.approx(2.0)
+
+
+@pytest.mark.parametrize(
+    ("call", "message"),
+    [
+        (lambda: toor_araszewski_speed(-1.0), r"throw_distance=-1.0 .* \(0, inf\) m$"),
+        (lambda: toor_araszewski_distance(0.0), r"vehicle_speed=0.0 .* \(0, inf\) m/s$"),
+        (lambda: searle_speed_limits(0.0, 0.6), r"throw_distance=0.0 .* \(0, inf\) m$"),
+        (lambda: searle_speed_limits(10.0, 0.0), r"friction=0.0 .* \(0, inf\)$"),
+        (lambda: searle_speed_limits(10.0, 0.6, 0.0), r"gravity=0.0 .* \(0, inf\) m/s²$"),
+        (
+            lambda: searle_speed_limits(10.0, 0.6, 9.81, -0.1),
+            r"launch_height=-0.1 .* \[0, inf\) m$",
+        ),
+        (
+            lambda: searle_speed_limits(0.3, 0.6, 9.81, 0.5),
+            r"throw_distance=0.3 is outside the allowed range \(friction × launch_height, inf\) m "
+            r"\(a throw shorter than μ H cannot follow a launch from height H\)",
+        ),
+    ],
+)
+def test_formula_errors_name_parameter_and_range(call, message):
+    with pytest.raises(ValueError, match=message):
+        call()
+
+
+def test_searle_arrays_and_default_gravity():
+    s = np.array([10.0, 20.0])
+    v_min, v_max = searle_speed_limits(s, 0.5, launch_height=np.array([0.0, 1.0]))
+    assert v_max == pytest.approx(np.sqrt(2 * 0.5 * 9.81 * (s - np.array([0.0, 0.5]))))
+    assert v_min == pytest.approx(v_max / np.sqrt(1.25))
+    # the μ H check looks at every element, not only the first
+    with pytest.raises(ValueError, match="throw_distance=0.2"):
+        searle_speed_limits(np.array([10.0, 0.2]), 0.5, launch_height=1.0)
+    assert float(searle_speed_limits(10.0, 0.5, launch_height=0.0)[1]) == pytest.approx(
+        np.sqrt(2 * 0.5 * 9.81 * 10.0)
+    )

@@ -632,3 +632,90 @@ def test_impulse_ratio_as_a_fraction_of_the_critical_ratio():
     )
     assert float(s.throw_distance) == pytest.approx(12.4, abs=1e-4)
     assert one.draws["impulse_ratio"][0] == pytest.approx(float(s.critical_impulse_ratio))
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("uniform:0:0.3", uniform(0, 0.3)),
+        ("u:0:0.3", uniform(0, 0.3)),
+        ("UNIFORM:0:0.3", uniform(0, 0.3)),
+        ("triangular:0.1:0.2:0.3", triangular(0.1, 0.2, 0.3)),
+        ("n:0.6:0.05", normal(0.6, 0.05)),
+        (" normal : 0.6 : 0.05 ", normal(0.6, 0.05)),
+    ],
+)
+def test_every_distribution_spelling(text, expected):
+    assert parse_distribution(text) == expected
+
+
+def test_bad_distribution_message_names_the_forms():
+    with pytest.raises(ValueError, match=r"'a': .*; use V, LOW:HIGH, tri:LOW:MODE:HIGH or normal"):
+        parse_distribution("a")
+    with pytest.raises(ValueError, match=r"'1:2:3': not a number; use V, LOW:HIGH"):
+        parse_distribution("1:2:3")
+    with pytest.raises(ValueError, match="needs low <= high"):
+        parse_distribution("0.5:0.1")
+
+
+def test_vehicle_travel_filter_uses_contact_decel_and_grade():
+    """The travel filter's s_veh is throw()'s, with f_c and φ (SUV, Appendix A inputs)."""
+    suv = dict(
+        vehicle_mass=1700.0,
+        pedestrian_mass=75.7,
+        impact_angle=np.radians(76.6),
+        restitution=1.0,
+        impulse_ratio=1.673,
+        ground_drag=0.491,
+        launch_height=0.959,
+        vehicle_decel=0.8,
+        contact_distance=1.11,
+        uniform_distance=0.3,
+    )
+    for extra in ({"contact_decel": 0.3}, {"road_grade": np.radians(5.0)}, {}):
+        free = reconstruct(12.4, **suv, **extra, samples=2)
+        v = free.speed_kmh[0] / 3.6
+        s_veh = float(
+            throw(
+                v, *list(suv.values())[:8], contact_distance=1.11, uniform_distance=0.3, **extra
+            ).vehicle_travel
+        )
+        kept = reconstruct(
+            12.4, **suv, **extra, samples=2, vehicle_travel=s_veh, vehicle_travel_tolerance=1e-6
+        )
+        assert kept.samples_without_solution == 0, extra
+        off = reconstruct(
+            12.4,
+            **suv,
+            **extra,
+            samples=2,
+            vehicle_travel=s_veh + 0.01,
+            vehicle_travel_tolerance=0.005,
+        )
+        assert off.samples_without_solution == 2, extra
+
+
+def test_percentile_standard_error_by_hand():
+    x = np.arange(100.0)  # n = 100, p = 0.5: rank sd 5, order statistics 45 and 55
+    assert percentile_standard_error(x, 50) == 5.0
+    # p = 0.05: sd √4.75 = 2.18; ranks floor(5 - 2.18) = 2 and ceil(5 + 2.18) = 8
+    assert percentile_standard_error(x, 5) == 3.0
+    assert percentile_standard_error(x[:2], 50) == 0.5  # clipped to the ends
+
+
+def test_bounds_as_dict_names_what_it_is():
+    r = reconstruct(18.76, **RANGES, samples=2000, seed=4)
+    d = speed_bounds(r).as_dict()
+    assert set(d) == {
+        "speed_kmh_min",
+        "speed_kmh_max",
+        "at_min",
+        "at_max",
+        "bounds_box",
+        "bounds_converged",
+        "bounds_meaning",
+    }
+    assert d["bounds_box"]["restitution"] == [0.0, 0.3]
+    assert d["bounds_converged"] == [True, True]
+    assert "mean ± 3 sd" in d["bounds_meaning"] and "SLSQP" in d["bounds_meaning"]
+    assert "not by" not in d["bounds_meaning"]
