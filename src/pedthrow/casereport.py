@@ -43,6 +43,7 @@ def _fmt(x, digits=3) -> str:
 
 
 def _shown(name: str, value: float) -> str:
+    value = round(float(value), 12) + 0.0  # an optimiser's 4.7e-17 is 0 (and -0 is 0)
     if name in _DEGREES:
         return f"{math.degrees(value):.2f} deg"
     unit = RANGES.get(name, (0, 0, 0, 0, ""))[4]
