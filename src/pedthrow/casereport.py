@@ -78,7 +78,7 @@ def report_sections(analysis: dict, *, title: str, command: str) -> list[tuple[s
             rows.append(
                 (
                     extra,
-                    _fmt(value) + (" m" if extra == "bonnet_edge_height" else ""),
+                    _fmt(value, 4) + (" m" if extra == "bonnet_edge_height" else ""),
                     sources[extra],
                 )
             )
