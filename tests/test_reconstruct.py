@@ -719,3 +719,18 @@ def test_bounds_as_dict_names_what_it_is():
     assert d["bounds_converged"] == [True, True]
     assert "mean ± 3 sd" in d["bounds_meaning"] and "SLSQP" in d["bounds_meaning"]
     assert "not by" not in d["bounds_meaning"]
+
+
+def test_sensitivity_bars_are_point_reconstructions():
+    """A tornado end is the speed of the point case: that input at its 5th percentile over the
+    accepted samples, the others at their medians (to the root finder's tolerance)."""
+    r = reconstruct(18.76, **RANGES, samples=5000, seed=2)
+    s = sensitivity(r).set_index("input")
+    ok = r.valid
+    med = {k: float(np.median(v[ok])) for k, v in r.draws.items()}
+    for name in ("restitution", "ground_drag"):
+        point = dict(APPENDIX_B, **med)
+        point[name] = float(np.percentile(r.draws[name][ok], 5))
+        one = reconstruct(18.76, **point, samples=1)
+        tol = (XATOL + XRTOL * 20) * 3.6
+        assert s.loc[name, "speed_kmh_at_low"] == pytest.approx(one.percentiles[50], abs=tol)

@@ -411,14 +411,14 @@ def _model(v, a, fraction=False):
     return _throw_distance(v, *a)
 
 
-def _solve(args: dict, target, allow_sliding_reversal=True):
+def _solve(args: dict, target, allow_sliding_reversal: bool):
     """Vectorised solve of ``s_p(v) = target``.
 
     Returns the speeds (NaN = none), the reason masks (exclusive: each failing sample under
     its first reason) and the launch angle of each sample at its speed, radians.
     """
     a = _kernel_args(args, args["gravity"], args["contact_decel"])
-    fraction = bool(args.get("fraction_mode", False))
+    fraction = bool(args["fraction_mode"])  # every caller says which
 
     def f(v, *p):
         return _model(v, p[:-1], fraction)[0] - p[-1]
@@ -847,9 +847,9 @@ def sensitivity(result: Reconstruction, low: float = 5.0, high: float = 95.0):
             case["impulse_ratio"], steep = np.tan(np.clip(diff, 0, None)), diff < 0
         case["gravity"] = base["gravity"]
         case.setdefault("contact_decel", case["vehicle_decel"])
-        if result.options.get("impulse_ratio_fraction"):
+        case["fraction_mode"] = bool(result.options.get("impulse_ratio_fraction"))
+        if case["fraction_mode"]:
             case["impulse_ratio"] = case["impulse_ratio_fraction"]
-            case["fraction_mode"] = True
         v, _, _ = _solve(case, case["throw_distance"], allow)
         v = np.where(steep, np.nan, v)
         rho = (
