@@ -734,3 +734,69 @@ def test_sensitivity_bars_are_point_reconstructions():
         one = reconstruct(18.76, **point, samples=1)
         tol = (XATOL + XRTOL * 20) * 3.6
         assert s.loc[name, "speed_kmh_at_low"] == pytest.approx(one.percentiles[50], abs=tol)
+
+
+def test_percentile_standard_error_at_the_ends():
+    x = np.arange(10.0)
+    assert percentile_standard_error(x, 0) == 0.0  # ranks 0 and 0
+    assert percentile_standard_error(x, 100) == 0.0  # ranks clipped to 9 and 9
+    # n = 3, p = 0.05: floor(0.15 - 0.38) = -1 is clipped to rank 0 (not the last sample)
+    assert percentile_standard_error(np.array([0.0, 1.0, 2.0]), 5) == 0.5
+
+
+def test_the_critical_ratio_with_braking_during_contact():
+    """SUV of Appendix A (x_L = 1.11 m, a_2 = f_c = 0.8): μ_c depends on the braking impulse.
+    Each μ is accepted exactly when throw() at the solved speed says sliding does not reverse."""
+    suv = dict(
+        vehicle_mass=1700.0,
+        pedestrian_mass=75.7,
+        impact_angle=np.radians(76.6),
+        restitution=1.0,
+        ground_drag=0.491,
+        launch_height=0.959,
+        vehicle_decel=0.8,
+        contact_distance=1.11,
+    )
+    decisions = []
+    for mu in (1.9, 2.0, 2.05, 2.1):
+        loose = reconstruct(12.4, **suv, impulse_ratio=mu, allow_sliding_reversal=True, samples=1)
+        kept = reconstruct(12.4, **suv, impulse_ratio=mu, samples=1)
+        v = loose.speed_kmh[0] / 3.6
+        r = throw(v, *[suv[k] for k in list(suv)[:4]], mu, 0.491, 0.959, 0.8, contact_distance=1.11)
+        reversed_ = bool(r.impact.sliding_reversed)
+        assert bool(kept.valid[0]) == (not reversed_), mu
+        assert np.isnan(kept.launch_angle[~kept.valid]).all()
+        decisions.append(reversed_)
+    assert decisions == [False, False, True, True]  # μ_c ≈ 2.02 here
+
+
+def test_vehicle_pushed_back_is_counted_as_stopped():
+    """A 50 kg 'vehicle' on a 75 kg pedestrian at e = 1 is pushed backwards: V'_c < 0."""
+    r = reconstruct(
+        5.0,
+        vehicle_mass=50.0,
+        pedestrian_mass=75.0,
+        impact_angle=0.0,
+        restitution=1.0,
+        impulse_ratio=0.0,
+        ground_drag=0.6,
+        launch_height=0.9,
+        vehicle_decel=0.7,
+        samples=3,
+    )
+    assert r.reasons == {"the vehicle would stop during contact": 3}
+    assert np.isnan(r.speed_kmh).all()
+
+
+def test_energy_creating_samples_have_no_speed():
+    r = reconstruct(
+        18.76,
+        **dict(APPENDIX_B, impulse_ratio=uniform(0.0, 2.0)),
+        allow_sliding_reversal=True,
+        samples=1000,
+        seed=0,
+    )
+    n_energy = sum(n for k, n in r.reasons.items() if "create energy" in k)
+    assert n_energy > 0
+    assert int(np.isnan(r.speed_kmh).sum()) == r.samples_without_solution == sum(r.reasons.values())
+    assert np.isnan(r.launch_angle[~r.valid]).all() and np.isfinite(r.launch_angle[r.valid]).all()
