@@ -81,6 +81,12 @@ simulate: $(STAMP) ## re-run the open multibody grid (MuJoCo; a few minutes on 2
 	$(BIN)/pedthrow simulate --vehicle SUV --pedestrian male50 --speed-kmh 40 \
 	  --frames data/generated/open_frames_SUV_male50_40.csv > /dev/null
 
+.PHONY: mutate
+mutate: $(STAMP) ## mutation testing (mutmut; config in pyproject): impact, throw, fit, reconstruct, formulas; MUTANTS='src.pedthrow.formulas*' for a subset; long, not in make test
+	rm -rf mutants
+	$(BIN)/mutmut run --max-children 2 $(MUTANTS)
+	$(BIN)/mutmut results --all true
+
 lock: ## regenerate requirements.lock from a fresh venv of pyproject.toml's pins (then update environment.yml)
 	rm -rf build/lockenv && $(PYTHON) -m venv build/lockenv
 	build/lockenv/bin/pip install --quiet --upgrade setuptools wheel -e '.[notebooks,multibody,dev]'

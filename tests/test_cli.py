@@ -112,7 +112,13 @@ def test_presets_print_the_appendix_sheet(capsys, args, name):
 def test_sheet_option_equals_presets(capsys):
     _, a, _ = run(capsys, "case", "--sheet", "A", "--json")
     _, b, _ = run(capsys, "case", *APPENDIX_A, "--json")
-    assert json.loads(a) == json.loads(b)
+    a, b = json.loads(a), json.loads(b)
+    # Same numbers; the sources say where they came from ("sheet A" against the presets).
+    assert a["input_sources"]["vehicle_mass"] == "sheet A"
+    assert b["input_sources"]["vehicle_mass"] == "preset SUV (Appendix A, Table 1)"
+    for d in (a, b):
+        d.pop("input_sources"), d.pop("warnings")
+    assert a == b
 
 
 def test_explicit_option_overrides_preset(capsys):
@@ -279,7 +285,7 @@ def test_pedestrian_rows_do_not_depend_on_a2_when_x_l_is_zero(capsys, a2):
     without, given = json.loads(without), json.loads(given)
     assert all(given[k] is not None for k in VEHICLE_DECEL_ROWS)
     for key, value in without.items():
-        if key not in (*VEHICLE_DECEL_ROWS, "inputs", "notes"):
+        if key not in (*VEHICLE_DECEL_ROWS, "inputs", "notes", "input_sources"):
             assert value == given[key], key
 
 
@@ -294,12 +300,13 @@ def test_case_warns_above_critical_impulse_ratio(capsys):
     code, out, err = run(capsys, "case", "--sheet", "A", "--impulse-ratio", "2.05", "--json")
     assert code == 0
     data = json.loads(out)
-    assert (
-        len(data["warnings"]) == 1 and "above the critical ratio μ_c = 2.02" in data["warnings"][0]
-    )
-    assert err.startswith("pedthrow: warning: impulse ratio μ = 2.05") and err.count("\n") == 1
+    above = [w for w in data["warnings"] if "above the critical impulse ratio μ_c = 2.02" in w]
+    assert len(above) == 1 and above[0].startswith("μ = 2.05")
+    assert f"pedthrow: warning: {above[0]}\n" in err  # the same line on stderr
+    assert all(line.startswith("pedthrow: warning: ") for line in err.splitlines())
     code, out, err = run(capsys, "case", "--sheet", "A", "--json")
-    assert json.loads(out)["warnings"] == [] and err == ""
+    assert not any("critical" in w for w in json.loads(out)["warnings"])
+    assert "critical" not in err
 
 
 FIT_A = ["fit", "--sheet", "A", "--launch-speed", "9.4", "--launch-angle", "17.5"]
@@ -338,7 +345,7 @@ def _strict_json(text):
         ),
         (
             [*FIT_A, "--throw-distance", "12.4", "--gravity", "1e-300"],
-            "--gravity=1e-300 m/s² puts the model's results orders of magnitude away",
+            "--gravity=1e-300 m/s² is too small to compute",
         ),
         (
             ["toor", "--speed-kmh", "1e308"],
@@ -391,7 +398,7 @@ def test_speed_without_any_solution_says_so(capsys):
     assert sum(data["reasons_without_solution"].values()) == 300
     code, out, _ = run(capsys, *args)
     assert code == 0 and not re.search(r"\b(nan|inf|infinity)\b", out, re.IGNORECASE)
-    assert "none (no sample has a physical solution" in out
+    assert "none (no sample has an admissible solution" in out
 
 
 def test_toor_bad_input(capsys):
@@ -443,6 +450,10 @@ def test_fit_needs_no_vehicle_decel_without_contact_distance(capsys):
     code, without, err = run(capsys, *args)
     assert code == 0, err
     _, given, _ = run(capsys, *args, "--vehicle-decel", "0.3")
-    assert _strict_json(without) == _strict_json(given)
+    without, given = _strict_json(without), _strict_json(given)
+    # the inputs' provenance differs (a_2 given or not); every fitted number is the same
+    assert given.pop("input_sources")["vehicle_decel"] == "user"
+    without.pop("input_sources")
+    assert without == given
     code, _, err = run(capsys, *args, "--contact-distance", "0.5")
     assert code == 2 and "missing --vehicle-decel" in err

@@ -13,6 +13,13 @@ from pathlib import Path
 import numpy as np
 
 from .common import UsageError, add_case_options, dump_json, resolve_case, run_fit
+from .scene import (
+    NOT_COVERED_HELP,
+    add_scene_options,
+    apply_scene,
+    case_checks,
+    prepare_scene,
+)
 
 FITTED = ("restitution", "impulse_ratio", "ground_drag")
 TARGET_OPTIONS = ("--launch-speed", "--launch-angle", "--throw-distance")
@@ -23,6 +30,8 @@ def register(sub) -> None:
         "fit",
         help="fit e, f_pc and f_p to a multibody launch speed, angle and throw distance, "
         "or to every run of a table (--csv)",
+        description="Fit e, f_pc and f_p to a multibody launch speed, angle and throw distance, "
+        "or to every run of a table (--csv). " + NOT_COVERED_HELP,
     )
     p.add_argument("--launch-speed", type=float, metavar="V", help="multibody launch speed [m/s]")
     p.add_argument("--launch-angle", type=float, metavar="DEG", help="multibody launch angle [deg]")
@@ -63,6 +72,7 @@ def register(sub) -> None:
         "(default 0: no braking impulse during contact)",
     )
     add_case_options(p, skip=FITTED)
+    add_scene_options(p, grade=False)
     p.set_defaults(func=run)
 
 
@@ -149,10 +159,19 @@ def run(args) -> int:
     if args.out:
         raise UsageError("pedthrow: error: --out needs --csv")
     sd = _sd(args)
+    prepare_scene(args)
     kw = {k: v for k, v in resolve_case(args, not_needed=FITTED).items() if k not in FITTED}
+    kw = apply_scene(args, kw)
     fit = run_fit(args.launch_speed, args.launch_angle, args.throw_distance, kw, sd=sd)
+    fitted = {k: getattr(fit, k) for k in FITTED}
+    checks = case_checks(
+        args,
+        {**kw, **fitted},
+        critical_impulse_ratio=fit.critical_impulse_ratio,
+        target_launch_angle_deg=args.launch_angle,
+    )
     if args.json:
-        print(dump_json(fit.as_dict()))
+        print(dump_json({**fit.as_dict(), **checks}))
         return 0
     weighted = "unweighted" if sd is None else "weighted"
     print(f"Least-squares fit ({weighted}) of the enhanced Han-Brach model to a multibody result")

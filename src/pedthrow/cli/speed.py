@@ -1,14 +1,17 @@
-"""``pedthrow speed``: impact speed from a measured throw distance (Monte Carlo)."""
+"""``pedthrow speed``: impact speed from a measured throw distance (Monte Carlo, bounds)."""
 
 from __future__ import annotations
 
 import math
+import shlex
+import sys
 import warnings
 
 import numpy as np
 
 from ..sheet import VEHICLE_DECEL_ROWS
 from .common import (
+    UsageError,
     add_case_options,
     add_vehicle_convention_option,
     check_speed_inputs,
@@ -17,11 +20,23 @@ from .common import (
     nonnegative_int,
     resolve,
 )
+from .scene import NOT_COVERED_HELP, add_scene_options, apply_scene, input_sources, prepare_scene
+
+DESCRIPTION = (
+    "Impact speed from a measured throw distance: the enhanced Han-Brach model solved over a "
+    "seeded Monte Carlo of the uncertain inputs. Samples with μ above the critical impulse "
+    "ratio are rejected and counted (--allow-sliding-reversal keeps them). The 5th-95th "
+    "percentiles are the input ranges propagated through the model (inputs independent, "
+    "model assumed exact), not a confidence interval; --bounds adds the deterministic "
+    "minimum and maximum over the input box. " + NOT_COVERED_HELP
+)
 
 
 def register(sub) -> None:
     p = sub.add_parser(
-        "speed", help="impact speed from a measured throw distance, with an uncertainty range"
+        "speed",
+        help="impact speed from a measured throw distance, with input-propagated percentiles",
+        description=DESCRIPTION,
     )
     p.add_argument(
         "--throw-distance",
@@ -37,6 +52,13 @@ def register(sub) -> None:
         help="measured launch angle [deg]: sets μ = tan(γ - θ)",
     )
     p.add_argument(
+        "--impulse-ratio-fraction",
+        type=distribution,
+        metavar="K|LOW:HIGH|...",
+        help="μ as a fraction k of the critical ratio μ_c of each sample (0 to 1; for fronts "
+        "near vertical): instead of --impulse-ratio",
+    )
+    p.add_argument(
         "--vehicle-travel",
         type=float,
         metavar="M",
@@ -50,6 +72,31 @@ def register(sub) -> None:
         help="accepted difference from --vehicle-travel [m] (default 0.5)",
     )
     p.add_argument(
+        "--rest-gap",
+        type=float,
+        metavar="M",
+        help="measured rest gap d = vehicle rest minus pedestrian rest along the road [m] "
+        "(negative when the vehicle stops short of the pedestrian)",
+    )
+    p.add_argument(
+        "--rest-gap-tolerance",
+        type=float,
+        default=0.5,
+        metavar="M",
+        help="accepted difference from --rest-gap [m] (default 0.5)",
+    )
+    p.add_argument(
+        "--bounds",
+        action="store_true",
+        help="also the deterministic minimum and maximum impact speed over the input box",
+    )
+    p.add_argument(
+        "--allow-sliding-reversal",
+        action="store_true",
+        help="keep samples with μ above the critical impulse ratio μ_c (outside the paper's "
+        "regime)",
+    )
+    p.add_argument(
         "--samples",
         type=nonnegative_int,
         default=100_000,
@@ -60,20 +107,47 @@ def register(sub) -> None:
         "--seed", type=nonnegative_int, default=0, metavar="S", help="random seed (default 0)"
     )
     add_case_options(p, skip=("speed_kmh",), uncertain=True)
-    add_vehicle_convention_option(p)  # used with --vehicle-travel
+    add_scene_options(p, uncertain=True)
+    add_vehicle_convention_option(p)  # used with --vehicle-travel and --rest-gap
     p.set_defaults(func=run)
 
 
-def run(args) -> int:
-    from ..reconstruct import RANGES, SPEED_BOUNDS, reconstruct, sensitivity
+def analyse(args) -> dict:
+    """Run the reconstruction of ``args``: result, bounds (if asked), inputs and their sources."""
+    from ..reconstruct import SPEED_BOUNDS, reconstruct, speed_bounds
+    from .scene import bonnet_edge_height
 
-    not_needed = ("speed_kmh",) + (("impulse_ratio",) if args.launch_angle is not None else ())
-    case = resolve(args, not_needed=not_needed, need_vehicle_decel=args.vehicle_travel is not None)
+    prepare_scene(args)
+    derived_mu = args.launch_angle is not None or args.impulse_ratio_fraction is not None
+    if args.launch_angle is not None and args.impulse_ratio_fraction is not None:
+        raise UsageError(
+            "pedthrow: error: give --launch-angle or --impulse-ratio-fraction, not both"
+        )
+    if derived_mu and args.impulse_ratio is not None:
+        raise UsageError(
+            "pedthrow: error: --impulse-ratio is set by --launch-angle or --impulse-ratio-fraction;"
+            " give one of them"
+        )
+    not_needed = ("speed_kmh",) + (("impulse_ratio",) if derived_mu else ())
+    scene = args.vehicle_travel is not None or args.rest_gap is not None
+    case = resolve(args, not_needed=not_needed, need_vehicle_decel=scene)
     kw = case.model_kwargs()
+    # a stand-in a_2 (not given, and nothing asked for needs it) is not shown
+    omit = () if case.has_vehicle_decel else VEHICLE_DECEL_ROWS
+    apply_scene(args, kw)
+    sources = input_sources(args)
     if args.launch_angle is not None:
         kw["launch_angle"] = args.launch_angle.scaled(math.pi / 180)
         kw.setdefault("impulse_ratio", 0.0)  # replaced per sample by tan(γ - θ)
-    omit = () if case.has_vehicle_decel else VEHICLE_DECEL_ROWS
+        sources["launch_angle"] = "user"
+        sources["impulse_ratio"] = "from the launch angle: μ = tan(γ - θ)"
+    if args.impulse_ratio_fraction is not None:
+        kw["impulse_ratio_fraction"] = args.impulse_ratio_fraction
+        kw.setdefault("impulse_ratio", 0.0)  # replaced per sample by k μ_c
+        sources["impulse_ratio_fraction"] = "user"
+        sources["impulse_ratio"] = "from the fraction of the critical ratio: μ = k μ_c"
+    sources["throw_distance"] = "user"
+    b, _ = bonnet_edge_height(args)
     check_speed_inputs(kw, SPEED_BOUNDS, omit)
     with np.errstate(all="ignore"):  # overflow refused above; a formula's is shown as such
         result = reconstruct(
@@ -81,71 +155,157 @@ def run(args) -> int:
             **kw,
             vehicle_travel=args.vehicle_travel,
             vehicle_travel_tolerance=args.vehicle_travel_tolerance,
+            rest_gap=args.rest_gap,
+            rest_gap_tolerance=args.rest_gap_tolerance,
+            allow_sliding_reversal=args.allow_sliding_reversal,
+            bonnet_edge_height=b,
             vehicle_convention=args.vehicle_convention,
             samples=args.samples,
             seed=args.seed,
         )
-    # A stand-in a_2 (not given, not needed) is not an input to show.
-    inputs = {k: d for k, d in result.inputs.items() if k != "vehicle_decel" or not omit}
-    solved = bool(result.valid.any())
+    angle = getattr(args, "bonnet_angle", None)
+    if (
+        getattr(args, "bonnet_angle_from_horizontal", None) is None
+        and angle is not None
+        and result.projection.kind == "wrap"
+    ):
+        from ..plausibility import bonnet_angle_warning
+
+        hi = angle.params[-1] if hasattr(angle, "kind") else float(angle)
+        flag = bonnet_angle_warning(result.projection, hi)
+        if flag:
+            result.warnings.append(flag)
+    for dest in ("contact_distance", "vehicle_decel"):
+        src = sources.get(dest, "")
+        if src.startswith("preset") and "Appendix" in src:
+            result.warnings.append(
+                f"{dest} comes from {src}: the value of one published case, not measured for "
+                "this one"
+            )
+    bounds = None
+    if args.bounds and result.valid.any():
+        bounds = speed_bounds(result)
+    if omit:
+        sources.pop("vehicle_decel", None)
+    return {"result": result, "bounds": bounds, "kw": kw, "sources": sources, "omit": omit}
+
+
+def as_json(out: dict) -> dict:
+    """The JSON object of ``pedthrow speed``: valid JSON, ``null`` where a value does not exist
+    (the percentiles when no sample has a solution, a formula that overflows)."""
+    result = out["result"]
+    d = result.as_dict()
+    if out["omit"]:
+        d["inputs"] = {k: v for k, v in d["inputs"].items() if k != "vehicle_decel"}
+    if not result.valid.any():
+        d.update({k: None for k in d if k.startswith("speed_kmh_p")})
+    # a standard error needs two accepted samples: null, not NaN, where it does not exist
+    d.update({k: _finite_or_none(v) for k, v in d.items() if k.startswith("speed_kmh_p")})
+    d["formulas"] = {k: _finite_or_none(v) for k, v in d["formulas"].items()}
+    if out["bounds"] is not None:
+        d.update(out["bounds"].as_dict())
+    d["input_sources"] = out["sources"]
+    return d
+
+
+def _finite_or_none(value):
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, list):
+        return [_finite_or_none(v) for v in value]
+    return value
+
+
+def command_line(argv) -> str:
+    return "pedthrow " + " ".join(shlex.quote(a) for a in argv)
+
+
+def run(args) -> int:
+    from ..reconstruct import RANGES, sensitivity
+
+    out = analyse(args)
+    result, bounds, sources = out["result"], out["bounds"], out["sources"]
+    for w in result.warnings:
+        print(f"pedthrow: warning: {w}", file=sys.stderr)
     if args.json:
-        out = result.as_dict()
-        out["inputs"] = {k: v for k, v in out["inputs"].items() if k in inputs}
-        if not solved:  # no sample has a solution: the percentiles do not exist
-            out.update({k: None for k in out if k.startswith("speed_kmh_p")})
-        out["formulas"] = {
-            k: (v if not isinstance(v, float) or math.isfinite(v) else None)
-            for k, v in out["formulas"].items()
-        }
-        print(dump_json(out))
+        print(dump_json(as_json(out)))
         return 0
-    p = result.percentiles
+    p, se = result.percentiles, result.percentile_se
     print("Impact speed from throw distance (enhanced Han-Brach model, Monte Carlo)")
-    for name, d in inputs.items():
-        if name in ("impact_angle", "launch_angle"):
+    for name, d in result.inputs.items():
+        if name == "vehicle_decel" and out["omit"]:
+            print("  vehicle_decel      not given (not needed: x_L = 0, no travel or rest gap)")
+            continue
+        if name in ("impact_angle", "launch_angle", "road_grade"):
             d, unit = d.scaled(180 / math.pi), "deg"
         else:
             unit = RANGES[name][4]
-        print(f"  {name:<18} {d.describe(unit)}")
-    if omit:
-        print("  vehicle_decel      not given (not needed: x_L = 0 and no --vehicle-travel)")
+        src = sources.get({"impact_angle": "bonnet_angle"}.get(name, name), "")
+        print(f"  {name:<18} {d.describe(unit):<40} {src}")
+    print(f"  projection: {result.projection.kind} ({result.projection.reason})")
     print(
-        f"  samples {result.samples}, seed {result.seed}; without a physical solution: "
+        f"  samples {result.samples}, seed {result.seed}; without an admissible solution: "
         f"{result.samples_without_solution}"
     )
     for reason, count in result.reasons.items():
         print(f"    {count:>8}  {reason}")
+
+    def at(q):
+        if not math.isfinite(se[q]):  # one accepted sample: no standard error
+            return f"{_num(p[q], 1)} (SE needs 2 samples)"
+        return f"{_num(p[q], 1)} ± {_num(se[q], 2)}"
+
+    solved = bool(result.valid.any())
     if solved:
-        print(f"  speed, km/h: 5th {p[5]:.1f}   median {p[50]:.1f}   95th {p[95]:.1f}")
+        print(f"  speed, km/h: 5th {at(5)}   median {at(50)}   95th {at(95)}  (± Monte Carlo SE)")
+        print("  meaning: " + result.as_dict()["interval_meaning"])
     else:
-        print("  speed, km/h: none (no sample has a physical solution; reasons above)")
-    f = result.formulas
-    searle = (f["searle_min_kmh"], f["searle_max_kmh"])
-    friction = f["searle_friction"]
-    print(
-        f"  Type I, same throw distance: Toor-Araszewski {_kmh(f['toor_araszewski_kmh'])}; "
-        + (
-            f"Searle {_num(searle[0], 1)} to {_kmh(searle[1])} "
-            if all(math.isfinite(x) for x in searle)
-            else "Searle too large to compute "
+        print("  speed, km/h: none (no sample has an admissible solution; reasons above)")
+    if bounds is not None:
+        print(
+            f"  bounds over the input box, km/h: min {bounds.speed_kmh_min:.1f}, "
+            f"max {bounds.speed_kmh_max:.1f}"
         )
-        + f"(friction {_num(friction[0], 2)} to {_num(friction[1], 2)})"
+    if solved:
+        th = result.launch_angle_percentiles_deg()
+        print(f"  launch angle of the accepted samples: {th[5]:.1f} to {th[95]:.1f} deg (5th-95th)")
+    f = result.formulas
+    toor = (
+        f"{_kmh(f['toor_araszewski_kmh'])} ({f['toor_araszewski_applies']})"
+        if f["toor_araszewski_kmh"] is not None
+        else f["toor_araszewski_applies"]
     )
+    print(f"  Type I, same throw distance: Toor-Araszewski {toor}")
+    searle = (f["searle_min_kmh"], f["searle_max_kmh"])
+    print(
+        (
+            f"    Searle {_num(searle[0], 1)} to {_kmh(searle[1])}: "
+            if all(math.isfinite(x) for x in searle)
+            else "    Searle: not computable here: "
+        )
+        + f"{f['searle_is']} (friction {f['searle_friction'][0]:.2f} to "
+        f"{f['searle_friction'][1]:.2f}, launch height {f['searle_launch_height_m'][0]:.2f} to "
+        f"{f['searle_launch_height_m'][1]:.2f} m)"
+    )
+    if f["searle_impact_kmh"] is not None:
+        lo, hi = f["searle_impact_kmh"]
+        print(f"    as impact speed: {lo:.1f} to {hi:.1f} km/h ({f['searle_impact_note']})")
     if result.draws and result.valid.sum() > 2:
         print(
             "  sensitivity (speed with each input at its 5th / 95th percentile, others at median):"
         )
+
+        def kmh(x, width=7):
+            return f"{x:{width}.1f}" if math.isfinite(x) else "inadmissible".rjust(width)
+
         with warnings.catch_warnings():  # a constant input has no rank correlation (NaN, unused)
             warnings.simplefilter("ignore", RuntimeWarning)
             table = sensitivity(result)
         for r in table.itertuples():
-            if math.isfinite(r.swing_kmh):
-                print(
-                    f"    {r.input:<18} {r.speed_kmh_at_low:7.1f} {r.speed_kmh_at_high:7.1f}  "
-                    f"swing {r.swing_kmh:5.1f} km/h"
-                )
-            else:
-                print(f"    {r.input:<18} no solution at its 5th or 95th percentile")
+            print(
+                f"    {r.input:<18} {kmh(r.speed_kmh_at_low)} {kmh(r.speed_kmh_at_high)}  "
+                f"swing {kmh(r.swing_kmh, 5)} km/h"
+            )
     return 0
 
 
