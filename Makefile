@@ -11,19 +11,26 @@ KERNEL := pedthrow
 # Every notebook, in reading order; each is notebooks/NAME.py (jupytext percent) paired with NAME.ipynb.
 NOTEBOOKS := $(sort $(basename $(notdir $(wildcard notebooks/[0-9][0-9]_*.py))))
 NB_TIMEOUT := 600
+# Notebooks executed at once by `make all` and nbval processes run at once by `make test`.
+JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+# Extra arguments for `make lab`, e.g. LAB_ARGS='--port 8890 --no-browser'.
+LAB_ARGS ?=
+ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 # Fixed dates in PDFs and no per-run metadata: rebuilds are byte-identical.
 export SOURCE_DATE_EPOCH := 0
 export PYTHONHASHSEED := 0
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
 .DEFAULT_GOAL := help
-.PHONY: help venv all notebooks test unit nbval sync lint format lab run report bench lock clean
+.PHONY: help venv all notebooks test unit nbval sync lint format lab run report bench bench-readme lock clean
 
 help: ## list every target
 	@grep -hE '^[a-zA-Z_-]+:.*## ' $(MAKEFILE_LIST) | awk 'BEGIN {FS = ":.*## "}; {printf "  make %-10s %s\n", $$1, $$2}'
-	@echo "  variables: NB=01 PARAMS='-p speed_kmh 30' for 'make run'"
+	@echo "  variables: NB=01 PARAMS='-p speed_kmh 30' (lists: PARAMS=\"-y 'speeds_kmh: [20, 40]'\") for 'make run';"
+	@echo "             JOBS=2 for 'make all' and 'make nbval'; LAB_ARGS='--port 8890' for 'make lab'"
 
 $(STAMP): requirements.lock pyproject.toml
+	@echo "creating the environment .venv from requirements.lock (first run only: about 2 minutes, longer without a pip cache)"
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --disable-pip-version-check --quiet -r requirements.lock
 	$(BIN)/python -m pip install --disable-pip-version-check --quiet --no-deps --no-build-isolation -e .
@@ -33,10 +40,14 @@ $(STAMP): requirements.lock pyproject.toml
 venv: $(STAMP) ## create .venv from the pinned lock (done automatically by the other targets)
 
 all: $(STAMP) ## rebuild every notebook (executed by papermill, outputs written back) and every figure
-	@for nb in $(NOTEBOOKS); do \
-	  $(BIN)/python -m pedthrow.build execute notebooks/$$nb --kernel $(KERNEL) --timeout $(NB_TIMEOUT); \
-	done
+	@$(MAKE) --no-print-directory --output-sync=target -j$(JOBS) $(addprefix nb-,$(NOTEBOOKS))
 	$(BIN)/python -m pedthrow.build status
+
+# One rule per notebook, so that `make all` runs independent notebooks side by side
+# (JOBS at a time; each writes only its own .ipynb, figures and checks, so the output does not
+# depend on the order).
+nb-%: $(STAMP)
+	@$(BIN)/python -m pedthrow.build execute notebooks/$* --kernel $(KERNEL) --timeout $(NB_TIMEOUT)
 
 test: lint unit sync nbval ## lint, unit tests, notebook pairing check and nbval over every notebook
 
@@ -46,12 +57,17 @@ unit: $(STAMP) ## unit tests only (pytest tests/)
 sync: $(STAMP) ## check that each notebooks/*.py and its .ipynb hold the same cells
 	$(BIN)/python -m pedthrow.build check-sync $(addprefix notebooks/,$(NOTEBOOKS))
 
-nbval: $(STAMP) ## rerun every notebook and compare with its stored outputs (nbval)
+nbval: $(STAMP) ## rerun every notebook and compare with its stored outputs (nbval; JOBS at once)
 	@if [ -n "$(NOTEBOOKS)" ]; then \
-	  $(BIN)/python -m pytest -q -p no:cacheprovider --nbval --nbval-current-env \
-	    --nbval-sanitize-with notebooks/nbval_sanitize.cfg --nbval-cell-timeout $(NB_TIMEOUT) \
-	    $(addprefix notebooks/,$(addsuffix .ipynb,$(NOTEBOOKS))); \
+	  $(MAKE) --no-print-directory --output-sync=target -j$(JOBS) $(addprefix nbval-,$(NOTEBOOKS)); \
 	else echo "no notebooks yet"; fi
+
+# nbval compares text outputs; image/png outputs are skipped by nbval's default (their
+# text/plain "<Figure size ...>" is compared), since PNG bytes are checked by make all.
+nbval-%: $(STAMP)
+	@$(BIN)/python -m pytest -q -p no:cacheprovider --nbval --nbval-current-env \
+	  --nbval-sanitize-with notebooks/nbval_sanitize.cfg --nbval-cell-timeout $(NB_TIMEOUT) \
+	  notebooks/$*.ipynb
 
 lint: $(STAMP) ## ruff lint and format check
 	$(BIN)/ruff check .
@@ -61,8 +77,8 @@ format: $(STAMP) ## apply ruff's fixes and formatting
 	$(BIN)/ruff check --fix .
 	$(BIN)/ruff format .
 
-lab: $(STAMP) ## open JupyterLab on the notebooks
-	$(BIN)/jupyter lab notebooks
+lab: $(STAMP) ## open JupyterLab on the notebooks (LAB_ARGS='--port 8890 --no-browser'; --allow-root added as root)
+	$(BIN)/jupyter lab notebooks $(ROOT_FLAG) $(LAB_ARGS)
 
 run: $(STAMP) ## run one notebook with other parameters into build/: make run NB=01 PARAMS='-p speed_kmh 30'
 	@test -n "$(NB)" || { echo "give NB=01 (a notebook number)"; exit 2; }
@@ -71,8 +87,11 @@ run: $(STAMP) ## run one notebook with other parameters into build/: make run NB
 report: $(STAMP) ## static HTML report of every executed notebook, with an index, in build/report/
 	$(BIN)/python -m pedthrow.build report --out build/report
 
-bench: $(STAMP) ## benchmarks: 10^6-sample reconstruction, forward model vs a Python loop, make all vs its floor
-	$(BIN)/python benchmarks/bench.py
+bench: $(STAMP) ## benchmarks (10^6-sample reconstruction, forward model vs a loop, make all vs its floor): prints, writes build/bench.md
+	$(BIN)/python benchmarks/bench.py --out build/bench.md
+
+bench-readme: $(STAMP) ## run the benchmarks and write their table into README.md (the only target that edits it)
+	$(BIN)/python benchmarks/bench.py --out build/bench.md --readme
 
 lock: ## regenerate requirements.lock from a fresh venv of pyproject.toml's pins (then update environment.yml)
 	rm -rf build/lockenv && $(PYTHON) -m venv build/lockenv

@@ -9,10 +9,11 @@
    how close the build is to its floor.
 
 Targets on the project's 2-core machine: the reconstruction in under 2 s; the vectorised
-forward model at least 100 times faster than the loop. The script prints a table, rewrites
-the README's benchmark block, and exits 1 if a target is missed.
+forward model at least 100 times faster than the loop. The script prints a table, writes it
+to ``--out`` (``make bench``: ``build/bench.md``), rewrites the README's benchmark block only
+with ``--readme`` (``make bench-readme``), and exits 1 if a target is missed.
 
-Usage: ``python benchmarks/bench.py [--skip-build]``
+Usage: ``python benchmarks/bench.py [--skip-build] [--out FILE] [--readme]``
 """
 
 from __future__ import annotations
@@ -34,7 +35,7 @@ from pedthrow.paths import NOTEBOOKS, ROOT
 from pedthrow.reconstruct import reconstruct, uniform
 from pedthrow.throw import throw
 
-BEGIN = "<!-- bench:begin (written by make bench: python benchmarks/bench.py) -->"
+BEGIN = "<!-- bench:begin (written by make bench-readme: python benchmarks/bench.py --readme) -->"
 END = "<!-- bench:end -->"
 CASE = dict(
     vehicle_mass=2350.0,
@@ -174,6 +175,8 @@ def bench_build():
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--skip-build", action="store_true", help="skip timing make all")
+    ap.add_argument("--out", type=Path, help="also write the table to this file (e.g. build/)")
+    ap.add_argument("--readme", action="store_true", help="rewrite the README's benchmark block")
     a = ap.parse_args(argv)
     rec, fwd = bench_reconstruction(), bench_forward()
     build = None if a.skip_build else bench_build()
@@ -194,16 +197,20 @@ def main(argv=None) -> int:
     if build:
         lines += [
             "",
-            f"`make all` ({build['notebooks']} notebooks): {build['make_all_s']:.1f} s; papermill "
-            f"on {build['notebooks']} empty notebooks with the same kernel: "
-            f"{build['empty_s']:.1f} s (the floor), so the notebooks' own work is "
-            f"{build['make_all_s'] - build['empty_s']:.1f} s.",
+            f"`make all` ({build['notebooks']} notebooks, run {os.cpu_count()} at a time): "
+            f"{build['make_all_s']:.1f} s; papermill on {build['notebooks']} empty notebooks "
+            f"with the same kernel, one after another: {build['empty_s']:.1f} s (the floor); "
+            f"ratio {build['make_all_s'] / build['empty_s']:.2f}× (target ≤ 1.5×: "
+            f"{'met' if build['make_all_s'] <= 1.5 * build['empty_s'] else 'NOT met'}).",
         ]
     text = "\n".join(lines)
     print(text)
+    if a.out:
+        a.out.parent.mkdir(parents=True, exist_ok=True)
+        a.out.write_text(text + "\n", encoding="utf-8")
     readme = ROOT / "README.md"
     body = readme.read_text(encoding="utf-8")
-    if BEGIN in body and build is not None:
+    if a.readme and BEGIN in body and build is not None:
         head, rest = body.split(BEGIN, 1)
         readme.write_text(f"{head}{BEGIN}\n{text}\n{END}{rest.split(END, 1)[1]}", encoding="utf-8")
     return 0 if ok_rec and ok_fwd else 1

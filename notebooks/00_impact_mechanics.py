@@ -45,7 +45,7 @@ import numpy as np
 import sympy as sp
 from IPython.display import Markdown, display
 
-from pedthrow import checks, data, paths, plotting, symbolic
+from pedthrow import checks, data, params, paths, plotting, symbolic
 from pedthrow.fit import fit_throw
 from pedthrow.impact import impact, reduced_mass
 from pedthrow.symbolic import S
@@ -235,7 +235,11 @@ checks.save_checks(check_table, "00_impact_mechanics", plotting.figures_dir(figu
 check_table.drop(columns="expected")
 
 # %%
-checks.assert_expected(check_table)
+run_case = params.case_of("00_impact_mechanics", globals())
+if run_case.paper:
+    checks.assert_expected(check_table)
+else:
+    display(Markdown(run_case.note))
 
 # %% [markdown]
 # ## 7. Limiting cases worth knowing

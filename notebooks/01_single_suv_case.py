@@ -45,16 +45,26 @@ import numpy as np
 import pandas as pd
 from IPython.display import Markdown, display
 
-from pedthrow import checks, data, paths, plotting
+from pedthrow import checks, data, params, paths, plotting
 from pedthrow.fit import fit_throw
 from pedthrow.impact import vehicle_speed_from_momentum
 from pedthrow.sheet import comparison, inputs_from_sheet, sheet_values
 from pedthrow.throw import contact_distance_from_braking_impulse, throw, trajectory, vehicle_path
 
+run_case = params.notebook_case(
+    "01_single_suv_case", vehicle=vehicle, pedestrian=pedestrian, speed_kmh=speed_kmh
+)
 veh, ped = data.vehicle(vehicle), data.pedestrian(pedestrian)
+params.require(
+    veh,
+    ("mass_kg", "impact_angle_deg", "decel_g", "contact_distance_m", "uniform_distance_m"),
+    "vehicle",
+    "01",
+)
+params.require(ped, ("mass_kg", "cg_height_m"), "pedestrian", "01")
 vehicle_speed = speed_kmh / 3.6  # m/s
 out_dir = plotting.figures_dir(figures_dir)
-paper_case = (vehicle, pedestrian, speed_kmh) == ("SUV", "male50", 40.0)
+paper_case = run_case.paper
 madymo = pd.read_csv(paths.DATA / "madymo_hamacher2012.csv", comment="#")
 row = madymo[
     (madymo.vehicle == vehicle)
@@ -72,6 +82,7 @@ fixed = dict(
     contact_distance=veh.get("contact_distance_m"),
     uniform_distance=veh.get("uniform_distance_m"),
 )
+display(Markdown(run_case.note or "The paper's case: the checks at the end are asserted."))
 pd.Series({k: v for k, v in fixed.items()}, name="fixed inputs (SI)").to_frame()
 
 # %% [markdown]
@@ -110,15 +121,28 @@ if have_madymo:
     )
 else:
     fit = None
+    # Without a MADYMO triple to fit, the run is the forward model with Table 1's coefficients.
+    table1_coefficients = {
+        k: inputs_from_sheet(data.sheet("appendix_a"))[k]
+        for k in ("restitution", "impulse_ratio", "ground_drag")
+    }
+    forward = throw(**fixed, **table1_coefficients)
     display(
         Markdown(
             f"**No MADYMO values for {vehicle} / {pedestrian} / {speed_kmh:g} km/h** in "
-            "`data/madymo_hamacher2012.csv`: nothing to fit."
+            "`data/madymo_hamacher2012.csv`: nothing to fit. **This run is the forward model** "
+            f"for {vehicle}, {pedestrian} at {speed_kmh:g} km/h with Table 1's fitted "
+            f"coefficients (e = {table1_coefficients['restitution']:.2f}, "
+            f"μ = {table1_coefficients['impulse_ratio']:.2f}, "
+            f"f_p = {table1_coefficients['ground_drag']:.2f}): launch speed "
+            f"{float(forward.launch_speed):.2f} m/s at {float(forward.launch_angle_deg):.2f}°, "
+            f"throw distance {float(forward.throw_distance):.2f} m. Appendix A below is the "
+            "paper's own case (SUV, male50, 40 km/h), whatever the parameters."
         )
     )
 
 # %% [markdown]
-# $e$ ends on its upper bound 1: no $e \le 1$ gives the MADYMO launch speed of 9.4 m/s, so the
+# In the paper's case, $e$ ends on its upper bound 1: no $e \le 1$ gives the MADYMO launch speed of 9.4 m/s, so the
 # fit trades launch speed against launch angle (both move with $\mu$, since
 # $\theta = \gamma - \arctan\mu$ in this model) and matches the throw distance exactly with $f_p$.
 # That is why the paper's Table 1 prints 9.3 m/s for the model against MADYMO's 9.4 m/s, and why
@@ -201,14 +225,15 @@ display(
 # the pedestrian carried at launch height over $x_L$: the point-mass model does not resolve it.
 
 # %%
-case = fit.result if fit is not None else throw(**printed_inputs)
+case = fit.result if fit is not None else forward
+how = "fit to MADYMO" if fit is not None else "forward model, Table 1's e, μ, f_p"
 with plotting.style():
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7.0, 6.0), constrained_layout=True)
     fig_data = plotting.plot_case(
         ax1,
         ax2,
         case,
-        title=f"{vehicle}, {pedestrian}, {speed_kmh:g} km/h: "
+        title=f"{vehicle}, {pedestrian}, {speed_kmh:g} km/h ({how}): "
         f"$s_p$ = {float(case.throw_distance):.2f} m, d = {float(case.rest_gap):.2f} m",
     )
     plotting.save_figure(fig, "fig1_suv_trajectory", fig_data, out_dir)
@@ -315,14 +340,19 @@ display(
 check_table.drop(columns="expected")
 
 # %%
-checks.assert_expected(check_table)
+if paper_case:
+    checks.assert_expected(check_table)
+else:
+    display(Markdown(run_case.note))
 
 # %% [markdown]
 # ## Try it
 #
 # * Set `speed_kmh = 30.0` (e.g. `make run NB=01 PARAMS='-p speed_kmh 30'`): there is no MADYMO
-#   value for 30 km/h, so the notebook has nothing to fit or check, and says so.
+#   value for 30 km/h, so the notebook has nothing to fit or check: it runs the forward model
+#   with Table 1's coefficients at 30 km/h and says so.
 # * Set `pedestrian = "male50-text"` (the text's cg height 0.8438 m instead of Appendix A's
-#   0.959 m): no MADYMO row matches, which shows which height the paper's fit used.
+#   0.959 m): no MADYMO row matches, so the forward model runs with the text's height; compare
+#   its throw distance with the 12.4 m of Table 1.
 # * In `pedthrow case --sheet A --impulse-ratio 2.1`, push μ past the critical ratio μ_c = 2.02
 #   and watch the launch angle fall below 16°.

@@ -49,7 +49,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
 
-from pedthrow import checks, data, plotting
+from pedthrow import checks, data, params, plotting
 from pedthrow.fit import fit_cases, round_trip
 from pedthrow.impact import impact
 
@@ -177,7 +177,11 @@ display(Markdown(checks.waiting_for_data(results)))
 check_table.drop(columns="expected")
 
 # %%
-checks.assert_expected(check_table)
+run_case = params.case_of("03_compact_car", globals())
+if run_case.paper:
+    checks.assert_expected(check_table)
+else:
+    display(Markdown(run_case.note))
 
 # %% [markdown]
 # ## Try it

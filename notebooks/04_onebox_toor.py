@@ -44,7 +44,7 @@ ground_drag: float = 0.6  # f_p, pedestrian-ground drag (text and Appendix B)
 impulse_ratio: float = 0.0  # impulse ratio mu (f_pc); the text: approximately zero for all results
 reconstruction_contact_time_s: float = 0.1  # t_0 of the 10-degree reconstruction, s
 scan_contact_times_s: list = [0.090, 0.105, 0.0001]  # start, stop, step of the t_0 scan, s
-assert_against_paper: bool = True  # stop if a check against the paper changes (False: explore)
+assert_against_paper: bool = True  # assert the checks when the parameters are the paper's own
 figures_dir: str = ""  # output folder for figures and checks; empty means the project's figures/
 
 # %%
@@ -53,13 +53,28 @@ import numpy as np
 import pandas as pd
 from IPython.display import Markdown, display
 
-from pedthrow import checks, data, paths, plotting
+from pedthrow import checks, data, params, paths, plotting
 from pedthrow.fit import restitution_series, solve_restitution
 from pedthrow.formulas import toor_araszewski_distance
 from pedthrow.sheet import comparison, inputs_from_sheet, sheet_values
 from pedthrow.throw import throw
 
+run_case = params.notebook_case(
+    "04_onebox_toor",
+    vehicle=vehicle,
+    pedestrian=pedestrian,
+    speeds_kmh=speeds_kmh,
+    grille_angles_deg=grille_angles_deg,
+    ground_drag=ground_drag,
+    impulse_ratio=impulse_ratio,
+    reconstruction_contact_time_s=reconstruction_contact_time_s,
+    scan_contact_times_s=scan_contact_times_s,
+)
+paper_case = run_case.paper
 veh, ped = data.vehicle(vehicle), data.pedestrian(pedestrian)
+params.require(veh, ("mass_kg", "decel_g"), "vehicle", "04")
+params.require(ped, ("mass_kg", "cg_height_m"), "pedestrian", "04")
+display(Markdown(run_case.note or "The paper's case: the checks at the end are asserted."))
 out_dir = plotting.figures_dir(figures_dir)
 speeds = np.asarray(speeds_kmh, dtype=float) / 3.6  # m/s
 toor = toor_araszewski_distance(speeds)  # Eq 8 throw distance at each speed, m
@@ -200,13 +215,15 @@ same_t0_for_0deg[["speed_kmh", "restitution", "ke_loss_percent"]].round(4)
 # %%
 styles = {0: ("C0", "-", "o"), 1: ("C1", "--", "s"), 2: ("C2", "-", "^")}
 with plotting.style():
-    fig, (ax_s, ax_k, ax_e) = plt.subplots(1, 3, figsize=(12.0, 4.0), constrained_layout=True)
+    fig, (ax_s, ax_k, ax_e) = plt.subplots(1, 3, figsize=(13.0, 5.0), constrained_layout=True)
     fine = np.linspace(speeds.min(), speeds.max(), 100)
     ax_s.plot(
         fine * 3.6, toor_araszewski_distance(fine), color="k", lw=1, label="Toor–Araszewski, Eq 8"
     )
-    for i, (name, s) in enumerate(series.items()):
+    for i, (key, s) in enumerate(series.items()):
         colour, ls, marker = styles[i % 3]
+        # The braking-during-contact series is inferred from the printed 10° values.
+        name = f"{key} (inferred)" if "braking" in key else key
         ok = s.physical.to_numpy(bool)
         ax_s.plot(s.speed_kmh[ok], s.throw_distance[ok], marker, color=colour, label=name, ms=4)
         ax_k.plot(
@@ -223,8 +240,26 @@ with plotting.style():
                 color=colour,
                 label=f"{name}: e < 0, unphysical",
             )
+    # The paper's printed endpoints (text_values.csv), drawn beside the reproduced curves.
+    printed_colour = {0.0: styles[0][0], 10.0: styles[2][0]}
+    for slope in [a for a in grille_angles_deg if float(a) in printed_colour]:
+        for ax, quantity in ((ax_e, "restitution"), (ax_k, "ke_loss_percent")):
+            plotting.mark_printed(
+                ax,
+                [20, 50],
+                [float(printed(quantity, v, slope)) for v in (20, 50)],
+                label=f"printed in the paper, {slope:g}°",
+                color=printed_colour[float(slope)],
+            )
     ax_e.axhline(0.0, color="0.4", lw=0.8)
-    ax_s.set(xlabel="vehicle speed, km/h", ylabel="throw distance $s_p$, m")
+    ax_s.set(
+        xlabel="vehicle speed, km/h",
+        ylabel="throw distance $s_p$, m",
+        title="matches Eq 8 by construction\n(e is solved for it at each speed)",
+    )
+    ax_k.set_title("impact KE loss: reproduced and printed")
+    ax_e.set_title("restitution: reproduced and printed")
+    ax_k.legend(loc="upper left", fontsize=7)
     ax_k.set(xlabel="vehicle speed, km/h", ylabel="impact KE loss, % of vehicle KE")
     ax_e.set(xlabel="vehicle speed, km/h", ylabel="coefficient of restitution e")
     ax_s.legend(loc="upper left", fontsize=7)
@@ -250,10 +285,18 @@ solved_50 = solve_restitution(
     contact_distance=b_inputs["contact_distance"],
     **fixed,
 )
-runs = {
-    "printed inputs": sheet_values(throw(**b_inputs)),
-    f"e solved ({solved_50.restitution:.5f})": sheet_values(solved_50.result),
-}
+runs = {"printed inputs": sheet_values(throw(**b_inputs))}
+if solved_50.result is not None:
+    runs[f"e solved ({solved_50.restitution:.5f})"] = sheet_values(solved_50.result)
+else:
+    display(
+        Markdown(
+            f"With f_p = {ground_drag:g} and μ = {impulse_ratio:g}, no e in [0, 1] gives the "
+            f"Eq 8 throw distance {solved_50.target:.2f} m at 50 km/h (the model reaches "
+            f"{solved_50.lowest_distance:.2f} to {solved_50.highest_distance:.2f} m): only the "
+            "sheet's printed inputs are run."
+        )
+    )
 comparison(sheet_b, runs)
 
 # %% [markdown]
@@ -261,8 +304,10 @@ comparison(sheet_b, runs)
 
 # %%
 by = {name: s.set_index("speed_kmh") for name, s in series.items()}
-zero, ten = by["0 deg, x_L = 0"], by["10 deg, x_L = 0"]
+zero, ten = by.get("0 deg, x_L = 0"), by.get("10 deg, x_L = 0")
 rec = by[f"10 deg, braking over t_0 = {reconstruction_contact_time_s:g} s"]
+# The printed endpoints are at 20 and 50 km/h, 0° and 10°: without them there is nothing to compare.
+has_endpoints = zero is not None and ten is not None and {20, 50} <= set(speeds_kmh)
 t0_label = f"10°, t_0 = {reconstruction_contact_time_s:g} s"
 # (label, series, grille slope, quantity, speed, documented difference or None)
 endpoint_checks = [
@@ -299,42 +344,56 @@ endpoint_checks = [
     (t0_label, rec, 10, "ke_loss_percent", 50, None),
 ]
 rows = []
-for label, frame, slope, quantity, speed, documented in endpoint_checks:
-    kw = {"expect": "differs", "pinned": documented[0], "why": documented[1]} if documented else {}
-    name = "e" if quantity == "restitution" else "KE loss"
+if has_endpoints:
+    for label, frame, slope, quantity, speed, documented in endpoint_checks:
+        kw = {"expect": "differs", "pinned": documented[0], "why": documented[1]} if documented else {}
+        name = "e" if quantity == "restitution" else "KE loss"
+        rows.append(
+            checks.check(
+                f"{name} at {speed} km/h, {label}",
+                printed(quantity, speed, slope),
+                frame[quantity][speed],
+                unit="%" if quantity == "ke_loss_percent" else "",
+                **kw,
+            )
+        )
+    rows += [
+        checks.claim("some t_0 reproduces all four printed 10° values", bool(len(window)), ""),
+        checks.claim(
+            "e decreases with speed (0° and 10° reconstruction)",
+            bool((np.diff(zero.restitution) < 0).all() and (np.diff(rec.restitution) < 0).all()),
+            "",
+        ),
+        checks.claim(
+            "KE loss % increases with speed (0° and 10° reconstruction)",
+            bool(
+                (np.diff(zero.ke_loss_percent) > 0).all() and (np.diff(rec.ke_loss_percent) > 0).all()
+            ),
+            "",
+        ),
+        checks.check_within(
+            "launch angle at 10° (μ = 0) vs MADYMO's 9.7°–10.4°",
+            "9.7",
+            "10.4",
+            rec.launch_angle_deg.iloc[0],
+            unit="deg",
+        ),
+    ]
+else:
     rows.append(
-        checks.check(
-            f"{name} at {speed} km/h, {label}",
-            printed(quantity, speed, slope),
-            frame[quantity][speed],
-            unit="%" if quantity == "ke_loss_percent" else "",
-            **kw,
+        checks.no_data(
+            "Figure 8 endpoints (20 and 50 km/h, 0° and 10°)",
+            "-",
+            "these parameters do not include the printed series",
         )
     )
-rows += [
-    checks.claim("some t_0 reproduces all four printed 10° values", bool(len(window)), ""),
-    checks.claim(
-        "e decreases with speed (0° and 10° reconstruction)",
-        bool((np.diff(zero.restitution) < 0).all() and (np.diff(rec.restitution) < 0).all()),
-        "",
-    ),
-    checks.claim(
-        "KE loss % increases with speed (0° and 10° reconstruction)",
-        bool(
-            (np.diff(zero.ke_loss_percent) > 0).all() and (np.diff(rec.ke_loss_percent) > 0).all()
-        ),
-        "",
-    ),
-    checks.check_within(
-        "launch angle at 10° (μ = 0) vs MADYMO's 9.7°–10.4°",
-        "9.7",
-        "10.4",
-        rec.launch_angle_deg.iloc[0],
-        unit="deg",
-    ),
-]
 rows += checks.sheet_checks(sheet_b, runs["printed inputs"], "Appendix B", "printed inputs")
-rows.append(checks.check("Appendix B e (solved at 50 km/h, 0°)", "0.069", solved_50.restitution))
+if solved_50.result is not None:
+    rows.append(
+        checks.check("Appendix B e (solved at 50 km/h, 0°)", "0.069", solved_50.restitution)
+    )
+else:
+    rows.append(checks.no_data("Appendix B e (solved at 50 km/h, 0°)", "0.069", "no e in [0, 1]"))
 check_table = checks.table(rows)
 checks.save_checks(check_table, "04_onebox_toor", out_dir)
 summary = check_table["status"].value_counts().to_dict()
@@ -344,18 +403,16 @@ display(
 check_table.drop(columns="expected")
 
 # %%
-if assert_against_paper:
-    checks.assert_expected(
-        check_table, hint="set assert_against_paper = False to explore other parameter values"
-    )
+if assert_against_paper and paper_case:
+    checks.assert_expected(check_table)
 else:
-    display(Markdown("`assert_against_paper` is off: the checks above are shown, not asserted."))
+    display(Markdown(run_case.note or "`assert_against_paper` is off: the checks are not asserted."))
 
 # %% [markdown]
 # ## Try it
 #
-# (These change results the checks pin: set `assert_against_paper = False` first, e.g.
-# `make run NB=04 PARAMS='-p impulse_ratio 0.1 -p assert_against_paper False'`.)
+# (Any change makes this "not the paper's case": the checks are then shown, not asserted.
+# E.g. `make run NB=04 PARAMS='-p impulse_ratio 0.1'`.)
 #
 # * Raise `impulse_ratio` to 0.1: the launch angle at 10° drops to $10° - \arctan 0.1 = 4.3°$,
 #   outside MADYMO's 9.7°–10.4°. Which $e$ does Toor–Araszewski then need?

@@ -44,7 +44,7 @@ grille_angle_deg: str = "0:10"  # launch-surface slope from vertical, deg
 launch_height_m: str = "0.6:0.7"  # launch height h, m
 samples: int = 200000  # Monte Carlo samples
 seed: int = 1  # seed of the random generator
-assert_against_paper: bool = True  # stop if a check against the paper changes (False: explore)
+assert_against_paper: bool = True  # assert the checks when the parameters are the paper's own
 figures_dir: str = ""  # output folder for figures and checks; empty means the project's figures/
 
 # %%
@@ -53,10 +53,27 @@ import numpy as np
 import pandas as pd
 from IPython.display import Markdown, display
 
-from pedthrow import checks, data, plotting
+from pedthrow import checks, data, params, plotting
 from pedthrow.reconstruct import parse_distribution, reconstruct, sensitivity
 
+run_case = params.notebook_case(
+    "05_speed_from_throw",
+    vehicle=vehicle,
+    pedestrian=pedestrian,
+    throw_distance_m=str(throw_distance_m),
+    restitution=str(restitution),
+    impulse_ratio=str(impulse_ratio),
+    ground_drag=str(ground_drag),
+    grille_angle_deg=str(grille_angle_deg),
+    launch_height_m=str(launch_height_m),
+    samples=samples,
+    seed=seed,
+)
+paper_case = run_case.paper
 veh, ped = data.vehicle(vehicle), data.pedestrian(pedestrian)
+params.require(veh, ("mass_kg", "decel_g", "contact_distance_m"), "vehicle", "05")
+params.require(ped, ("mass_kg",), "pedestrian", "05")
+display(Markdown(run_case.note or "The paper's case: the checks at the end are asserted."))
 out_dir = plotting.figures_dir(figures_dir)
 inputs = dict(
     vehicle_mass=veh.get("mass_kg"),
@@ -221,17 +238,15 @@ checks.save_checks(check_table, "05_speed_from_throw", out_dir)
 check_table.drop(columns="expected")
 
 # %%
-if assert_against_paper:
-    checks.assert_expected(
-        check_table, hint="set assert_against_paper = False to explore other parameter values"
-    )
+if assert_against_paper and paper_case:
+    checks.assert_expected(check_table)
 else:
-    display(Markdown("`assert_against_paper` is off: the checks above are shown, not asserted."))
+    display(Markdown(run_case.note or "`assert_against_paper` is off: the checks are not asserted."))
 
 # %% [markdown]
 # ## Try it
 #
-# (Set `assert_against_paper = False` when a change moves the interval away from 50 km/h.)
+# (Any change makes this "not the paper's case": the checks are then shown, not asserted.)
 #
 # * Narrow `ground_drag` to `"0.55:0.65"` (a well-characterised road surface): how much does
 #   the interval shrink, and which input now tops the tornado chart?

@@ -14,14 +14,13 @@
 from __future__ import annotations
 
 import argparse
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
 from .paths import BUILD, FIGURES, NOTEBOOKS, ROOT
 
-__all__ = ["check_sync", "clean", "execute", "pair_differences"]
+__all__ = ["check_sync", "clean", "execute", "pair_differences", "resolve_notebook", "run"]
 
 # Notebook-level metadata kept; everything else papermill or nbclient adds per run is dropped.
 _KEEP_NB_METADATA = ("kernelspec", "language_info", "jupytext")
@@ -115,43 +114,67 @@ def check_sync(stems: list[Path]) -> int:
     return 0
 
 
-def run(number: str, kernel: str, timeout: int, params: list[str]) -> int:
-    """Run notebook ``number`` with papermill parameters into ``build/run/``."""
-    import nbformat
+def resolve_notebook(number: str) -> Path:
+    """The notebook source that ``NB`` names: ``1``, ``01``, ``01_single_suv_case`` or
+    ``01_single_suv_case.py`` / ``.ipynb`` (optionally with ``notebooks/``).
 
-    matches = sorted(NOTEBOOKS.glob(f"{number}_*.py"))
-    if not matches:
-        print(f"no notebook notebooks/{number}_*.py", file=sys.stderr)
+    Raises ValueError (one line, listing the notebooks) if none or several match.
+    """
+    sources = sorted(NOTEBOOKS.glob("[0-9][0-9]_*.py"))
+    text = Path(str(number).strip()).name
+    for suffix in (".py", ".ipynb"):
+        text = text.removesuffix(suffix)
+    if text.isdigit():
+        text = f"{int(text):02d}"
+    matches = [p for p in sources if p.stem == text or p.stem.split("_", 1)[0] == text]
+    if len(matches) != 1:
+        listing = ", ".join(p.stem for p in sources)
+        raise ValueError(f"no notebook {number!r}; give NB as a number or a name: {listing}")
+    return matches[0]
+
+
+def run(number: str, kernel: str, timeout: int, params: list[str]) -> int:
+    """Run notebook ``number`` with papermill parameters into ``build/run/``.
+
+    The parameters are checked first (:func:`pedthrow.params.check`): an unknown name, a
+    wrong type or a value the package rejects exits 2 with one line on stderr, before any
+    kernel starts. A notebook that stops exits 1 with its one-sentence reason.
+    """
+    import nbformat
+    import papermill
+    from papermill.exceptions import PapermillExecutionError
+
+    from . import params as nbparams
+
+    try:
+        py = resolve_notebook(number)
+        values = nbparams.parse_papermill_args(params)
+        nbparams.check(py.stem, values)
+    except (ValueError, OSError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
         return 2
-    py = matches[0]
     out_dir = BUILD / "run"
     fig_dir = out_dir / "figures"
     fig_dir.mkdir(parents=True, exist_ok=True)
-    src = out_dir / f"{py.stem}.input.ipynb"
+    src, dst = out_dir / f"{py.stem}.input.ipynb", out_dir / f"{py.stem}.ipynb"
     nbformat.write(_to_ipynb(py, kernel), src)
-    cmd = [
-        sys.executable,
-        "-m",
-        "papermill",
-        str(src),
-        str(out_dir / f"{py.stem}.ipynb"),
-        "-k",
-        kernel,
-        "--execution-timeout",
-        str(timeout),
-        "--cwd",
-        str(py.parent),
-        "--no-progress-bar",
-        "-p",
-        "figures_dir",
-        str(fig_dir),
-        *params,
-    ]
-    code = subprocess.call(cmd)
-    src.unlink()
-    if code == 0:
-        print(f"wrote {out_dir / (py.stem + '.ipynb')} and figures in {fig_dir}")
-    return code
+    try:
+        papermill.execute_notebook(
+            str(src),
+            str(dst),
+            parameters={"figures_dir": str(fig_dir), **values},
+            kernel_name=kernel,
+            execution_timeout=timeout,
+            cwd=str(py.parent),
+            progress_bar=False,
+        )
+    except PapermillExecutionError as exc:
+        print(f"{py.stem} stopped: {exc.ename}: {exc.evalue}", file=sys.stderr)
+        return 1
+    finally:
+        src.unlink()
+    print(f"wrote {dst} and figures in {fig_dir}")
+    return 0
 
 
 STATUS_BEGIN = "<!-- status:begin (written by make all: python -m pedthrow.build status) -->"

@@ -17,11 +17,13 @@ __all__ = [
     "STYLE",
     "case_figure",
     "figures_dir",
+    "mark_printed",
     "plot_case",
     "plot_energy_split",
     "plot_vs_speed",
     "save_figure",
     "style",
+    "waiting_panel",
 ]
 
 STYLE = {
@@ -105,7 +107,27 @@ def plot_vs_speed(
             label=label.format(pedestrian=ped),
         )
     missing = results[results["status"] != "fitted"]
-    if len(missing):
+    if fitted.empty:
+        by_ped = {}
+        for r in missing.itertuples():
+            by_ped.setdefault(r.pedestrian, []).append(f"{r.speed_kmh:g}")
+        reasons = list(
+            dict.fromkeys(
+                item
+                for r in missing.itertuples()
+                for item in str(r.status).removeprefix("missing: ").split(", ")
+            )
+        )
+        waiting_panel(
+            ax,
+            what="MADYMO launch speed, angle and throw distance for "
+            + "; ".join(f"{p} at {', '.join(v)} km/h" for p, v in by_ped.items()),
+            why="the multibody results of Hamacher, Eckstein & Paas (IRCOBI 2012) are not "
+            "available to this project beyond the one case Brach quotes in Table 1 (empty here: "
+            + ", ".join(reasons)
+            + ")",
+        )
+    elif len(missing):
         names = sorted({f"{r.pedestrian} {r.speed_kmh:g} km/h" for r in missing.itertuples()})
         ax.text(
             0.02,
@@ -120,6 +142,88 @@ def plot_vs_speed(
             color="0.35",
         )
     return len(fitted)
+
+
+def waiting_panel(
+    ax,
+    what: str,
+    why: str,
+    how: str = "copy the values into data/madymo_hamacher2012.csv as data/README.md "
+    "describes, then run make all",
+) -> None:
+    """Turn ``ax`` into a panel that says the figure waits for data: no empty axes.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The axes the figure would have drawn on; its frame and ticks are removed, its title
+        is kept.
+    what : str
+        The cases or values that are missing.
+    why : str
+        Why they are missing (e.g. the source is not available to the project).
+    how : str
+        How to add them.
+    """
+    import matplotlib.patches as mpatches
+
+    width_in = ax.get_position().width * ax.figure.get_figwidth()
+    chars = max(28, int(width_in * 11))
+    lines = []
+    for head, body in (("Missing: ", what), ("Why: ", why), ("To add: ", how)):
+        lines += _wrap(head + body, chars) + [""]
+    ax.set_axis_off()
+    ax.add_patch(
+        mpatches.FancyBboxPatch(
+            (0.02, 0.02),
+            0.96,
+            0.96,
+            boxstyle="round,pad=0.01",
+            transform=ax.transAxes,
+            facecolor="#fff4e0",
+            edgecolor="#d08c00",
+            linewidth=1.2,
+        )
+    )
+    ax.text(
+        0.5,
+        0.9,
+        "WAITING FOR DATA",
+        transform=ax.transAxes,
+        ha="center",
+        va="top",
+        fontsize=12,
+        fontweight="bold",
+        color="#8a5a00",
+    )
+    ax.text(
+        0.06,
+        0.78,
+        "\n".join(lines).strip(),
+        transform=ax.transAxes,
+        ha="left",
+        va="top",
+        fontsize=9,
+        color="0.15",
+        linespacing=1.3,
+    )
+
+
+def mark_printed(ax, x, y, label: str = "printed in the paper", color: str = "k") -> None:
+    """Draw values printed in the paper as distinct markers (large open diamonds) so they
+    stand apart from the reproduced curves drawn beside them."""
+    ax.plot(
+        x,
+        y,
+        linestyle="none",
+        marker="D",
+        markersize=10,
+        markerfacecolor="none",
+        markeredgecolor=color,
+        markeredgewidth=1.8,
+        label=label,
+        zorder=5,
+    )
 
 
 def _wrap(text: str, width: int) -> list[str]:
