@@ -142,8 +142,8 @@ else:
     )
 
 # %% [markdown]
-# In the paper's case, $e$ ends on its upper bound 1: no $e \le 1$ gives the MADYMO launch speed of 9.4 m/s, so the
-# fit trades launch speed against launch angle (both move with $\mu$, since
+# In the paper's case, $e$ ends on its upper bound 1: no $e \le 1$ gives the MADYMO launch
+# speed of 9.4 m/s, so the fit trades launch speed against launch angle (both move with $\mu$, since
 # $\theta = \gamma - \arctan\mu$ in this model) and matches the throw distance exactly with $f_p$.
 # That is why the paper's Table 1 prints 9.3 m/s for the model against MADYMO's 9.4 m/s, and why
 # Appendix A prints θ = 17.47° rather than 17.50°.

@@ -346,7 +346,11 @@ endpoint_checks = [
 rows = []
 if has_endpoints:
     for label, frame, slope, quantity, speed, documented in endpoint_checks:
-        kw = {"expect": "differs", "pinned": documented[0], "why": documented[1]} if documented else {}
+        kw = (
+            {"expect": "differs", "pinned": documented[0], "why": documented[1]}
+            if documented
+            else {}
+        )
         name = "e" if quantity == "restitution" else "KE loss"
         rows.append(
             checks.check(
@@ -367,7 +371,8 @@ if has_endpoints:
         checks.claim(
             "KE loss % increases with speed (0° and 10° reconstruction)",
             bool(
-                (np.diff(zero.ke_loss_percent) > 0).all() and (np.diff(rec.ke_loss_percent) > 0).all()
+                (np.diff(zero.ke_loss_percent) > 0).all()
+                and (np.diff(rec.ke_loss_percent) > 0).all()
             ),
             "",
         ),
@@ -406,7 +411,9 @@ check_table.drop(columns="expected")
 if assert_against_paper and paper_case:
     checks.assert_expected(check_table)
 else:
-    display(Markdown(run_case.note or "`assert_against_paper` is off: the checks are not asserted."))
+    display(
+        Markdown(run_case.note or "`assert_against_paper` is off: the checks are not asserted.")
+    )
 
 # %% [markdown]
 # ## Try it

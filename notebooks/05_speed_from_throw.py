@@ -241,7 +241,9 @@ check_table.drop(columns="expected")
 if assert_against_paper and paper_case:
     checks.assert_expected(check_table)
 else:
-    display(Markdown(run_case.note or "`assert_against_paper` is off: the checks are not asserted."))
+    display(
+        Markdown(run_case.note or "`assert_against_paper` is off: the checks are not asserted.")
+    )
 
 # %% [markdown]
 # ## Try it

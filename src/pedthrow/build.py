@@ -133,7 +133,9 @@ def resolve_notebook(number: str) -> Path:
     return matches[0]
 
 
-def run(number: str, kernel: str, timeout: int, params: list[str]) -> int:
+def run(
+    number: str, kernel: str, timeout: int, params: list[str], out_dir: Path | None = None
+) -> int:
     """Run notebook ``number`` with papermill parameters into ``build/run/``.
 
     The parameters are checked first (:func:`pedthrow.params.check`): an unknown name, a
@@ -153,7 +155,7 @@ def run(number: str, kernel: str, timeout: int, params: list[str]) -> int:
     except (ValueError, OSError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    out_dir = BUILD / "run"
+    out_dir = Path(out_dir) if out_dir is not None else BUILD / "run"
     fig_dir = out_dir / "figures"
     fig_dir.mkdir(parents=True, exist_ok=True)
     src, dst = out_dir / f"{py.stem}.input.ipynb", out_dir / f"{py.stem}.ipynb"
@@ -244,6 +246,26 @@ def write_status(readme: Path, checks_dir: Path) -> bool:
     return new != text
 
 
+# The MathJax 2 of jupyter-server-mathjax serves one web font, STIX-Web, and no TeX fonts: the
+# output jax must be told to use it (and not to look for local or image fonts), or hats, bars
+# and bold vectors fall back to stray characters.
+MATHJAX_CONFIG = """<script type="text/x-mathjax-config">
+MathJax.Hub.Config({
+  "HTML-CSS": {availableFonts: [], preferredFont: null, webFont: "STIX-Web", imageFont: null,
+               scale: 100, linebreaks: {automatic: true}},
+  SVG: {font: "STIX-Web"},
+  messageStyle: "none"
+});
+MathJax.Hub.Register.StartupHook("End", function () { document.body.dataset.mathjax = "done"; });
+</script>
+"""
+# Figures as wide as the text column (the inline PNGs are drawn at 100 dpi).
+PAGE_CSS = """<style>
+.jp-OutputArea-output img, .jp-RenderedImage img { width: 100%; max-width: 60em; height: auto; }
+</style>
+"""
+
+
 def _title(nb) -> str:
     first = next((c.source for c in nb.cells if c.cell_type == "markdown"), "")
     line = next((ln for ln in first.splitlines() if ln.startswith("# ")), "# notebook")
@@ -271,10 +293,15 @@ def report(out: Path) -> Path:
     for ipynb in sorted(NOTEBOOKS.glob("[0-9][0-9]_*.ipynb")):
         nb = nbformat.read(ipynb, as_version=4)
         body, _ = exporter.from_notebook_node(nb)
+        body = body.replace(
+            '<script src="mathjax/MathJax.js', MATHJAX_CONFIG + '<script src="mathjax/MathJax.js', 1
+        )
+        body = body.replace("</head>", PAGE_CSS + "</head>", 1)
         page = out / f"{ipynb.stem}.html"
         page.write_text(body, encoding="utf-8")
         pages.append((page.name, _title(nb)))
-    figures = sorted(FIGURES.glob("*.png"))
+    # Figure 8, the paper's headline comparison, first; then the others in order.
+    figures = sorted(FIGURES.glob("*.png"), key=lambda p: (not p.name.startswith("fig8_"), p.name))
     for png in figures:
         shutil.copyfile(png, out / "figures" / png.name)
     readme = (ROOT / "README.md").read_text(encoding="utf-8")
@@ -287,7 +314,7 @@ def report(out: Path) -> Path:
         f'<li><a href="{name}">{html.escape(title)}</a></li>' for name, title in pages
     )
     imgs = "\n".join(
-        f'<figure><img src="figures/{p.name}" alt="{p.stem}" style="max-width:100%">'
+        f'<figure><img src="figures/{p.name}" alt="{p.stem}">'
         f"<figcaption>{p.stem}</figcaption></figure>"
         for p in figures
     )
@@ -295,7 +322,8 @@ def report(out: Path) -> Path:
 <html lang="en"><head><meta charset="utf-8"><title>pedthrow report</title>
 <style>body{{font-family:sans-serif;max-width:70em;margin:2em auto;padding:0 1em;line-height:1.45}}
 table{{border-collapse:collapse;font-size:90%}}td,th{{border:1px solid #ccc;padding:.2em .5em}}
-figure{{display:inline-block;width:48%;margin:.5%;vertical-align:top}}</style></head><body>
+figure{{display:block;width:100%;margin:1.5em 0}}figure img{{width:100%;height:auto}}
+figcaption{{color:#555;font-size:90%}}</style></head><body>
 <h1>pedthrow: a reproduction of Brach (EVU 2016)</h1>
 <p>Impulse-momentum analysis of vehicle-pedestrian collisions: the enhanced Han&ndash;Brach
 throw model, fitted to multibody results and compared with the Toor&ndash;Araszewski formula.
@@ -331,6 +359,7 @@ def main(argv: list[str] | None = None) -> int:
     for q in (e, r):
         q.add_argument("--kernel", default="pedthrow")
         q.add_argument("--timeout", type=int, default=600)
+    r.add_argument("--out", type=Path, default=None, help="output folder (default build/run)")
     r.add_argument("params", nargs=argparse.REMAINDER)
     c = sub.add_parser("check-sync")
     c.add_argument("stems", nargs="*", type=Path)
@@ -351,7 +380,7 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     if a.cmd == "run":
         params = a.params[1:] if a.params[:1] == ["--"] else a.params
-        return run(a.number, a.kernel, a.timeout, params)
+        return run(a.number, a.kernel, a.timeout, params, a.out)
     return check_sync([s.with_suffix("") for s in a.stems])
 
 

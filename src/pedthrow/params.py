@@ -325,7 +325,9 @@ class NotebookCase:
         """One sentence: empty for the paper's case, else which parameters differ."""
         if self.paper:
             return ""
-        parts = ", ".join(f"{k} = {_show(v)} (the paper's {_show(d)})" for k, (v, d) in self.changed.items())
+        parts = ", ".join(
+            f"{k} = {_show(v)} (the paper's {_show(d)})" for k, (v, d) in self.changed.items()
+        )
         return (
             f"**Not the paper's case**: {parts}. The checks against the paper are shown, "
             "not asserted."

@@ -108,24 +108,27 @@ def plot_vs_speed(
         )
     missing = results[results["status"] != "fitted"]
     if fitted.empty:
-        by_ped = {}
+        by_ped: dict[str, list[str]] = {}
         for r in missing.itertuples():
             by_ped.setdefault(r.pedestrian, []).append(f"{r.speed_kmh:g}")
-        reasons = list(
+        groups: dict[str, list[str]] = {}
+        for ped, speeds in by_ped.items():
+            groups.setdefault(", ".join(speeds), []).append(ped)
+        also = list(
             dict.fromkeys(
                 item
                 for r in missing.itertuples()
                 for item in str(r.status).removeprefix("missing: ").split(", ")
+                if not item.startswith("MADYMO")
             )
         )
         waiting_panel(
             ax,
             what="MADYMO launch speed, angle and throw distance for "
-            + "; ".join(f"{p} at {', '.join(v)} km/h" for p, v in by_ped.items()),
+            + "; ".join(f"{' and '.join(p)} at {v} km/h" for v, p in groups.items())
+            + (f"; also not printed: {', '.join(also)}" if also else ""),
             why="the multibody results of Hamacher, Eckstein & Paas (IRCOBI 2012) are not "
-            "available to this project beyond the one case Brach quotes in Table 1 (empty here: "
-            + ", ".join(reasons)
-            + ")",
+            "available to this project; Brach quotes only Table 1's case",
         )
     elif len(missing):
         names = sorted({f"{r.pedestrian} {r.speed_kmh:g} km/h" for r in missing.itertuples()})
@@ -148,8 +151,8 @@ def waiting_panel(
     ax,
     what: str,
     why: str,
-    how: str = "copy the values into data/madymo_hamacher2012.csv as data/README.md "
-    "describes, then run make all",
+    how: str = "fill in data/madymo_hamacher2012.csv as data/README.md describes, "
+    "then run make all",
 ) -> None:
     """Turn ``ax`` into a panel that says the figure waits for data: no empty axes.
 
@@ -168,10 +171,11 @@ def waiting_panel(
     import matplotlib.patches as mpatches
 
     width_in = ax.get_position().width * ax.figure.get_figwidth()
-    chars = max(28, int(width_in * 11))
+    fontsize = 9.0
+    chars = max(30, int(0.85 * width_in * 72 / (fontsize * 0.6)))
     lines = []
     for head, body in (("Missing: ", what), ("Why: ", why), ("To add: ", how)):
-        lines += _wrap(head + body, chars) + [""]
+        lines += [*_wrap(head + body, chars), ""]
     ax.set_axis_off()
     ax.add_patch(
         mpatches.FancyBboxPatch(
@@ -203,7 +207,7 @@ def waiting_panel(
         transform=ax.transAxes,
         ha="left",
         va="top",
-        fontsize=9,
+        fontsize=fontsize,
         color="0.15",
         linespacing=1.3,
     )

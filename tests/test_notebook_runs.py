@@ -1,0 +1,198 @@
+"""Notebooks re-run with other parameters (``python -m pedthrow.build run``), as a reader would.
+
+* Every "Try it" prompt of every notebook is run with exactly the parameters it names
+  (parsed from the notebook text by :func:`pedthrow.params.try_it_prompts`, so a new prompt
+  is tested automatically) and must run to the end.
+* Each section notebook (01-05) runs with at least three other parameter sets, one of them
+  without data: it computes the case its parameters name and says how, or stops with one
+  sentence; it never shows another case under this case's label.
+
+The runs are papermill executions (a few seconds each), started two at a time by one
+fixture; the tests then read their executed notebooks. Marked ``notebook_runs``.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+import nbformat
+import pytest
+
+from pedthrow import params
+from pedthrow.paths import NOTEBOOKS, ROOT
+
+pytestmark = pytest.mark.notebook_runs
+
+STEMS = sorted(p.stem for p in NOTEBOOKS.glob("[0-9][0-9]_*.py"))
+FEW = {"samples": 20000}  # 05: fewer Monte Carlo samples where the prompt does not set them
+
+# (notebook, parameters, expected: "ok" or "stops", words the run must show)
+OTHER_RUNS = [
+    (
+        "01_single_suv_case",
+        {"speed_kmh": 30},
+        "ok",
+        ["This run is the forward model", "at 30 km/h", "30 km/h (forward model", "Not the paper"],
+    ),
+    (
+        "01_single_suv_case",
+        {"vehicle": "OneBox", "pedestrian": "child6", "speed_kmh": 50},
+        "ok",
+        ["OneBox, child6, 50 km/h (forward model", "Not the paper"],
+    ),
+    ("01_single_suv_case", {"vehicle": "compact"}, "stops", ["vehicle 'compact' has no mass_kg"]),
+    (
+        "02_average_vehicle",
+        {"vehicle": "SUV", "pedestrians": ["male50"], "speeds_kmh": [40.0]},
+        "ok",
+        ["**1 of 1 cases fitted.**", "Not the paper"],
+    ),
+    (
+        "02_average_vehicle",
+        {"speeds_kmh": [25.0]},
+        "ok",
+        ["**0 of 2 cases fitted.**", "wait for data", "Not the paper"],
+    ),
+    (
+        "02_average_vehicle",
+        {"pedestrians": ["male50"]},
+        "ok",
+        ["**0 of 4 cases fitted.**", "Not the paper"],
+    ),
+    ("03_compact_car", {"speeds_kmh": [30.0]}, "ok", ["**0 of 2 cases fitted.**"]),
+    (
+        "03_compact_car",
+        {"pedestrians": ["male50"], "vehicle": "SUV"},
+        "ok",
+        ["**1 of 4 cases fitted.**", "Not the paper"],
+    ),
+    ("04_onebox_toor", {"pedestrian": "male95"}, "stops", ["pedestrian 'male95' has no"]),
+    (
+        "04_onebox_toor",
+        {"speeds_kmh": [30.0, 40.0]},
+        "ok",
+        ["do not include the printed series", "Not the paper"],
+    ),
+    ("05_speed_from_throw", {"pedestrian": "male95"}, "stops", ["pedestrian 'male95' has no"]),
+    (
+        "05_speed_from_throw",
+        {
+            "vehicle": "SUV",
+            "pedestrian": "male50",
+            "throw_distance_m": "12.4",
+            "grille_angle_deg": "76.6",
+            "launch_height_m": "0.959",
+            **FEW,
+        },
+        "ok",
+        ["SUV, male50: throw distance 12.4 m", "Not the paper"],
+    ),
+    (
+        "05_speed_from_throw",
+        {
+            "restitution": "0.069",
+            "impulse_ratio": "0",
+            "ground_drag": "0.6",
+            "grille_angle_deg": "0",
+            "launch_height_m": "0.666",
+            **FEW,
+        },
+        "ok",
+        ["Not the paper"],
+    ),
+]
+TRY_IT = [
+    (stem, prompt, "ok", ["Not the paper"])
+    for stem in STEMS
+    for prompt in params.try_it_prompts(stem)
+]
+RUNS = OTHER_RUNS + TRY_IT
+
+
+def _args(values: dict) -> list[str]:
+    out = []
+    for name, value in values.items():
+        if isinstance(value, list):
+            out += ["-y", f"{name}: {json.dumps(value)}"]
+        elif isinstance(value, str):
+            out += ["-r", name, value]
+        else:
+            out += ["-p", name, repr(value)]
+    return out
+
+
+def _run(job):
+    i, (stem, values, _, _) = job
+    out = BASE / f"run{i:02d}"
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pedthrow.build",
+            "run",
+            "--out",
+            str(out),
+            stem[:2],
+            "--",
+            *_args(values),
+        ],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    return proc, out / f"{stem}.ipynb"
+
+
+BASE = None
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    global BASE
+    BASE = tmp_path_factory.mktemp("runs")
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        return list(pool.map(_run, enumerate(RUNS)))
+
+
+def _shown(ipynb) -> str:
+    nb = nbformat.read(ipynb, as_version=4)
+    parts = []
+    for cell in nb.cells:
+        for o in cell.get("outputs", []):
+            data = o.get("data", {})
+            parts += [data.get("text/markdown", ""), data.get("text/plain", ""), o.get("text", "")]
+    return "\n".join(str(p) for p in parts)
+
+
+def _label(run):
+    stem, values, _, _ = run
+    return f"{stem[:2]}-" + ",".join(f"{k}={v}" for k, v in values.items())
+
+
+def test_every_notebook_with_a_try_it_section_has_prompts_that_name_parameters():
+    named = {stem for stem, *_ in TRY_IT}
+    assert {"00_impact_mechanics", "01_single_suv_case", "04_onebox_toor"} <= named
+
+
+@pytest.mark.parametrize("i", range(len(RUNS)), ids=[_label(r) for r in RUNS])
+def test_run(runs, i):
+    stem, values, expected, words = RUNS[i]
+    proc, ipynb = runs[i]
+    if expected == "stops":
+        assert proc.returncode == 1, proc.stderr[-2000:]
+        lines = proc.stderr.strip().splitlines()
+        assert len(lines) == 1 and "Traceback" not in proc.stderr, proc.stderr[-2000:]
+        for w in words:
+            assert w in lines[0], (w, lines[0])
+        return
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    shown = _shown(ipynb)
+    for w in words:
+        assert w in shown, (w, stem, values)
+    if stem == "01_single_suv_case":
+        # the Appendix A trajectory (40 km/h) is never shown under another speed's label
+        assert "40 km/h: $s_p$" not in shown or values.get("speed_kmh", 40) == 40
