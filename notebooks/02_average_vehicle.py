@@ -158,7 +158,10 @@ with plotting.style():
 # again. This tests the fitting method, not the paper.
 
 # %%
-selfcheck_pedestrian = next(p for p in pedestrians if data.pedestrian(p).get("mass_kg") is not None)
+# male50 if no pedestrian asked for has values (the self-check names the one it uses)
+selfcheck_pedestrian = next(
+    (p for p in pedestrians if data.pedestrian(p).get("mass_kg") is not None), "male50"
+)
 sp = data.pedestrian(selfcheck_pedestrian)
 trip = round_trip(
     np.asarray(speeds_kmh) / 3.6,

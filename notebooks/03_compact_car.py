@@ -112,7 +112,10 @@ with plotting.style():
 # %%
 trip_vehicle = vehicle if not unprinted else selfcheck_vehicle
 tv = data.vehicle(trip_vehicle)
-sp = data.pedestrian(next(p for p in pedestrians if data.pedestrian(p).get("mass_kg") is not None))
+# male50 if no pedestrian asked for has values (the self-check names the one it uses)
+sp = data.pedestrian(
+    next((p for p in pedestrians if data.pedestrian(p).get("mass_kg") is not None), "male50")
+)
 trip = round_trip(
     np.asarray(speeds_kmh) / 3.6,
     restitution=selfcheck_restitution,

@@ -45,6 +45,7 @@ import ipywidgets as widgets
 import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
+from IPython.utils.capture import capture_output
 
 from pedthrow import data, plotting
 from pedthrow.throw import throw
@@ -139,11 +140,19 @@ canvas = widgets.Output()
 
 
 def redraw(_change=None):
-    with canvas:
-        canvas.clear_output(wait=True)
+    """Draw the case for the slider values and put the figure and its note into ``canvas``.
+
+    The outputs are captured in the kernel and set as the widget's outputs in one update
+    (not captured with ``with canvas:``, whose front-end round trips can drop the figure
+    when the sliders move quickly)."""
+    with capture_output() as captured:
         shown = draw(**{k: s.value for k, s in sliders.items()})
         if shown is not None:
             plt.show()
+    canvas.outputs = tuple(
+        {"output_type": "display_data", "data": o.data, "metadata": o.metadata}
+        for o in captured.outputs
+    )
 
 
 for s in sliders.values():

@@ -19,6 +19,7 @@ import sys
 from concurrent.futures import ThreadPoolExecutor
 
 import nbformat
+import pandas as pd
 import pytest
 
 from pedthrow import params
@@ -30,19 +31,8 @@ STEMS = sorted(p.stem for p in NOTEBOOKS.glob("[0-9][0-9]_*.py"))
 FEW = {"samples": 20000}  # 05: fewer Monte Carlo samples where the prompt does not set them
 
 # (notebook, parameters, expected: "ok" or "stops", words the run must show)
+# With the Try it prompts below, at least three parameter sets per section notebook.
 OTHER_RUNS = [
-    (
-        "01_single_suv_case",
-        {"speed_kmh": 30},
-        "ok",
-        ["This run is the forward model", "at 30 km/h", "30 km/h (forward model", "Not the paper"],
-    ),
-    (
-        "01_single_suv_case",
-        {"vehicle": "OneBox", "pedestrian": "child6", "speed_kmh": 50},
-        "ok",
-        ["OneBox, child6, 50 km/h (forward model", "Not the paper"],
-    ),
     ("01_single_suv_case", {"vehicle": "compact"}, "stops", ["vehicle 'compact' has no mass_kg"]),
     (
         "02_average_vehicle",
@@ -50,25 +40,8 @@ OTHER_RUNS = [
         "ok",
         ["**1 of 1 cases fitted.**", "Not the paper"],
     ),
-    (
-        "02_average_vehicle",
-        {"speeds_kmh": [25.0]},
-        "ok",
-        ["**0 of 2 cases fitted.**", "wait for data", "Not the paper"],
-    ),
-    (
-        "02_average_vehicle",
-        {"pedestrians": ["male50"]},
-        "ok",
-        ["**0 of 4 cases fitted.**", "Not the paper"],
-    ),
-    ("03_compact_car", {"speeds_kmh": [30.0]}, "ok", ["**0 of 2 cases fitted.**"]),
-    (
-        "03_compact_car",
-        {"pedestrians": ["male50"], "vehicle": "SUV"},
-        "ok",
-        ["**1 of 4 cases fitted.**", "Not the paper"],
-    ),
+    ("03_compact_car", {"speeds_kmh": [30.0]}, "ok", ["**0 of 2 cases fitted.**", "Not the paper"]),
+    ("03_compact_car", {"pedestrians": ["male95"]}, "ok", ["**0 of 4 cases fitted.**"]),
     ("04_onebox_toor", {"pedestrian": "male95"}, "stops", ["pedestrian 'male95' has no"]),
     (
         "04_onebox_toor",
@@ -77,35 +50,16 @@ OTHER_RUNS = [
         ["do not include the printed series", "Not the paper"],
     ),
     ("05_speed_from_throw", {"pedestrian": "male95"}, "stops", ["pedestrian 'male95' has no"]),
-    (
-        "05_speed_from_throw",
-        {
-            "vehicle": "SUV",
-            "pedestrian": "male50",
-            "throw_distance_m": "12.4",
-            "grille_angle_deg": "76.6",
-            "launch_height_m": "0.959",
-            **FEW,
-        },
-        "ok",
-        ["SUV, male50: throw distance 12.4 m", "Not the paper"],
-    ),
-    (
-        "05_speed_from_throw",
-        {
-            "restitution": "0.069",
-            "impulse_ratio": "0",
-            "ground_drag": "0.6",
-            "grille_angle_deg": "0",
-            "launch_height_m": "0.666",
-            **FEW,
-        },
-        "ok",
-        ["Not the paper"],
-    ),
 ]
+# What a prompt must show, beyond "Not the paper's case".
+PROMPT_SHOWS = {
+    ("01_single_suv_case", "speed_kmh"): ["This run is the forward model", "at 30 km/h"],
+    ("01_single_suv_case", "pedestrian"): ["This run is the forward model", "male50-text"],
+    ("02_average_vehicle", "assumed_contact_distance_m"): ["wait for data"],
+    ("03_compact_car", "vehicle"): ["**1 of 2 cases fitted.**"],
+}
 TRY_IT = [
-    (stem, prompt, "ok", ["Not the paper"])
+    (stem, prompt, "ok", ["Not the paper", *PROMPT_SHOWS.get((stem, next(iter(prompt))), [])])
     for stem in STEMS
     for prompt in params.try_it_prompts(stem)
 ]
@@ -194,5 +148,11 @@ def test_run(runs, i):
     for w in words:
         assert w in shown, (w, stem, values)
     if stem == "01_single_suv_case":
-        # the Appendix A trajectory (40 km/h) is never shown under another speed's label
-        assert "40 km/h: $s_p$" not in shown or values.get("speed_kmh", 40) == 40
+        # the trajectory figure is the case computed, not Appendix A's under this label
+        fig = pd.read_csv(ipynb.parent / "figures" / "fig1_suv_trajectory.csv")
+        assert fig[fig.body == "pedestrian"].x_m.max() != pytest.approx(12.39, abs=0.01)
+
+
+def test_every_section_notebook_runs_with_at_least_three_other_parameter_sets():
+    for stem in STEMS[1:6]:
+        assert sum(r[0] == stem for r in RUNS) >= 3, stem

@@ -14,6 +14,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import tempfile
 from pathlib import Path
@@ -160,20 +161,30 @@ def run(
     fig_dir.mkdir(parents=True, exist_ok=True)
     src, dst = out_dir / f"{py.stem}.input.ipynb", out_dir / f"{py.stem}.ipynb"
     nbformat.write(_to_ipynb(py, kernel), src)
+    # The kernel inherits stderr and logs start-up warnings there; they go to a log file so
+    # that a refusal is one line.
+    log = out_dir / f"{py.stem}.kernel.log"
+    sys.stderr.flush()
+    saved = os.dup(2)
     try:
-        papermill.execute_notebook(
-            str(src),
-            str(dst),
-            parameters={"figures_dir": str(fig_dir), **values},
-            kernel_name=kernel,
-            execution_timeout=timeout,
-            cwd=str(py.parent),
-            progress_bar=False,
-        )
+        with open(log, "w", encoding="utf-8") as fh:
+            os.dup2(fh.fileno(), 2)
+            papermill.execute_notebook(
+                str(src),
+                str(dst),
+                parameters={"figures_dir": str(fig_dir), **values},
+                kernel_name=kernel,
+                execution_timeout=timeout,
+                cwd=str(py.parent),
+                progress_bar=False,
+            )
     except PapermillExecutionError as exc:
+        os.dup2(saved, 2)
         print(f"{py.stem} stopped: {exc.ename}: {exc.evalue}", file=sys.stderr)
         return 1
     finally:
+        os.dup2(saved, 2)
+        os.close(saved)
         src.unlink()
     print(f"wrote {dst} and figures in {fig_dir}")
     return 0
