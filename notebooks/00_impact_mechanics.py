@@ -53,7 +53,7 @@ from pedthrow.symbolic import S
 
 def show(label, expr):
     """Display one labelled equation."""
-    display(Markdown(f"{label}: ${sp.latex(expr)}$"))
+    display(Markdown(f"{label}: $\\displaystyle {sp.latex(expr)}$"))
 
 
 # %% [markdown]
