@@ -81,8 +81,7 @@ lab: $(STAMP) ## open JupyterLab on the notebooks (LAB_ARGS='--port 8890 --no-br
 	$(BIN)/jupyter lab notebooks $(ROOT_FLAG) $(LAB_ARGS)
 
 run: $(STAMP) ## run one notebook with other parameters into build/: make run NB=01 PARAMS='-p speed_kmh 30'
-	@test -n "$(NB)" || { echo "give NB=01 (a notebook number)"; exit 2; }
-	$(BIN)/python -m pedthrow.build run --kernel $(KERNEL) --timeout $(NB_TIMEOUT) $(NB) -- $(PARAMS)
+	@$(BIN)/python -m pedthrow.build run --kernel $(KERNEL) --timeout $(NB_TIMEOUT) "$(NB)" -- $(PARAMS)
 
 report: $(STAMP) ## static HTML report of every executed notebook, with an index, in build/report/
 	$(BIN)/python -m pedthrow.build report --out build/report

@@ -264,7 +264,9 @@ with plotting.style():
     ax_e.set(xlabel="vehicle speed, km/h", ylabel="coefficient of restitution e")
     ax_s.legend(loc="upper left", fontsize=7)
     ax_e.legend(loc="upper right", fontsize=7)
-    fig.suptitle("Figure 8: OneBox–child collision matched to the Toor–Araszewski throw distance")
+    fig.suptitle(
+        f"Figure 8: {vehicle}–{pedestrian} collision matched to the Toor–Araszewski throw distance"
+    )
     fig_data = pd.concat(series, names=["series"]).reset_index(level=0)
     plotting.save_figure(fig, "fig8_onebox_toor", fig_data, out_dir)
     plt.show()
