@@ -118,7 +118,8 @@ def _shown(ipynb) -> str:
     for cell in nb.cells:
         for o in cell.get("outputs", []):
             data = o.get("data", {})
-            parts += [data.get("text/markdown", ""), data.get("text/plain", ""), o.get("text", "")]
+            parts += [data.get(k, "") for k in ("text/markdown", "text/plain", "text/html")]
+            parts.append(o.get("text", ""))
     return "\n".join(str(p) for p in parts)
 
 
