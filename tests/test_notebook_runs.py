@@ -47,7 +47,7 @@ OTHER_RUNS = [
         "04_onebox_toor",
         {"speeds_kmh": [30.0, 40.0]},
         "ok",
-        ["do not include the printed series", "Not the paper"],
+        ["Figure 8 endpoints (20 and 50 km/h", "no data", "Not the paper"],
     ),
     ("05_speed_from_throw", {"pedestrian": "male95"}, "stops", ["pedestrian 'male95' has no"]),
 ]

@@ -220,19 +220,19 @@ VALUE_CHECKS = {
     "selfcheck_ground_drag": _POSITIVE,
     "reconstruction_contact_time_s": _interval(0.0, _INF, unit="s"),
     "scan_contact_times_s": _scan,
-    "launch_height_m": _interval(0.0, _INF, False, False, "m"),
     "samples": _interval(1, 10_000_000),
     "seed": _interval(0, 2**63 - 1),
     "tolerance": _interval(0.0, 1.0, False, False),
 }
 # Names whose meaning depends on the notebook: a number in 06, a distribution in 05.
+# (lower, upper, lower closed, upper closed, unit): the ranges of pedthrow.reconstruct.RANGES.
 _SCALAR_OR_DISTRIBUTION = {
-    "restitution": ((0.0, 1.0, True, True, ""),),
-    "impulse_ratio": ((0.0, _INF, True, False, ""),),
-    "ground_drag": ((0.0, _INF, False, False, ""),),
-    "launch_height_m": ((0.0, _INF, False, False, "m"),),
-    "grille_angle_deg": ((0.0, 90.0, True, False, "deg"),),
-    "throw_distance_m": ((0.0, _INF, False, False, "m"),),
+    "restitution": (0.0, 1.0, True, True, ""),
+    "impulse_ratio": (0.0, _INF, True, False, ""),
+    "ground_drag": (0.0, _INF, False, False, ""),
+    "launch_height_m": (0.0, _INF, True, False, "m"),
+    "grille_angle_deg": (0.0, 90.0, True, False, "deg"),
+    "throw_distance_m": (0.0, _INF, False, False, "m"),
 }
 
 _TYPE_WORDS = {
@@ -287,9 +287,9 @@ def check(stem: str | Path, values: dict[str, object]) -> None:
             )
         try:
             if is_spec:
-                _distribution(*_SCALAR_OR_DISTRIBUTION[name][0])(name, value)
+                _distribution(*_SCALAR_OR_DISTRIBUTION[name])(name, value)
             elif name in _SCALAR_OR_DISTRIBUTION:
-                _interval(*_SCALAR_OR_DISTRIBUTION[name][0])(name, value)
+                _interval(*_SCALAR_OR_DISTRIBUTION[name])(name, value)
             elif name in VALUE_CHECKS:
                 VALUE_CHECKS[name](name, value)
         except ParameterError as exc:
