@@ -59,7 +59,7 @@ import pandas as pd
 import sympy as sp
 from IPython.display import Markdown, display
 
-from pedthrow import checks, data, diagrams, formulas, paths, plotting, symbolic
+from pedthrow import checks, data, diagrams, formulas, params, paths, plotting, symbolic
 from pedthrow.fit import fit_throw
 from pedthrow.impact import (
     critical_impulse_ratio,
@@ -297,7 +297,16 @@ display(
 
 # %%
 worst = {k: v for k, v in differences.items() if not v < tolerance}
-assert not worst, f"derivation and code differ: {worst}"
+# The derivation must equal the code at least to the notebook's own tolerance, whatever the
+# tolerance asked for (a stricter one only lists what is above it: rounding, not physics).
+limit = max(tolerance, params.defaults("00_impact_mechanics")["tolerance"])
+broken = {k: v for k, v in differences.items() if not v < limit}
+assert not broken, f"derivation and code differ: {broken}"
+display(
+    Markdown(
+        f"At or above the tolerance {tolerance:g}: " + (", ".join(worst) if worst else "none") + "."
+    )
+)
 
 # %% [markdown]
 # ## 5. The paper's printed forms, equation by equation
@@ -589,7 +598,11 @@ checks.save_checks(check_table, "00_impact_mechanics", out_dir)
 check_table.drop(columns="expected")
 
 # %%
-checks.assert_expected(check_table)
+run_case = params.case_of("00_impact_mechanics", globals())
+if run_case.paper:
+    checks.assert_expected(check_table)
+else:
+    display(Markdown(run_case.note))
 
 # %% [markdown]
 # ## 9. Exercises: the limiting cases

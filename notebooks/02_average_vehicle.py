@@ -70,7 +70,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
 
-from pedthrow import checks, data, plotting, section
+from pedthrow import checks, data, params, plotting, section
 from pedthrow.fit import round_trip
 from pedthrow.impact import impact
 
@@ -140,7 +140,10 @@ plt.show()
 # %%
 trip_vehicle = selfcheck_vehicle if unprinted else vehicle
 tv = data.vehicle(trip_vehicle)
-sp = data.pedestrian(next(p for p in pedestrians if data.pedestrian(p).get("mass_kg") is not None))
+# male50 if no pedestrian asked for has values (the self-check names the one it uses)
+sp = data.pedestrian(
+    next((p for p in pedestrians if data.pedestrian(p).get("mass_kg") is not None), "male50")
+)
 trip = round_trip(
     np.asarray(speeds_kmh) / 3.6,
     restitution=selfcheck_restitution,
@@ -213,8 +216,13 @@ else:
 shown
 
 # %%
-if check_table is not None:
+run_case = params.case_of(notebook, globals())
+if check_table is not None and run_case.paper:
     checks.assert_expected(check_table)
+else:
+    display(
+        Markdown(run_case.note or "Not the paper's runs: nothing is asserted against the paper.")
+    )
 
 # %% [markdown]
 # ## Try it

@@ -48,7 +48,7 @@ ground_drag: float = 0.6  # f_p, pedestrian-ground drag (text and Appendix B)
 impulse_ratio: float = 0.0  # impulse ratio mu (f_pc); the text: approximately zero for all results
 reconstruction_contact_time_s: float = 0.1  # t_0 of the 10-degree reconstruction, s
 scan_contact_times_s: list = [0.090, 0.105, 0.0001]  # start, stop, step of the t_0 scan, s
-assert_against_paper: bool = True  # stop if a check against the paper changes (False: explore)
+assert_against_paper: bool = True  # assert the checks when the parameters are the paper's own
 figures_dir: str = ""  # output folder for figures and checks; empty means the project's figures/
 
 # %%
@@ -57,7 +57,8 @@ import numpy as np
 import pandas as pd
 from IPython.display import Markdown, display
 
-from pedthrow import checks, data, paths, plotting
+from pedthrow import checks, data, params, paths, plotting
+from pedthrow._validate import ParameterError
 from pedthrow.energy import ke_loss_percent_frictionless, normal_energy
 from pedthrow.fit import restitution_series, solve_restitution
 from pedthrow.formulas import TOOR_B, toor_araszewski_distance
@@ -66,7 +67,22 @@ from pedthrow.sheet import comparison, inputs_from_sheet, sheet_values
 from pedthrow.throw import throw
 from pedthrow.trends import local_speed_exponent, parameter_for_restitution, restitution_for
 
+run_case = params.notebook_case(
+    "04_onebox_toor",
+    vehicle=vehicle,
+    pedestrian=pedestrian,
+    speeds_kmh=speeds_kmh,
+    grille_angles_deg=grille_angles_deg,
+    ground_drag=ground_drag,
+    impulse_ratio=impulse_ratio,
+    reconstruction_contact_time_s=reconstruction_contact_time_s,
+    scan_contact_times_s=scan_contact_times_s,
+)
+paper_case = run_case.paper
 veh, ped = data.vehicle(vehicle), data.pedestrian(pedestrian)
+params.require(veh, ("mass_kg", "decel_g"), "vehicle", "04")
+params.require(ped, ("mass_kg", "cg_height_m"), "pedestrian", "04")
+display(Markdown(run_case.note or "The paper's case: the checks at the end are asserted."))
 out_dir = plotting.figures_dir(figures_dir)
 speeds = np.asarray(speeds_kmh, dtype=float) / 3.6  # m/s
 toor = toor_araszewski_distance(speeds)  # Eq 8 throw distance at each speed, m
@@ -126,28 +142,39 @@ straight[
 # %%
 exponent_speeds = np.linspace(20.0, 50.0, 7) / 3.6  # m/s
 exponent_restitutions = [0.0, 0.069, 0.22, 0.5, 1.0]
+exponent_columns, skipped = {}, []
+for angle in grille_angles_deg:
+    try:
+        for e in exponent_restitutions:
+            exponent_columns[f"e = {e:g}, {angle:g}°"] = local_speed_exponent(
+                exponent_speeds,
+                restitution=e,
+                impact_angle=np.radians(angle),
+                contact_distance=0.0,
+                **fixed,
+            )
+    except ParameterError as exc:  # e.g. μ > 0 at a vertical front creates energy
+        skipped.append(f"{angle:g}° (μ = {impulse_ratio:g}: {exc.reason or exc.allowed})")
 exponent = pd.DataFrame(
-    {
-        f"e = {e:g}, {angle:g}°": local_speed_exponent(
-            exponent_speeds,
-            restitution=e,
-            impact_angle=np.radians(angle),
-            contact_distance=0.0,
-            **fixed,
-        )
-        for angle in grille_angles_deg
-        for e in exponent_restitutions
-    },
-    index=pd.Index((exponent_speeds * 3.6).round(1), name="speed, km/h"),
+    exponent_columns, index=pd.Index((exponent_speeds * 3.6).round(1), name="speed, km/h")
 )
+below = bool((exponent.to_numpy() < TOOR_B).all()) if exponent_columns else False
 display(
     Markdown(
-        f"Model exponent at constant e over {exponent.index.min():g}–{exponent.index.max():g} "
-        f"km/h: **{exponent.to_numpy().min():.3f} to {exponent.to_numpy().max():.3f}**, all below "
-        f"Eq 8's **{TOOR_B}**."
+        (
+            f"Model exponent at constant e over {exponent.index.min():g}–"
+            f"{exponent.index.max():g} km/h: **{exponent.to_numpy().min():.3f} to "
+            f"{exponent.to_numpy().max():.3f}**, "
+            + ("all below" if below else "**not** all below")
+            + f" Eq 8's **{TOOR_B}**."
+            if exponent_columns
+            else "No exponent computed."
+        )
+        + (" Not computed for " + "; ".join(skipped) + "." if skipped else "")
     )
 )
-assert (exponent.to_numpy() < TOOR_B).all()
+if paper_case:
+    assert below
 exponent.round(4)
 
 # %% [markdown]
@@ -233,7 +260,7 @@ t0_appendix_a = -sheet_a["braking_impulse"] / (
     sheet_a["vehicle_decel"] * sheet_a["vehicle_mass"] * sheet_a["gravity"]
 )  # Eq 7 solved for t_0
 angle10 = np.radians(10.0)
-ends = np.array([speeds_kmh[0], speeds_kmh[-1]]) / 3.6
+ends = np.array([20.0, 50.0]) / 3.6  # the printed endpoints, m/s, whatever speeds_kmh is
 scan = []
 for t0 in t0_grid:
     r = restitution_series(
@@ -419,7 +446,14 @@ alternatives_table.round(4)
 at_01 = restitution_series(
     ends, toor_araszewski_distance(ends), impact_angle=angle10, contact_time=0.1, **fixed
 ).set_index("speed_kmh")
-zero_ends = straight[straight.series == "0 deg, x_L = 0"].set_index("speed_kmh")
+zero_ends = restitution_series(  # 0°, x_L = 0 at the printed endpoints
+    ends,
+    toor_araszewski_distance(ends),
+    impact_angle=0.0,
+    contact_distance=0.0,
+    lower=-0.5,
+    **fixed,
+).set_index("speed_kmh")
 reading_rows = []
 for slope, frame in ((0, zero_ends), (10, at_01)):
     for quantity in ("restitution", "ke_loss_percent"):
@@ -494,13 +528,14 @@ display(
 # %%
 styles = {0: ("C0", "-", "o"), 1: ("C1", "--", "s"), 2: ("C2", "-", "^")}
 with plotting.style():
-    fig, (ax_s, ax_k, ax_e) = plt.subplots(1, 3, figsize=(12.0, 4.0), constrained_layout=True)
+    fig, (ax_s, ax_k, ax_e) = plt.subplots(1, 3, figsize=(13.0, 5.0), constrained_layout=True)
     fine = np.linspace(speeds.min(), speeds.max(), 100)
     ax_s.plot(
         fine * 3.6, toor_araszewski_distance(fine), color="k", lw=1, label="Toor–Araszewski, Eq 8"
     )
-    for i, (name, s) in enumerate(series.items()):
+    for i, (key, s) in enumerate(series.items()):
         colour, ls, marker = styles[i % 3]
+        name = key  # the braking series' name already says "(inferred)" (recon_label)
         ok = s.physical.to_numpy(bool)
         ax_s.plot(s.speed_kmh[ok], s.throw_distance[ok], marker, color=colour, label=name, ms=4)
         ax_k.plot(
@@ -517,13 +552,33 @@ with plotting.style():
                 color=colour,
                 label=f"{name}: e < 0, unphysical",
             )
+    # The paper's printed endpoints (text_values.csv), drawn beside the reproduced curves.
+    printed_colour = {0.0: styles[0][0], 10.0: styles[2][0]}
+    for slope in [a for a in grille_angles_deg if float(a) in printed_colour]:
+        for ax, quantity in ((ax_e, "restitution"), (ax_k, "ke_loss_percent")):
+            plotting.mark_printed(
+                ax,
+                [20, 50],
+                [float(printed(quantity, v, slope)) for v in (20, 50)],
+                label=f"printed in the paper, {slope:g}°",
+                color=printed_colour[float(slope)],
+            )
     ax_e.axhline(0.0, color="0.4", lw=0.8)
-    ax_s.set(xlabel="vehicle speed, km/h", ylabel="throw distance $s_p$, m")
+    ax_s.set(
+        xlabel="vehicle speed, km/h",
+        ylabel="throw distance $s_p$, m",
+        title="matches Eq 8 by construction\n(e is solved for it at each speed)",
+    )
+    ax_k.set_title("impact KE loss: reproduced and printed")
+    ax_e.set_title("restitution: reproduced and printed")
+    ax_k.legend(loc="upper left", fontsize=7)
     ax_k.set(xlabel="vehicle speed, km/h", ylabel="impact KE loss, % of vehicle KE")
     ax_e.set(xlabel="vehicle speed, km/h", ylabel="coefficient of restitution e")
     ax_s.legend(loc="upper left", fontsize=7)
     ax_e.legend(loc="upper right", fontsize=7)
-    fig.suptitle("Figure 8: OneBox–child collision matched to the Toor–Araszewski throw distance")
+    fig.suptitle(
+        f"Figure 8: {vehicle}–{pedestrian} collision matched to the Toor–Araszewski throw distance"
+    )
     fig_data = pd.concat(series, names=["series"]).reset_index(level=0)
     plotting.save_figure(fig, "fig8_onebox_toor", fig_data, out_dir)
     plt.show()
@@ -544,10 +599,18 @@ solved_50 = solve_restitution(
     contact_distance=b_inputs["contact_distance"],
     **fixed,
 )
-runs = {
-    "printed inputs": sheet_values(throw(**b_inputs)),
-    f"e solved ({solved_50.restitution:.5f})": sheet_values(solved_50.result),
-}
+runs = {"printed inputs": sheet_values(throw(**b_inputs))}
+if solved_50.result is not None:
+    runs[f"e solved ({solved_50.restitution:.5f})"] = sheet_values(solved_50.result)
+else:
+    display(
+        Markdown(
+            f"With f_p = {ground_drag:g} and μ = {impulse_ratio:g}, no e in [0, 1] gives the "
+            f"Eq 8 throw distance {solved_50.target:.2f} m at 50 km/h (the model reaches "
+            f"{solved_50.lowest_distance:.2f} to {solved_50.highest_distance:.2f} m): only the "
+            "sheet's printed inputs are run."
+        )
+    )
 comparison(sheet_b, runs)
 
 # %% [markdown]
@@ -555,8 +618,10 @@ comparison(sheet_b, runs)
 
 # %%
 by = {name: s.set_index("speed_kmh") for name, s in series.items()}
-zero, ten = by["0 deg, x_L = 0"], by["10 deg, x_L = 0"]
+zero, ten = by.get("0 deg, x_L = 0"), by.get("10 deg, x_L = 0")
 rec = by[recon_label]
+# The printed endpoints are at 20 and 50 km/h, 0° and 10°: without them there is nothing to compare.
+has_endpoints = zero is not None and ten is not None and {20, 50} <= set(speeds_kmh)
 t0_label = f"10°, t_0 = {reconstruction_contact_time_s:g} s"
 # (label, series, grille slope, quantity, speed, documented difference or None)
 endpoint_checks = [
@@ -599,40 +664,54 @@ endpoint_checks = [
     (t0_label, rec, 10, "ke_loss_percent", 50, None),
 ]
 rows = []
-for label, frame, slope, quantity, speed, documented in endpoint_checks:
-    kw = {"expect": "differs", "pinned": documented[0], "why": documented[1]} if documented else {}
-    name = "e" if quantity == "restitution" else "KE loss"
+if has_endpoints:
+    for label, frame, slope, quantity, speed, documented in endpoint_checks:
+        kw = (
+            {"expect": "differs", "pinned": documented[0], "why": documented[1]}
+            if documented
+            else {}
+        )
+        name = "e" if quantity == "restitution" else "KE loss"
+        rows.append(
+            checks.check(
+                f"{name} at {speed} km/h, {label}",
+                printed(quantity, speed, slope),
+                frame[quantity][speed],
+                unit="%" if quantity == "ke_loss_percent" else "",
+                **kw,
+            )
+        )
+    rows += [
+        checks.claim("some t_0 reproduces all four printed 10° values", bool(len(window)), ""),
+        checks.claim(
+            "e decreases with speed (0° and 10° reconstruction)",
+            bool((np.diff(zero.restitution) < 0).all() and (np.diff(rec.restitution) < 0).all()),
+            "",
+        ),
+        checks.claim(
+            "KE loss % increases with speed (0° and 10° reconstruction)",
+            bool(
+                (np.diff(zero.ke_loss_percent) > 0).all()
+                and (np.diff(rec.ke_loss_percent) > 0).all()
+            ),
+            "",
+        ),
+        checks.check_within(
+            "launch angle at 10° (μ = 0) vs MADYMO's 9.7°–10.4°",
+            "9.7",
+            "10.4",
+            rec.launch_angle_deg.iloc[0],
+            unit="deg",
+        ),
+    ]
+else:
     rows.append(
-        checks.check(
-            f"{name} at {speed} km/h, {label}",
-            printed(quantity, speed, slope),
-            frame[quantity][speed],
-            unit="%" if quantity == "ke_loss_percent" else "",
-            **kw,
+        checks.no_data(
+            "Figure 8 endpoints (20 and 50 km/h, 0° and 10°)",
+            "-",
+            "these parameters do not include the printed series",
         )
     )
-rows += [
-    checks.claim("some t_0 reproduces all four printed 10° values", bool(len(window)), ""),
-    checks.claim(
-        "e decreases with speed (0° and 10° reconstruction)",
-        bool((np.diff(zero.restitution) < 0).all() and (np.diff(rec.restitution) < 0).all()),
-        "",
-    ),
-    checks.claim(
-        "KE loss % increases with speed (0° and 10° reconstruction)",
-        bool(
-            (np.diff(zero.ke_loss_percent) > 0).all() and (np.diff(rec.ke_loss_percent) > 0).all()
-        ),
-        "",
-    ),
-    checks.check_within(
-        "launch angle at 10° (μ = 0) vs MADYMO's 9.7°–10.4°",
-        "9.7",
-        "10.4",
-        rec.launch_angle_deg.iloc[0],
-        unit="deg",
-    ),
-]
 rows += checks.sheet_checks(sheet_b, runs["printed inputs"], "Appendix B", "printed inputs")
 sheet_b_values = sheet_values(throw(**b_inputs, vehicle_convention="sheet"))
 rows.append(
@@ -648,7 +727,12 @@ rows.append(
         "",
     )
 )
-rows.append(checks.check("Appendix B e (solved at 50 km/h, 0°)", "0.069", solved_50.restitution))
+if solved_50.result is not None:
+    rows.append(
+        checks.check("Appendix B e (solved at 50 km/h, 0°)", "0.069", solved_50.restitution)
+    )
+else:
+    rows.append(checks.no_data("Appendix B e (solved at 50 km/h, 0°)", "0.069", "no e in [0, 1]"))
 check_table = checks.table(rows)
 checks.save_checks(check_table, "04_onebox_toor", out_dir)
 summary = check_table["status"].value_counts().to_dict()
@@ -658,18 +742,18 @@ display(
 check_table.drop(columns="expected")
 
 # %%
-if assert_against_paper:
-    checks.assert_expected(
-        check_table, hint="set assert_against_paper = False to explore other parameter values"
-    )
+if assert_against_paper and paper_case:
+    checks.assert_expected(check_table)
 else:
-    display(Markdown("`assert_against_paper` is off: the checks above are shown, not asserted."))
+    display(
+        Markdown(run_case.note or "`assert_against_paper` is off: the checks are not asserted.")
+    )
 
 # %% [markdown]
 # ## Try it
 #
-# (These change results the checks pin: set `assert_against_paper = False` first, e.g.
-# `make run NB=04 PARAMS='-p impulse_ratio 0.1 -p assert_against_paper False'`.)
+# (Any change makes this "not the paper's case": the checks are then shown, not asserted.
+# E.g. `make run NB=04 PARAMS='-p impulse_ratio 0.1'`.)
 #
 # * Raise `impulse_ratio` to 0.1: the launch angle at 10° drops to $10° - \arctan 0.1 = 4.3°$,
 #   outside MADYMO's 9.7°–10.4°. Which $e$ does Toor–Araszewski then need?

@@ -62,6 +62,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 from IPython.display import Markdown, display
+from IPython.utils.capture import capture_output
 
 from pedthrow import data, diagrams, plotting
 from pedthrow.impact import braking_impulse, critical_impulse_ratio, max_energy_impulse_ratio
@@ -311,14 +312,22 @@ def update_marks():
 
 
 def redraw(_change=None):
+    """Draw the case for the current values and put the figure and its note into ``canvas``.
+
+    The outputs are captured in the kernel and set as the widget's outputs in one update
+    (not captured with ``with canvas:``, whose front-end round trips can drop the figure
+    when the sliders move quickly)."""
     if hold["on"]:
         return
     update_marks()
-    with canvas:
-        canvas.clear_output(wait=True)
+    with capture_output() as captured:
         shown = draw(**values())
         if shown is not None:
             plt.show()
+    canvas.outputs = tuple(
+        {"output_type": "display_data", "data": o.data, "metadata": o.metadata}
+        for o in captured.outputs
+    )
 
 
 def apply_preset(_change=None):
