@@ -457,3 +457,14 @@ def test_fit_needs_no_vehicle_decel_without_contact_distance(capsys):
     assert without == given
     code, _, err = run(capsys, *args, "--contact-distance", "0.5")
     assert code == 2 and "missing --vehicle-decel" in err
+
+
+@pytest.mark.parametrize("option", ["--grid", "--details", "--sensitivity", "--frames"])
+def test_simulate_refuses_an_output_folder_that_does_not_exist_before_running(
+    capsys, tmp_path, option
+):
+    """One line, exit 2, and no simulation run first (a grid takes minutes)."""
+    args = ["simulate", "--vehicle", "SUV", "--pedestrian", "male50", "--speed-kmh", "40"]
+    code, out, err = run(capsys, *args, option, str(tmp_path / "missing" / "x.csv"))
+    assert code == 2 and out == "" and err.count("\n") == 1
+    assert f"{option} " in err and "does not exist" in err

@@ -69,6 +69,13 @@ CASE_OPTIONS = (
     "--uniform-distance",
     "--gravity",
 )
+# Scene options of case, fit and speed (issue 9): b, the angle from the horizontal, grade, f_c.
+SCENE_OPTIONS = (
+    "--bonnet-edge-height",
+    "--bonnet-angle-from-horizontal",
+    "--road-grade",
+    "--contact-decel",
+)
 # Complete cases to start from, so that many examples get past the missing-option check.
 BASES = (
     [],
@@ -105,8 +112,9 @@ def case_argv():
         st.sampled_from(BASES),
         presets(),
         options(CASE_OPTIONS, number),
-        st.sampled_from([[], ["--json"]]),
-    ).map(lambda t: ["case", *t[0], *t[1], *t[2], *t[3]])
+        options(SCENE_OPTIONS, number, max_size=2),
+        st.sampled_from([[], ["--json"], ["--vehicle-convention", "sheet"]]),
+    ).map(lambda t: ["case", *t[0], *t[1], *t[2], *t[3], *t[4]])
 
 
 def fit_argv():
@@ -123,13 +131,22 @@ def fit_argv():
         presets(),
         targets,
         options(tuple(o for o in CASE_OPTIONS if o not in fitted), number, max_size=2),
+        options(
+            (*(o for o in SCENE_OPTIONS if o != "--road-grade"), "--sd-launch-angle"),
+            number,
+            max_size=1,
+        ),
         st.sampled_from([[], ["--json"]]),
-    ).map(lambda t: ["fit", *t[0], *t[1], *t[2], *t[3], *t[4]])
+    ).map(lambda t: ["fit", *t[0], *t[1], *t[2], *t[3], *t[4], *t[5]])
 
 
 def speed_argv():
     extra = options(
-        (*(o for o in CASE_OPTIONS if o not in ("--speed-kmh", "--gravity")), "--launch-angle"),
+        (
+            *(o for o in CASE_OPTIONS if o not in ("--speed-kmh", "--gravity")),
+            *(o for o in SCENE_OPTIONS if o != "--bonnet-edge-height"),
+            "--launch-angle",
+        ),
         uncertain,
         max_size=2,
     )
@@ -137,10 +154,20 @@ def speed_argv():
         st.sampled_from([["--sheet", "A"], ["--sheet", "B"], SPEED_BASE]),
         st.sampled_from(["12.4", "18.76", "10:14", "1000"]) | uncertain,
         extra,
-        options(("--vehicle-travel", "--vehicle-travel-tolerance"), number, max_size=1),
+        options(
+            (
+                "--vehicle-travel",
+                "--vehicle-travel-tolerance",
+                "--rest-gap",
+                "--rest-gap-tolerance",
+                "--bonnet-edge-height",
+            ),
+            number,
+            max_size=1,
+        ),
         st.sampled_from(["1", "7", "40", "40", "40", "0", "-3", "abc", "1e3"]),
         st.sampled_from(["0", "0", "1", "-1", "99999999999999999999", "x"]),
-        st.sampled_from([[], ["--json"]]),
+        st.sampled_from([[], ["--json"], ["--allow-sliding-reversal"], ["--bounds", "--json"]]),
     ).map(
         lambda t: [
             "speed",
@@ -160,6 +187,36 @@ def toor_argv():
         options(("--throw-distance", "--speed-kmh"), number, max_size=2),
         st.sampled_from([[], ["--json"]]),
     ).map(lambda t: ["toor", *t[0], *t[1]])
+
+
+def simulate_argv():
+    """``pedthrow simulate`` with random values. The time step is always drawn outside its
+    allowed range [5e-5, 2e-3] s, so that no example runs a multibody simulation (seconds
+    each; tests/test_multibody.py runs real ones): every example must be refused in one line."""
+    bad_step = number.filter(lambda v: not _in_step_range(v))
+    return st.tuples(
+        st.sampled_from(["SUV", "average", "OneBox", "low-sedan", "bus", ""]),
+        st.sampled_from(["male50", "child6", "giant"]),
+        number,
+        bad_step,
+        st.sampled_from([[], ["--json"], ["--workers=0"], ["--speeds-kmh=20,x"]]),
+    ).map(
+        lambda t: [
+            "simulate",
+            f"--vehicle={t[0]}",
+            f"--pedestrian={t[1]}",
+            f"--speed-kmh={t[2]}",
+            f"--timestep={t[3]}",
+            *t[4],
+        ]
+    )
+
+
+def _in_step_range(text):
+    try:
+        return 5e-5 <= float(text) <= 2e-3
+    except ValueError:
+        return False
 
 
 def presets_argv():
@@ -229,6 +286,41 @@ def test_toor_answers_or_refuses(argv):
 @given(presets_argv())
 def test_presets_answers_or_refuses(argv):
     check_outcome(argv)
+
+
+@settings(max_examples=40)
+@given(simulate_argv())
+def test_simulate_refuses_in_one_line(argv):
+    code, out, err = call(argv)
+    assert code == 2 and out == "" and err.count("\n") == 1, (argv, code, err)
+    assert err.startswith("pedthrow") and "Traceback" not in err
+
+
+REPORT_KEYS = ("throw-distance", "restitution", "ground-drag", "launch-height", "road-grade")
+
+
+@settings(max_examples=12, deadline=None)
+@given(
+    st.lists(st.tuples(st.sampled_from(REPORT_KEYS), uncertain), max_size=2),
+    st.sampled_from(["OneBox", "bus", "SUV"]),
+)
+def test_report_answers_or_refuses(tmp_path_factory, pairs, vehicle):
+    """A case file with random values: a report (HTML and PDF written) or one line, exit 2."""
+    folder = tmp_path_factory.mktemp("report")
+    values = {"throw-distance": "18.76", **dict(pairs)}
+    lines = ["[speed]", f'vehicle = "{vehicle}"', 'pedestrian = "child6"']
+    lines += [f'{k} = "{v}"' for k, v in values.items()]
+    lines += ["impulse-ratio = 0", "samples = 300", "seed = 1"]
+    case = folder / "case.toml"
+    case.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    code, _, err = call(["report", str(case), "--out", str(folder / "out")])
+    if code == 2:
+        assert err.count("\n") == 1 and "Traceback" not in err, (values, err)
+        return
+    assert code == 0, (values, code, err)
+    written = sorted(p.suffix for p in (folder / "out").iterdir())
+    assert written == [".html", ".pdf"], written
+    assert not NOT_FINITE.search((folder / "out" / "case.html").read_text(encoding="utf-8"))
 
 
 def test_the_checks_can_fail():

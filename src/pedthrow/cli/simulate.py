@@ -54,6 +54,17 @@ def register(sub) -> None:
     p.set_defaults(func=run)
 
 
+def _check_output(path, option):
+    """Refuse (one line) an output file whose folder does not exist, before hours of work."""
+    if path is None:
+        return
+    from pathlib import Path
+
+    folder = Path(path).expanduser().parent
+    if not folder.is_dir():
+        raise UsageError(f"pedthrow: error: {option} {path}: the folder {folder} does not exist")
+
+
 def _names(text, default, known, option):
     names = tuple(t.strip() for t in text.split(",")) if text else default
     for n in names:
@@ -93,6 +104,8 @@ def run(args) -> int:
     from ..multibody.fronts import front_names
 
     _check_timestep(args.timestep)
+    for option in ("grid", "details", "sensitivity", "frames"):  # before any simulation runs
+        _check_output(getattr(args, option), f"--{option}")
     if args.grid:
         from ..multibody.grid import cases, details_table, run_grid, run_table, write_csv
 
