@@ -320,7 +320,10 @@ def test_report_answers_or_refuses(tmp_path_factory, pairs, vehicle):
     assert code == 0, (values, code, err)
     written = sorted(p.suffix for p in (folder / "out").iterdir())
     assert written == [".html", ".pdf"], written
-    assert not NOT_FINITE.search((folder / "out" / "case.html").read_text(encoding="utf-8"))
+    html = (folder / "out" / "case.html").read_text(encoding="utf-8")
+    # the embedded PNGs' base64 may spell "nan" between "+" and "/": the text only
+    text = re.sub(r"data:image/png;base64,[A-Za-z0-9+/=]+", "", html)
+    assert not NOT_FINITE.search(text), NOT_FINITE.search(text)
 
 
 def test_the_checks_can_fail():

@@ -133,7 +133,11 @@ def report_sections(analysis: dict, *, title: str, command: str) -> list[tuple[s
     rows.append(
         (
             "Searle, projection speed",
-            f"{f['searle_min_kmh']:.1f} to {f['searle_max_kmh']:.1f}",
+            (
+                f"{f['searle_min_kmh']:.1f} to {f['searle_max_kmh']:.1f}"
+                if math.isfinite(f["searle_min_kmh"]) and math.isfinite(f["searle_max_kmh"])
+                else "not computable (the slide would start before the launch: f_p h > s)"
+            ),
             f["searle_is"],
         )
     )

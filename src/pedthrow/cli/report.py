@@ -74,13 +74,18 @@ def run(args) -> int:
     command = f"pedthrow report {args.case.as_posix()}"
     if args.out is not None:
         command += f" --out {args.out.as_posix()}"
-    html_path, pdf_path = write_case_report(
-        analysis,
-        out,
-        name=args.case.stem,
-        title=str(case.get("title", args.case.stem)),
-        command=command,
-    )
+    import numpy as np
+
+    # as in pedthrow speed: inputs that overflow the model are refused by analyse(); an
+    # overflow in a sensitivity end or a figure is shown as "n/a", not warned about
+    with np.errstate(all="ignore"):
+        html_path, pdf_path = write_case_report(
+            analysis,
+            out,
+            name=args.case.stem,
+            title=str(case.get("title", args.case.stem)),
+            command=command,
+        )
     print(f"wrote {html_path}")
     print(f"wrote {pdf_path}")
     return 0

@@ -184,7 +184,8 @@ def analyse(args) -> dict:
             )
     bounds = None
     if args.bounds and result.valid.any():
-        bounds = speed_bounds(result)
+        with np.errstate(all="ignore"):  # an optimiser's step into overflow is not an answer
+            bounds = speed_bounds(result)
     if omit:
         sources.pop("vehicle_decel", None)
     return {"result": result, "bounds": bounds, "kw": kw, "sources": sources, "omit": omit}
