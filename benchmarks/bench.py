@@ -92,7 +92,10 @@ def bench_reconstruction(n=1_000_000, loop_n=300):
         return np.array(out)
 
     t_loop, v_loop = best_of(loop, repeat=1)
-    assert np.allclose(v_loop * 3.6, res.speed_kmh[:loop_n], atol=1e-3)  # same answers
+    # same answers where the sample is admissible (reconstruct rejects μ > μ_c, the loop does not)
+    ok = np.isfinite(res.speed_kmh[:loop_n])
+    assert ok.sum() > loop_n // 2
+    assert np.allclose(v_loop[ok] * 3.6, res.speed_kmh[:loop_n][ok], atol=1e-3)
     return {
         "seconds": t_vec,
         "samples_per_s": n / t_vec,
