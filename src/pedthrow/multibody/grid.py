@@ -17,6 +17,7 @@ from concurrent.futures import ProcessPoolExecutor
 
 import pandas as pd
 
+from ..runs import SCHEMA
 from .run import RunResult, simulate
 
 __all__ = [
@@ -35,38 +36,8 @@ SEPARATION_TEXT = (
     "primary_gap_s merged); cg velocity of the state after the last contact step"
 )
 # The shared run-table schema (common to issues 11 and 12), in its column order.
-RUN_COLUMNS = (
-    "run_id",
-    "source_tool",
-    "source_version",
-    "source_reference",
-    "vehicle",
-    "vehicle_mass_kg",
-    "bonnet_edge_height_m",
-    "bonnet_angle_deg",
-    "bonnet_angle_from",
-    "pedestrian",
-    "pedestrian_mass_kg",
-    "cg_height_m",
-    "speed_kmh",
-    "contact_decel_g",
-    "vehicle_decel_g",
-    "contact_distance_m",
-    "contact_time_s",
-    "launch_speed_m_per_s",
-    "launch_angle_deg",
-    "throw_distance_m",
-    "launch_speed_sd_m_per_s",
-    "launch_angle_sd_deg",
-    "throw_distance_sd_m",
-    "vehicle_speed_at_separation_m_per_s",
-    "vehicle_rest_position_m",
-    "timestep_s",
-    "separation_definition",
-    "settings_digest",
-    "flags",
-    "notes",
-)
+# The shared run-table schema's columns, in its order (pedthrow.runs is the one source).
+RUN_COLUMNS = tuple(column.name for column in SCHEMA)
 DETAIL_COLUMNS = (
     "run_id",
     "front",
