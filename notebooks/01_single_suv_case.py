@@ -424,7 +424,10 @@ if ahead.any():
 # make the pedestrian's share and the impact loss slivers, so the bars also show them as
 # percentages of $\tfrac12 \bar m v_c^2$, the most a plastic head-on impact of the two masses
 # could dissipate. Under the sheet's vehicle convention a third source appears: the kinetic
-# energy its too-fast vehicle gains.
+# energy its too-fast vehicle gains. (On a road grade, `throw(..., road_grade=φ)`, the account
+# adds each body's climb and the two places where the model holds a speed while the bodies
+# climb, the contact and the vehicle's uniform travel; the explorer, notebook 06, has a grade
+# slider. The sheets' road is level, so here those four terms are zero and not drawn.)
 
 # %%
 with plotting.style():

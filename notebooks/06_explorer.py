@@ -20,9 +20,9 @@
 #
 # **Question.** How do the vehicle and the pedestrian (their masses), the impact speed, the
 # coefficient of restitution $e$, the impulse ratio $\mu$, the bonnet angle $\gamma$, the launch
-# height $h$, the ground drag $f_p$ and braking during contact shape the impulse on the
-# pedestrian, its launch, its trajectory, the vehicle's path to rest, and where the kinetic
-# energy goes?
+# height $h$, the ground drag $f_p$, braking during contact and the road grade $\varphi$ shape
+# the impulse on the pedestrian, its launch, its trajectory, the vehicle's path to rest, and
+# where the energy goes?
 #
 # **Model.** `pedthrow.throw.throw` for one case at a time. The figure
 # (`pedthrow.diagrams.explorer_figure`) shows the pedestrian's path and both bodies against
@@ -52,6 +52,7 @@ impulse_ratio: float = 1.67  # initial slider value: mu (Table 1 fit)
 bonnet_angle_deg: float = 76.6  # initial slider value: gamma from vertical, deg
 launch_height_m: float = 0.959  # initial slider value: h, m
 ground_drag: float = 0.49  # initial slider value: f_p (Table 1 fit)
+road_grade_deg: float = 0.0  # initial slider value: road grade φ, deg, positive uphill
 braking_during_contact: bool = True  # the vehicle brakes at its a_2 over the contact distance
 reference: str = "appendix_b"  # case drawn dashed: appendix_a, appendix_b or none
 figures_dir: str = ""  # output folder for the static figure; empty means the project's figures/
@@ -160,6 +161,7 @@ def draw(
     bonnet_angle_deg,
     launch_height_m,
     ground_drag,
+    road_grade_deg,
     braking,
     reference,
 ):
@@ -171,6 +173,7 @@ def draw(
             impulse_ratio=impulse_ratio,
             ground_drag=ground_drag,
             launch_height=launch_height_m,
+            road_grade=np.radians(road_grade_deg),
         )
     except ValueError as exc:  # e.g. an impulse ratio that would create energy
         display(Markdown(f"**The model cannot represent this case:** {exc}"))
@@ -184,7 +187,9 @@ def draw(
             reference=references.get(reference),
             reference_label=f"reference: {REFERENCES[reference]}",
             title=f"{VEHICLES[vehicle]}, {PEDESTRIANS[pedestrian]}, {speed_kmh:g} km/h, "
-            f"braking during contact {'on' if braking else 'off'}: "
+            f"braking during contact {'on' if braking else 'off'}"
+            + (f", road grade {road_grade_deg:+g}°" if road_grade_deg else "")
+            + ": "
             f"$s_p$ = {float(result.throw_distance):.2f} m, "
             f"θ = {float(result.launch_angle_deg):.1f}°, d = {float(result.rest_gap):.2f} m",
         )
@@ -207,6 +212,7 @@ defaults = dict(
     bonnet_angle_deg=bonnet_angle_deg,
     launch_height_m=launch_height_m,
     ground_drag=ground_drag,
+    road_grade_deg=road_grade_deg,
     braking=braking_during_contact,
     reference=reference,
 )
@@ -266,6 +272,9 @@ sliders = dict(
     ),
     ground_drag=widgets.FloatSlider(
         value=ground_drag, min=0.1, max=1.2, step=0.01, description="f_p"
+    ),
+    road_grade_deg=widgets.FloatSlider(
+        value=road_grade_deg, min=-10, max=10, step=0.5, description="φ, deg"
     ),
 )
 choices = dict(
@@ -354,7 +363,7 @@ panel = widgets.VBox(
     [
         widgets.HBox([choices["vehicle"], choices["pedestrian"], choices["reference"]]),
         widgets.HBox([choices["braking"], sliders["speed_kmh"], sliders["restitution"]]),
-        widgets.HBox([sliders["impulse_ratio"], mu_marks]),
+        widgets.HBox([sliders["impulse_ratio"], mu_marks, sliders["road_grade_deg"]]),
         widgets.HBox(
             [sliders["bonnet_angle_deg"], sliders["launch_height_m"], sliders["ground_drag"]]
         ),
@@ -377,3 +386,7 @@ display(panel)
 #   vehicle's speed after contact and its rest position do. Why is the pedestrian's launch so
 #   insensitive to braking? (Compare $P_B/(m_c + m_p)$ with $(\bar m/m_p)(1+e) v_c$.)
 # * Halve $f_p$: which part of the throw distance grows, the flight or the slide?
+# * Tilt the road, `road_grade_deg = 5` (uphill in the direction of travel): the energy panel
+#   gains four bars, each body's climb and the two places where the model holds a speed while
+#   the bodies climb (the contact and the vehicle's uniform travel). Which climb is the larger,
+#   and is the pedestrian's shorter slide all explained by the climb?

@@ -7,6 +7,7 @@ from hypothesis import strategies as st
 
 from pedthrow.data import sheet
 from pedthrow.energy import (
+    GRADE_TERMS,
     energy_account,
     ke_loss_percent_frictionless,
     normal_energy,
@@ -54,6 +55,113 @@ def test_account_closes(v, mc, mp, gamma, e, f, fp, h, a2, x_l, s_1, convention)
         assert acc.sources["sheet_excess"] == 0.0
     else:  # faster than momentum allows while μ < tan γ (here μ <= μ_c <= tan γ)
         assert acc.sources["sheet_excess"] >= -1e-9 * sources
+    assert all({**acc.sources, **acc.sinks}[k] == 0.0 for k in GRADE_TERMS)  # level road
+
+
+grade = st.floats(-np.radians(10.0), np.radians(10.0))
+
+
+@given(
+    S.speed,
+    S.vehicle_mass,
+    S.pedestrian_mass,
+    S.angle,
+    S.restitution,
+    S.fraction,
+    S.ground_drag,
+    S.height,
+    S.decel,
+    S.distance,
+    S.distance,
+    grade,
+    st.sampled_from(["momentum", "sheet"]),
+)
+def test_account_closes_on_a_grade(v, mc, mp, gamma, e, f, fp, h, a2, x_l, s_1, phi, convention):
+    """On a grade the account still closes to 1e-9 relative, and each body's balance holds
+    on its own, derived here from the kinematics rather than from the account's formulas:
+    the pedestrian from launch to rest and the vehicle from the end of contact to rest."""
+    mu = f * float(critical_impulse_ratio(v, mc, gamma, e))
+    try:
+        r = throw(
+            v,
+            mc,
+            mp,
+            gamma,
+            e,
+            mu,
+            fp,
+            h,
+            a2,
+            x_l,
+            s_1,
+            vehicle_convention=convention,
+            road_grade=phi,
+        )
+    except ValueError:  # stops during contact, or a downhill slide that never ends
+        assume(False)
+    acc = energy_account(r, mc, mp)
+    assert acc.complete and acc.road_grade == pytest.approx(phi)
+    scale = sum(abs(x) for x in (*acc.sources.values(), *acc.sinks.values()))
+    assert abs(acc.residual) < 1e-9 * scale
+    g = 9.81
+    # elevation of a point at (along x, normal y) on the grade: z = x sin φ + y cos φ
+    z_launch = float(r.contact_distance) * np.sin(phi) + h * np.cos(phi)
+    z_rest = float(r.throw_distance) * np.sin(phi)
+    launch_ke = 0.5 * mp * float(r.launch_speed) ** 2
+    pedestrian_spent = acc.sinks["ground_impact"] + acc.sinks["slide"]
+    assert launch_ke + mp * g * (z_launch - z_rest) == pytest.approx(
+        pedestrian_spent, rel=1e-9, abs=1e-9 * scale
+    )
+    # the vehicle: from v'_c0 at the end of s_1 to rest, friction a_2 m_c g cos φ s_2
+    z_brake = (float(r.contact_distance) + s_1) * np.sin(phi)
+    z_stop = float(r.vehicle_travel) * np.sin(phi)
+    vehicle_ke = 0.5 * mc * float(r.vehicle_speed_after) ** 2
+    assert vehicle_ke - mc * g * (z_stop - z_brake) == pytest.approx(
+        acc.sinks["vehicle_braking"], rel=1e-9, abs=1e-9 * scale
+    )
+    # uphill, both bodies climb; downhill, they descend
+    assert np.sign(acc.sinks["pedestrian_climb"]) == np.sign(phi) or phi == 0.0
+
+
+def test_level_road_has_no_grade_terms_and_a_grade_has_all():
+    kw = inputs_from_sheet(sheet("appendix_a"))
+    level = energy_account(throw(**kw), kw["vehicle_mass"], kw["pedestrian_mass"])
+    assert (
+        all({**level.sources, **level.sinks}[k] == 0.0 for k in GRADE_TERMS)
+        and level.road_grade == 0.0
+    )
+    uphill = energy_account(
+        throw(**kw, road_grade=np.radians(5.0)), kw["vehicle_mass"], kw["pedestrian_mass"]
+    )
+    terms = {**uphill.sources, **uphill.sinks}
+    assert all(terms[k] > 0.0 for k in ("grade_contact", "pedestrian_climb", "vehicle_climb"))
+    # the contact's share: both bodies move x_L = 1.11 m up 5° with no gravity in the model
+    assert terms["grade_contact"] == pytest.approx(
+        (kw["vehicle_mass"] + kw["pedestrian_mass"]) * 9.81 * 1.11 * np.sin(np.radians(5.0))
+    )
+    # the slide is shorter uphill, so less is spent on it than on the level
+    assert uphill.sinks["slide"] < level.sinks["slide"]
+
+
+def test_graded_account_without_a2_is_incomplete():
+    """On a grade, ½ m_c v'c0² splits between braking and climbing only through s_2."""
+
+    class NoDecel:
+        def __init__(self, result):
+            self._r = result
+
+        def __getattr__(self, name):
+            if name in ("vehicle_decel", "vehicle_braking_distance", "vehicle_travel"):
+                return None
+            return getattr(self._r, name)
+
+    kw = inputs_from_sheet(sheet("appendix_a"))
+    r = throw(**kw, road_grade=np.radians(3.0))
+    acc = energy_account(NoDecel(r), kw["vehicle_mass"], kw["pedestrian_mass"])
+    assert acc.sinks["vehicle_braking"] is None and acc.sinks["vehicle_climb"] is None
+    assert not acc.complete and acc.residual is None
+    level = energy_account(NoDecel(throw(**kw)), kw["vehicle_mass"], kw["pedestrian_mass"])
+    assert level.complete  # on the level, ½ m_c v'c0² is all braking
 
 
 def test_account_without_braking_has_no_braking_terms():

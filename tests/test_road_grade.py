@@ -107,3 +107,32 @@ def test_grade_out_of_range_or_too_steep_downhill_raises():
         throw(**kw, road_grade=np.radians(40.0))
     with pytest.raises(ValueError, match="cannot bring the motion to rest"):
         throw(**{**kw, "ground_drag": 0.2}, road_grade=np.radians(-15.0))
+
+
+@pytest.mark.parametrize("phi_deg", [-4.0, 6.0])
+def test_paths_on_a_grade_end_where_the_sheet_says(phi_deg):
+    """The plotted paths follow the model on a grade: the pedestrian lands at x_L + R at
+    t_0 + t_f and rests at s_p at t_p, its flight's highest point h + V_py² / (2 g cos φ)
+    above the road; the vehicle stops at s_veh, braking at g (a_2 cos φ + sin φ)."""
+    from pedthrow.throw import trajectory, vehicle_path
+
+    kw = inputs_from_sheet(sheet("appendix_a"))
+    phi = np.radians(phi_deg)
+    r = throw(**kw, road_grade=phi)
+    tr = trajectory(r, n=2001)
+    flight = tr["phase"] == "flight"
+    assert tr["x"][flight][-1] == pytest.approx(float(r.contact_distance + r.range), abs=1e-12)
+    assert tr["t"][flight][-1] == pytest.approx(float(r.time_to_ground))
+    vpy = float(r.impact.pedestrian_vy)
+    apex = kw["launch_height"] + vpy**2 / (2 * G * np.cos(phi))
+    assert tr["y"].max() == pytest.approx(apex, abs=1e-6)
+    assert tr["x"][-1] == pytest.approx(float(r.throw_distance))
+    assert tr["t"][-1] == pytest.approx(float(r.pedestrian_time))
+    vp = vehicle_path(r)
+    assert vp["x"][-1] == pytest.approx(float(r.vehicle_travel), rel=1e-12)
+    # (the sheet's t_c counts x_L at v'_c0, t_c1 = (x_L + s_1) / v'_c0; the path takes t_0)
+    v = float(r.vehicle_speed_after)
+    stop = float(r.contact_time) + kw["uniform_distance"] / v
+    stop += v / (G * (kw["vehicle_decel"] * np.cos(phi) + np.sin(phi)))
+    assert vp["t"][-1] == pytest.approx(stop, rel=1e-12)
+    assert np.all(np.diff(vp["x"]) >= -1e-12)

@@ -295,7 +295,8 @@ def sheet_checks(
 
 
 def waiting_for_data(results: pd.DataFrame) -> str:
-    """Markdown naming the ``fit_cases`` rows that wait for data, and what each lacks."""
+    """Markdown naming the rows of a fitted table (:func:`pedthrow.section.analyse`) that
+    wait for data, and what each lacks."""
     missing = results[results["status"] != "fitted"]
     if missing.empty:
         return f"All {len(results)} cases have data and were fitted."
@@ -318,7 +319,8 @@ def round_trip_check(trip: pd.DataFrame, tolerance: float = 1e-6) -> Check:
 
 
 def madymo_claims(results: pd.DataFrame, what: str) -> list[Check]:
-    """The paper's statements about its MADYMO fits, checked on ``fit_cases`` results.
+    """The paper's statements about its MADYMO fits, checked on a fitted table
+    (:func:`pedthrow.section.analyse`).
 
     'e rises and f_pc falls with speed; the percentage loss falls; f_p averages 0.42;
     μ stays at or below critical; all matches were exact'. Each is "no data" while no

@@ -17,7 +17,6 @@ from .paths import DATA, PUBLISHED
 __all__ = [
     "PresetError",
     "decimals_of",
-    "madymo_cases",
     "pedestrian",
     "pedestrians",
     "read_csv",
@@ -149,21 +148,3 @@ def truncate_printed(value: float, decimals: int) -> str:
     if text.startswith("-") and Decimal(text) == 0:
         text = text[1:]
     return text
-
-
-def madymo_cases(vehicle: str, pedestrians: list[str], speeds_kmh: list[float]):
-    """The multibody cases asked for, from ``data/madymo_hamacher2012.csv``.
-
-    Every (vehicle, pedestrian, speed) combination asked for is returned, in that order;
-    a combination the file does not list comes back with empty (NaN) values, like the
-    listed cases whose values are missing.
-    """
-    import pandas as pd
-
-    table = pd.read_csv(DATA / "madymo_hamacher2012.csv", comment="#")
-    wanted = pd.DataFrame(
-        [(vehicle, p, float(v)) for p in pedestrians for v in speeds_kmh],
-        columns=["vehicle", "pedestrian", "speed_kmh"],
-    )
-    table["speed_kmh"] = table["speed_kmh"].astype(float)
-    return wanted.merge(table, on=["vehicle", "pedestrian", "speed_kmh"], how="left")

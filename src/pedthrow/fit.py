@@ -44,7 +44,6 @@ __all__ = [
     "FitResult",
     "RestitutionSolution",
     "closed_form",
-    "fit_cases",
     "fit_table",
     "fit_throw",
     "restitution_series",
@@ -709,101 +708,6 @@ def solve_restitution(
     p = (e, mu, f_p)
     res = throw(*_args(p, fx)) if physical else _run(p, fx)  # unchecked below e = 0
     return RestitutionSolution(float(e), target, physical, True, lo, hi, res)
-
-
-def _missing(preset, keys) -> list[str]:
-    return [k for k in keys if preset.get(k) is None]
-
-
-def fit_cases(cases, *, vehicle_decel, contact_distance, uniform_distance=0.0, gravity=GRAVITY):
-    """Fit every multibody case that has data; say why each other case cannot be fitted.
-
-    Parameters
-    ----------
-    cases : pandas.DataFrame
-        Rows of ``data/madymo_hamacher2012.csv``: ``vehicle``, ``pedestrian`` (preset names),
-        ``speed_kmh``, ``launch_speed_m_per_s``, ``launch_angle_deg``, ``throw_distance_m``
-        (NaN where missing).
-    vehicle_decel, contact_distance, uniform_distance, gravity : float
-        Used where the vehicle preset does not print ``decel_g``, ``contact_distance_m``
-        or ``uniform_distance_m`` (the paper does not print them for the average vehicle);
-        the ``assumed`` column names the ones used.
-
-    Returns
-    -------
-    pandas.DataFrame
-        One row per case: ``status`` ("fitted" or "missing: ..."), the fitted ``restitution``,
-        ``impulse_ratio``, ``ground_drag``, ``critical_impulse_ratio``, ``ke_loss``,
-        ``ke_loss_percent``, ``residual_ssq``, ``exact``, ``active_bounds`` (NaN/empty if missing).
-    """
-    import pandas as pd
-
-    from .data import pedestrian, vehicle
-
-    out = []
-    for case in cases.itertuples(index=False):
-        row = {"vehicle": case.vehicle, "pedestrian": case.pedestrian, "speed_kmh": case.speed_kmh}
-        veh, ped = vehicle(case.vehicle), pedestrian(case.pedestrian)
-        missing = [f"{case.vehicle} {k}" for k in _missing(veh, ("mass_kg", "impact_angle_deg"))]
-        missing += [f"{case.pedestrian} {k}" for k in _missing(ped, ("mass_kg", "cg_height_m"))]
-        targets = (case.launch_speed_m_per_s, case.launch_angle_deg, case.throw_distance_m)
-        if any(pd.isna(t) for t in targets):
-            missing.insert(0, "MADYMO launch speed/angle/throw distance")
-        if missing:
-            out.append({**row, "status": "missing: " + ", ".join(missing)})
-            continue
-        post, assumed = {}, []
-        for key, column, default in (
-            ("vehicle_decel", "decel_g", vehicle_decel),
-            ("contact_distance", "contact_distance_m", contact_distance),
-            ("uniform_distance", "uniform_distance_m", uniform_distance),
-        ):
-            post[key] = veh.get(column) if veh.get(column) is not None else default
-            if veh.get(column) is None:
-                assumed.append(f"{key}={default:g}")
-        fit = fit_throw(
-            *targets,
-            vehicle_speed=case.speed_kmh / 3.6,
-            vehicle_mass=veh.get("mass_kg"),
-            pedestrian_mass=ped.get("mass_kg"),
-            impact_angle=np.radians(veh.get("impact_angle_deg")),
-            launch_height=ped.get("cg_height_m"),
-            gravity=gravity,
-            **post,
-        )
-        out.append(
-            {
-                **row,
-                "status": "fitted",
-                "restitution": fit.restitution,
-                "impulse_ratio": fit.impulse_ratio,
-                "ground_drag": fit.ground_drag,
-                "critical_impulse_ratio": fit.critical_impulse_ratio,
-                "ke_loss": float(fit.result.ke_loss),
-                "ke_loss_percent": float(fit.result.ke_loss_percent),
-                "residual_ssq": fit.residual_ssq,
-                "exact": fit.exact,
-                "active_bounds": "; ".join(fit.active_bounds),
-                "assumed": "; ".join(assumed),
-            }
-        )
-    columns = [
-        "vehicle",
-        "pedestrian",
-        "speed_kmh",
-        "status",
-        "restitution",
-        "impulse_ratio",
-        "ground_drag",
-        "critical_impulse_ratio",
-        "ke_loss",
-        "ke_loss_percent",
-        "residual_ssq",
-        "exact",
-        "active_bounds",
-        "assumed",
-    ]
-    return pd.DataFrame(out, columns=columns)
 
 
 def round_trip(speeds, *, restitution, impulse_ratio, ground_drag, **fixed):

@@ -140,28 +140,6 @@ class ImpactResult:
         """Fields as a plain dict."""
         return {f.name: getattr(self, f.name) for f in fields(self)}
 
-    def energy_split(self, vehicle_mass, pedestrian_mass) -> dict[str, np.ndarray]:
-        """The vehicle's initial kinetic energy across the contact, J (the parts add up to it).
-
-        ``kept by the vehicle`` (½ m_c |V_c|²), ``given to the pedestrian`` (½ m_p |V_p|²),
-        ``lost in the impact (Eq 5, braking-free)`` and ``added to the contact's loss by the
-        braking impulse`` (the rest, ``ke_drop - ke_loss``; zero when ``P_B = 0``). The last is
-        not the braking work alone: see :func:`pedthrow.energy.energy_account`, which splits
-        it, and books the whole case from first contact to rest.
-        """
-        m_c, m_p = np.asarray(vehicle_mass, float), np.asarray(pedestrian_mass, float)
-        kept = 0.5 * m_c * (self.vehicle_vx**2 + self.vehicle_vy**2)
-        given = 0.5 * m_p * (self.pedestrian_vx**2 + self.pedestrian_vy**2)
-        return {
-            "kept by the vehicle": kept,
-            "given to the pedestrian": given,
-            "lost in the impact (Eq 5, braking-free)": self.ke_loss,
-            "added to the contact's loss by the braking impulse": self.ke_initial
-            - kept
-            - given
-            - self.ke_loss,
-        }
-
 
 def reduced_mass(vehicle_mass, pedestrian_mass):
     """Reduced mass ``m̄ = m_c m_p / (m_c + m_p)`` (Eq 6), kg."""

@@ -213,6 +213,7 @@ VALUE_CHECKS = {
     "speeds_kmh": _interval(0.0, 300.0, False, True, "km/h"),
     "grille_angles_deg": _ANGLE,
     "bonnet_angle_deg": _ANGLE,
+    "road_grade_deg": _interval(-30.0, 30.0, unit="deg"),  # throw's |φ| <= π/6
     "assumed_vehicle_decel_g": _interval(0.0, _INF, False, False, "g"),
     "assumed_contact_distance_m": _interval(0.0, _INF, unit="m"),
     "selfcheck_restitution": _interval(0.0, 1.0),

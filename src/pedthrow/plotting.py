@@ -94,9 +94,9 @@ def plot_vs_speed(
     source: str = "data/madymo_hamacher2012.csv",
     **kwargs,
 ) -> int:
-    """Plot ``column`` of the fitted rows of a ``fit_cases`` table against speed, one line per
-    pedestrian; name the missing cases on the axes (and ``source``, the file they are missing
-    from). Returns the number of points plotted."""
+    """Plot ``column`` of the fitted rows of a fitted table (:func:`pedthrow.section.analyse`)
+    against speed, one line per pedestrian; name the missing cases on the axes (and
+    ``source``, the file they are missing from). Returns the number of points plotted."""
     fitted = results[results["status"] == "fitted"]
     for i, (ped, group) in enumerate(fitted.groupby("pedestrian", sort=False)):
         group = group.sort_values("speed_kmh")
@@ -241,7 +241,8 @@ def _wrap(text: str, width: int) -> list[str]:
 
 def plot_case(ax_path, ax_time, result, title: str = ""):
     """Draw one case: the pedestrian's path (height against x) with the vehicle's rest
-    position, and both bodies' x against time. Returns the plotted data as a DataFrame."""
+    position, and both bodies' x against time (on a road grade, in the road's frame: x along
+    and height normal to the road). Returns the plotted data as a DataFrame."""
     import numpy as np
 
     from .throw import trajectory, vehicle_path
@@ -251,9 +252,12 @@ def plot_case(ax_path, ax_time, result, title: str = ""):
         sel = ped["phase"] == phase
         ax_path.plot(ped["x"][sel], ped["y"][sel], color=colour, label=f"pedestrian: {phase}")
     ax_path.plot([float(result.vehicle_travel)], [0.0], "s", color="C3", label="vehicle at rest")
+    graded = float(np.asarray(getattr(result, "road_grade", 0.0)).reshape(())) != 0.0
     ax_path.set(
-        xlabel="x, m (from first contact)",
-        ylabel="height of pedestrian cg, m",
+        xlabel="x along the road, m (from first contact)"
+        if graded
+        else "x, m (from first contact)",
+        ylabel="pedestrian cg above the road, m" if graded else "height of pedestrian cg, m",
         title=title
         or f"$s_p$ = {float(result.throw_distance):.2f} m, d = {float(result.rest_gap):.2f} m",
     )
@@ -294,18 +298,20 @@ def plot_energy_split(ax, result, vehicle_mass, pedestrian_mass):
     initial kinetic energy ``½ m_c v_c²`` and of ``½ m̄ v_c²`` (on which the pedestrian's
     share and the impact loss are visible), on a symmetric-log axis so that 0.01 % and
     2000 % share it. Sinks the model cannot compute (the vehicle's braking without ``a_2``
-    or ``v'_c0``) are named, not drawn. Returns the account's table (J and both
-    percentages) with ``closes``, the relative residual, in its attributes.
+    or ``v'_c0``) are named, not drawn; the four terms of a road grade are drawn only on a
+    grade. Returns the account's table (J and both percentages) with ``closes``, the
+    relative residual, in its attributes.
     """
     import numpy as np
 
-    from .energy import SHORT, energy_account
+    from .energy import GRADE_TERMS, SHORT, energy_account
 
     account = energy_account(result, vehicle_mass, pedestrian_mass)
     table = account.table()
-    shown = table[~((table.term == "sheet_excess") & (table.energy_J == 0.0))].reset_index(
-        drop=True
-    )
+    hidden = table.term.eq("sheet_excess") & table.energy_J.eq(0.0)  # momentum convention
+    if account.road_grade == 0.0:  # the grade's four terms are exactly zero on the level
+        hidden |= table.term.isin(GRADE_TERMS)
+    shown = table[~hidden].reset_index(drop=True)
     y = np.arange(len(shown))[::-1]
     scales = (
         ("percent_of_vehicle_ke", "% of ½ m_c v_c² (vehicle's initial KE)", "C0"),

@@ -79,6 +79,8 @@ class ThrowResult:
     braking_impulse : P_B, N·s.   vehicle_time : t_c, s.   rest_gap : d, m.
     launch_height : h, m.   ke_loss : Eq 5, J.   ke_loss_percent : %.
     critical_impulse_ratio : μ_c.
+    vehicle_decel : a_2.   ground_drag : f_p.   gravity : g, m/s².
+    road_grade : φ, rad (positive uphill in the direction of travel; 0 on the sheets).
     """
 
     impact: ImpactResult
@@ -110,6 +112,7 @@ class ThrowResult:
     vehicle_decel: np.ndarray
     ground_drag: np.ndarray
     gravity: np.ndarray
+    road_grade: np.ndarray
 
     @property
     def launch_angle_deg(self) -> np.ndarray:
@@ -242,6 +245,7 @@ def _throw(
         vehicle_decel=full(a_2),
         ground_drag=full(f_p),
         gravity=full(g),
+        road_grade=full(phi),
     )
 
 
@@ -455,12 +459,20 @@ def _scalar(result: ThrowResult, name: str) -> float:
     return float(value.reshape(()))
 
 
+def _grade(result: ThrowResult) -> float:
+    """``φ`` of a single case, rad (0 for a result that does not carry one)."""
+    value = getattr(result, "road_grade", None)
+    return 0.0 if value is None else _scalar(result, "road_grade")
+
+
 def trajectory(result: ThrowResult, n: int = 200) -> dict[str, np.ndarray]:
     """Pedestrian's path for plotting: time, x and y, from first contact to rest.
 
     The contact phase is drawn as the pedestrian moving with the vehicle from
     ``x = 0`` to ``x_L`` at launch height (the point-mass model does not resolve
-    it); then the ballistic flight; then the slide along the ground.
+    it); then the ballistic flight; then the slide along the ground. On a road grade
+    ``φ`` (``result.road_grade``) ``x`` is along the road and ``y`` normal to it, the
+    frame of the model: gravity ``-g sin φ`` along and ``-g cos φ`` normal to the road.
 
     Returns
     -------
@@ -469,9 +481,11 @@ def trajectory(result: ThrowResult, n: int = 200) -> dict[str, np.ndarray]:
     """
     t_0, x_l = _scalar(result, "contact_time"), _scalar(result, "contact_distance")
     h, g = _scalar(result, "launch_height"), _scalar(result, "gravity")
+    phi = _grade(result)
+    g_along, g_normal = g * np.sin(phi), g * np.cos(phi)
     t_f, rng = _scalar(result, "flight_time"), _scalar(result, "range")
     t_s, s = _scalar(result, "slide_time"), _scalar(result, "slide_distance")
-    v_x = _scalar(result, "range") / t_f if t_f > 0 else 0.0
+    v_x0 = float(np.asarray(result.impact.pedestrian_vx).reshape(()))
     v_y0 = float(np.asarray(result.impact.pedestrian_vy).reshape(()))
     v_g = _scalar(result, "ground_speed_after_landing")
     tau = np.linspace(0.0, 1.0, n)
@@ -479,8 +493,9 @@ def trajectory(result: ThrowResult, n: int = 200) -> dict[str, np.ndarray]:
     x1 = tau * x_l
     y1 = np.full(n, h)
     tf = tau * t_f
-    x2 = x_l + v_x * tf
-    y2 = np.maximum(h + v_y0 * tf - 0.5 * g * tf**2, 0.0)
+    x2 = x_l + v_x0 * tf - 0.5 * g_along * tf**2
+    y2 = np.maximum(h + v_y0 * tf - 0.5 * g_normal * tf**2, 0.0)
+    x2[-1], y2[-1] = x_l + rng, 0.0  # the landing point, exactly
     ts = tau * t_s
     x3 = x_l + rng + (v_g * ts - 0.5 * (v_g / t_s if t_s > 0 else 0.0) * ts**2)
     x3 = np.minimum(x3, x_l + rng + s)
@@ -498,11 +513,14 @@ def vehicle_path(result: ThrowResult, n: int = 200) -> dict[str, np.ndarray]:
     """Vehicle's front position against time, from first contact to rest.
 
     Contact at ``v_c`` over ``x_L`` (duration ``t_0``), uniform travel ``s_1`` at
-    ``v'_c``, then braking at ``a_2 g`` to rest. Returns ``t`` and ``x`` arrays.
+    ``v'_c``, then braking to rest at ``g (a_2 cos φ + sin φ)`` (``a_2 g`` on the level
+    road); ``x`` along the road. Returns ``t`` and ``x`` arrays.
     """
     t_0, x_l = _scalar(result, "contact_time"), _scalar(result, "contact_distance")
     s_1, v = _scalar(result, "uniform_distance"), _scalar(result, "vehicle_speed_after")
-    a = _scalar(result, "vehicle_decel") * _scalar(result, "gravity")
+    phi = _grade(result)
+    a_2 = _scalar(result, "vehicle_decel")
+    a = (a_2 * np.cos(phi) + np.sin(phi)) * _scalar(result, "gravity")
     tau = np.linspace(0.0, 1.0, n)
     t1, x1 = tau * t_0, tau * x_l
     t_u = s_1 / v
