@@ -260,10 +260,13 @@ def _closed_form_arrays(v_t, th_t, s_t, fx):
     too_low = diff >= np.pi / 2
     with np.errstate(invalid="ignore"):
         mu = np.where(too_low, np.nan, np.tan(np.where(too_low, 0.0, diff)))
+    mu = np.where(np.abs(mu) <= 1e-12, 0.0, mu)  # θ = γ to rounding (degrees in, radians here)
     mu_use = np.where(np.isfinite(mu), np.maximum(mu, 0.0), 0.0)
     c = np.cos(gamma) * np.sqrt(1.0 + mu_use**2) / (b["m_c"] + b["m_p"])
     p_b = -b["f_c"] * b["m_c"] * b["g"] * b["x_l"] / b["v_c"]
     e = (v_t / c - p_b) / (b["m_c"] * b["v_c"]) - 1.0
+    # a target made at e = 0 or 1 comes back a rounding error outside: it is on the bound
+    e = np.where(np.abs(e) <= 1e-12, 0.0, np.where(np.abs(e - 1.0) <= 1e-12, 1.0, e))
     e_use = np.clip(e, 0.0, 1.0)
     mu_max = max_energy_impulse_ratio(gamma, e_use)
     r = _run((e_use, mu_use, np.ones(n)), b)
