@@ -552,8 +552,8 @@ def fit_throw(
         flat where the slide is clipped to zero, so a single start there could stall. With
         it, that start is added to the others.
     sd : sequence of 3 floats, optional
-        Standard deviations of the targets (m/s, deg, m); each residual is divided by its
-        own (None in a slot: 1). Default: unweighted, the paper's mixed units.
+        Standard deviations of the targets (m/s, deg, m), each > 0; each residual is divided
+        by its own (None in a slot: 1). Default: unweighted, the paper's mixed units.
         ``sd=(1, 180/π, 1)`` is the angle residual in radians.
 
     Returns
@@ -672,7 +672,10 @@ def solve_restitution(
     Everything else fixed; ``scipy.optimize.brentq`` on ``[lower, 1]`` (the throw
     distance rises monotonically with ``e``). ``lower`` defaults to 0, the physical
     limit; a negative ``lower`` extrapolates the impact equations below it, only to show
-    what an unreachable target would need (``physical`` is then False).
+    what an unreachable target would need (``physical`` is then False). ``lower`` must lie
+    in (-1, 1) (``1 + e > 0`` keeps the normal impulse positive), ``throw_distance`` (m) be
+    > 0; the other inputs as in :func:`fit_throw`, with ``impulse_ratio`` >= 0 and
+    ``ground_drag`` > 0.
 
     Returns
     -------
@@ -784,13 +787,15 @@ def restitution_series(
     """:func:`solve_restitution` at each speed, for a target throw distance at each speed.
 
     ``speeds`` in m/s and ``target_distances`` in m (e.g. from a Type I formula). With
-    ``contact_time`` (s) the contact distance grows with speed, ``x_L = v_c t_0``; otherwise
+    ``contact_time`` (s, >= 0) the contact distance grows with speed, ``x_L = v_c t_0``; otherwise
     ``contact_distance`` is used at every speed. Returns a DataFrame with ``speed_kmh``,
     ``target_distance``, ``restitution`` (NaN where unreachable), ``physical``,
     ``contact_distance``, ``ke_loss_percent``, ``throw_distance``, ``launch_angle_deg``.
     """
     import pandas as pd
 
+    if contact_time is not None:
+        check("contact_time", contact_time, 0, unit="s")
     rows = []
     speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
     targets = np.broadcast_to(np.asarray(target_distances, dtype=float), speeds.shape)

@@ -94,7 +94,7 @@ def searle_speed_limits(throw_distance, friction, gravity=9.81, launch_height=0.
     friction : array_like
         ``μ``, pedestrian-ground friction (the throw model's ``f_p``), > 0.
     gravity : float
-        ``g``, m/s².
+        ``g``, m/s², > 0.
     launch_height : array_like
         ``H``, height of the pedestrian's cg at launch, m, >= 0. Default 0.
 

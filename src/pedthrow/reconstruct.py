@@ -246,8 +246,12 @@ def parse_distribution(text: str) -> Distribution:
         ) from None
 
 
-def _as_distribution(value) -> Distribution:
-    return value if isinstance(value, Distribution) else fixed(value)
+def _as_distribution(value, name: str) -> Distribution:
+    """A Distribution as given; a plain number, checked (named) against its range, as fixed."""
+    if isinstance(value, Distribution):
+        return value
+    lo, hi, lo_c, hi_c, unit = RANGES[name]
+    return fixed(check(name, value, lo, hi, lower_closed=lo_c, upper_closed=hi_c, unit=unit))
 
 
 def percentile_standard_error(sorted_values: np.ndarray, q: float) -> float:
@@ -508,7 +512,7 @@ def reconstruct(
     launch_height, vehicle_decel, contact_distance, uniform_distance : float or Distribution
         As in :func:`pedthrow.throw.throw` (SI units, ``impact_angle`` in radians).
     gravity : float
-        m/s².
+        m/s², > 0.
     contact_decel : float or Distribution, optional
         ``f_c`` during contact, in g; default: each sample's ``vehicle_decel`` (as the
         paper's sheets).
@@ -516,14 +520,14 @@ def reconstruct(
         ``φ``, radians, positive uphill in the direction of travel (see
         :func:`pedthrow.throw.throw`). Default 0.
     launch_angle : float or Distribution, optional
-        Measured launch angle, radians: sets ``μ = tan(γ - θ)`` per sample, replacing
-        ``impulse_ratio``.
+        Measured launch angle, radians, in (-π/2, π/2): sets ``μ = tan(γ - θ)`` per sample,
+        replacing ``impulse_ratio``.
     impulse_ratio_fraction : float or Distribution, optional
         ``k`` in [0, 1]: sets ``μ = k μ_c`` per sample at its own speed (for fronts near
         vertical, where μ_c = tan γ / (1 + e) is small), replacing ``impulse_ratio``.
     vehicle_travel : float, optional
-        Measured vehicle travel from first contact to rest, m: samples whose model
-        vehicle travel is further than ``vehicle_travel_tolerance`` (m) from it are
+        Measured vehicle travel from first contact to rest, m, > 0: samples whose model
+        vehicle travel is further than ``vehicle_travel_tolerance`` (m, > 0) from it are
         counted without solution.
     vehicle_convention : {"momentum", "sheet"}
         How the vehicle's speed after contact, and so its travel, is computed (see
@@ -531,13 +535,13 @@ def reconstruct(
     rest_gap : float, optional
         Measured ``d = s_veh - s_p`` (vehicle rest minus pedestrian rest along the road,
         m; negative when the vehicle stops short): samples further than
-        ``rest_gap_tolerance`` (m) from it are counted without solution.
+        ``rest_gap_tolerance`` (m, > 0) from it are counted without solution.
     allow_sliding_reversal : bool
         Keep samples with ``μ > μ_c`` (default False: they are rejected and counted).
     bonnet_edge_height : float, optional
         ``b``, m, for the projection type; ``None``: projection unknown.
     samples : int
-        Number of Monte Carlo samples, >= 1.
+        Number of Monte Carlo samples, in [1, 1e8].
     seed : int
         Seed of the ``numpy.random.Generator``: the same seed gives the same numbers.
     percentiles : sequence of float
@@ -573,9 +577,9 @@ def reconstruct(
         given["impulse_ratio_fraction"] = impulse_ratio_fraction
     if contact_decel is not None:
         given["contact_decel"] = contact_decel
-    dists = {k: _as_distribution(v) for k, v in given.items()}
     if launch_angle is not None or impulse_ratio_fraction is not None:
-        dists.pop("impulse_ratio")  # set per sample by the launch angle or the fraction of μ_c
+        given.pop("impulse_ratio")  # set per sample by the launch angle or the fraction of μ_c
+    dists = {k: _as_distribution(v, k) for k, v in given.items()}
     for name, d in dists.items():
         d.check(name)
     n = int(check("samples", samples, 1, 1e8))
@@ -965,6 +969,7 @@ def speed_bounds(result: Reconstruction, starts: int = 4) -> Bounds:
     """
     from scipy.optimize import brentq, minimize
 
+    starts = int(check("starts", starts, 1))
     opt = result.options
     names = [k for k, d in result.inputs.items() if d.uncertain]
     box = {k: result.inputs[k].box(k) for k in names}

@@ -538,6 +538,19 @@ def contact_distance_from_braking_impulse(
 
     The inverse of ``P_B = -f_c m_c g t_0`` with ``t_0 = x_L / v_c`` (Eq 7), for reading
     a sheet whose printed ``x_L`` is rounded more coarsely than its ``P_B``.
+
+    Parameters
+    ----------
+    braking_impulse : array_like
+        ``P_B``, N·s, <= 0.
+    vehicle_speed : array_like
+        ``v_c``, m/s, > 0.
+    vehicle_mass : array_like
+        ``m_c``, kg, > 0.
+    contact_decel : array_like
+        ``f_c``, in g, > 0 (with no braking during contact ``P_B = 0`` says nothing of ``x_L``).
+    gravity : array_like, optional
+        ``g``, m/s², > 0. Default 9.81.
     """
     p_b = check("braking_impulse", braking_impulse, upper=0, unit="N·s")
     v_c = check("vehicle_speed", vehicle_speed, 0, lower_closed=False, unit="m/s")
