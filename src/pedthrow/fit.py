@@ -735,6 +735,7 @@ def round_trip(speeds, *, restitution, impulse_ratio, ground_drag, **fixed):
             fixed.get("contact_distance", 0.0),
             fixed.get("uniform_distance", 0.0),
             fixed.get("gravity", GRAVITY),
+            fixed.get("contact_decel"),  # the fit below is given it too
         )
         fit = fit_throw(
             float(fwd.launch_speed),
