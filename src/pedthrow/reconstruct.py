@@ -708,6 +708,7 @@ def reconstruct(
             "vehicle_travel_tolerance": vehicle_travel_tolerance,
             "rest_gap": rest_gap,
             "rest_gap_tolerance": rest_gap_tolerance,
+            "vehicle_convention": vehicle_convention,
             "allow_sliding_reversal": bool(allow_sliding_reversal),
             "bonnet_edge_height": bonnet_edge_height,
         },
@@ -1000,7 +1001,8 @@ def speed_bounds(result: Reconstruction, starts: int = 4) -> Bounds:
                 )
             )
         a = _kernel_args(case, case["gravity"], case["contact_decel"])
-        s_p, p_n, v_cx = _throw_distance(v, *a)
+        conv = opt.get("vehicle_convention", "momentum")
+        s_p, p_n, v_cx = _throw_distance(v, *a, vehicle_convention=conv)
         return case, v, float(s_p), float(p_n), float(v_cx)
 
     def equality(z):
