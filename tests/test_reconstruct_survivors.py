@@ -234,9 +234,7 @@ def test_bounds_keep_the_launch_angle_below_the_surface_angle():
 def test_bounds_with_a_fraction_of_the_critical_ratio_report_mu():
     """μ = k μ_c(v): the reported μ of each bound is k times throw()'s μ_c at that speed."""
     kw = dict(APPENDIX_B, impact_angle=uniform(0.0, np.radians(10.0)))
-    r = reconstruct(
-        18.76, **kw, impulse_ratio_fraction=uniform(0.0, 1.0), samples=300, seed=1
-    )
+    r = reconstruct(18.76, **kw, impulse_ratio_fraction=uniform(0.0, 1.0), samples=300, seed=1)
     b = speed_bounds(r, starts=1)
     assert set(b.at_min) == {"impact_angle", "impulse_ratio_fraction", "impulse_ratio"}
     for v, at in ((b.speed_kmh_min, b.at_min), (b.speed_kmh_max, b.at_max)):
@@ -308,7 +306,7 @@ def _scene_bounds(key, value, tol, convention="momentum"):
         elif models[-1] > target:
             e = SCENE_E[1]
         else:
-            e = brentq(lambda e: float(at(e)[1]) - target, *SCENE_E, xtol=1e-14)
+            e = brentq(lambda e, t=target: float(at(e)[1]) - t, *SCENE_E, xtol=1e-14)
         ends.append(at(e)[0] * KMH)
     return min(ends), max(ends)
 
@@ -369,3 +367,244 @@ def test_the_tighter_of_two_scene_constraints_sets_the_bounds(tight):
     assert b.speed_kmh_min == pytest.approx(lo, abs=BOUND_TOL_KMH)
     assert b.speed_kmh_max == pytest.approx(hi, abs=BOUND_TOL_KMH)
     _assert_contains_samples(r, b)
+
+
+# --- sensitivity: the tornado against one-at-a-time reconstructions --------------------------
+
+COLUMNS = [
+    "input",
+    "low_value",
+    "high_value",
+    "speed_kmh_at_low",
+    "speed_kmh_at_high",
+    "swing_kmh",
+    "spearman",
+]
+# Appendix B with a front 0° to 10° and μ 0 to 0.15: μ <= μ_c = tan γ / (1 + e) cuts a
+# corner off the box, so a bar end (least γ, greatest μ, others at their medians) can fall
+# outside the admissible region.
+CORNERED = dict(
+    APPENDIX_B,
+    impact_angle=uniform(0.0, np.radians(10.0)),
+    impulse_ratio=uniform(0.0, 0.15),
+    restitution=uniform(0.0, 0.3),
+)
+
+
+def _tornado_by_hand(r, low=5.0, high=95.0):
+    """Each bar end as its own one-sample reconstruct(): that input at its ``low``/``high``
+    percentile over the accepted samples, the others at their accepted medians, the run's
+    own launch-angle / fraction / sliding-reversal switches."""
+    ok = r.valid if r.valid.any() else np.ones_like(r.valid)
+    med = {k: float(np.median(v[ok])) for k, v in r.draws.items()}
+    derived = "launch_angle" in {**r.fixed_inputs, **r.draws} or r.options["impulse_ratio_fraction"]
+    out = {}
+    for name in r.draws:
+        if derived and name == "impulse_ratio":
+            continue  # set by the launch angle or the fraction, not an input of its own
+        lo, hi = np.percentile(r.draws[name][ok], [low, high])
+        speeds = []
+        for x in (lo, hi):
+            point = {**r.fixed_inputs, **med, name: float(x)}
+            s_p = point.pop("throw_distance")
+            one = reconstruct(
+                s_p, **point, allow_sliding_reversal=r.options["allow_sliding_reversal"], samples=1
+            )
+            speeds.append(float(one.speed_kmh[0]))
+        rho = spearmanr(r.draws[name][r.valid], r.speed_kmh[r.valid]).statistic
+        out[name] = (lo, hi, *speeds, rho)
+    return out
+
+
+def _check_tornado(s, r, low=5.0, high=95.0):
+    assert list(s.columns) == COLUMNS
+    assert list(s.index) == list(range(len(s)))
+    expected = _tornado_by_hand(r, low, high)
+    assert sorted(s.input) == sorted(expected)
+    for row in s.itertuples():
+        lo, hi, v_lo, v_hi, rho = expected[row.input]
+        assert row.low_value == lo and row.high_value == hi, row.input
+        for got, want in ((row.speed_kmh_at_low, v_lo), (row.speed_kmh_at_high, v_hi)):
+            assert np.isnan(got) == np.isnan(want), row.input
+            if not np.isnan(want):
+                assert got == pytest.approx(want, abs=ROOT_TOL_KMH), row.input
+        assert row.swing_kmh == pytest.approx(abs(v_hi - v_lo), abs=2 * ROOT_TOL_KMH, nan_ok=True)
+        assert row.spearman == pytest.approx(rho, rel=1e-12, nan_ok=True), row.input
+    # Ranked by swing, largest first; a bar with an inadmissible end (NaN swing) last.
+    swing = s.swing_kmh.to_numpy()
+    finite = swing[np.isfinite(swing)]
+    assert np.all(np.diff(finite) <= 0)
+    assert np.all(np.isfinite(swing[: finite.size]))
+
+
+@pytest.mark.parametrize("allow", [False, True])
+def test_tornado_bars_are_one_at_a_time_reconstructions(allow):
+    """Under μ <= μ_c the least-γ and greatest-μ bar ends are inadmissible (NaN), and those
+    bars rank last; allowing sliding reversal, the same ends are solved."""
+    r = reconstruct(18.76, **CORNERED, allow_sliding_reversal=allow, samples=600, seed=0)
+    s = sensitivity(r)
+    _check_tornado(s, r)
+    bars = s.set_index("input")
+    assert np.isnan(bars.loc["impact_angle", "speed_kmh_at_low"]) == (not allow)
+    assert np.isnan(bars.loc["impulse_ratio", "speed_kmh_at_high"]) == (not allow)
+    assert s.input[0] == "restitution"
+
+
+def test_tornado_at_other_percentiles():
+    r = reconstruct(18.76, **CORNERED, allow_sliding_reversal=True, samples=600, seed=0)
+    _check_tornado(sensitivity(r, low=20.0, high=80.0), r, 20.0, 80.0)
+
+
+def test_tornado_with_a_launch_angle_leaves_out_the_derived_mu():
+    """θ measured 5° to 12° on a front 5° to 15°: μ = tan(γ - θ) is no input of its own; the
+    least-γ bar end lies below the median θ (θ > γ: no μ >= 0), so it is NaN."""
+    kw = dict(APPENDIX_B, impact_angle=uniform(np.radians(5.0), np.radians(15.0)))
+    r = reconstruct(
+        18.76, **kw, launch_angle=uniform(np.radians(5.0), np.radians(12.0)), samples=600
+    )
+    assert "impulse_ratio" in r.draws  # per sample, from the angle
+    s = sensitivity(r)
+    assert sorted(s.input) == ["impact_angle", "launch_angle"]
+    _check_tornado(s, r)
+    assert np.isnan(s.set_index("input").loc["impact_angle", "speed_kmh_at_low"])
+
+
+def test_tornado_with_a_fraction_of_the_critical_ratio():
+    kw = dict(CORNERED, impulse_ratio=0.0)
+    r = reconstruct(18.76, **kw, impulse_ratio_fraction=uniform(0.0, 1.0), samples=600)
+    s = sensitivity(r)
+    assert sorted(s.input) == ["impact_angle", "impulse_ratio_fraction", "restitution"]
+    _check_tornado(s, r)
+
+
+def test_tornado_rank_correlation_needs_three_samples():
+    """e alone uncertain: the speed falls with e, a rank correlation of -1 from three
+    samples; from two there is none (NaN)."""
+    kw = dict(APPENDIX_B, restitution=uniform(0.0, 0.3))
+    three = sensitivity(reconstruct(18.76, **kw, samples=3, seed=1))
+    assert three.spearman.tolist() == [pytest.approx(-1.0)]
+    two = sensitivity(reconstruct(18.76, **kw, samples=2, seed=1))
+    assert np.isnan(two.spearman[0]) and two.swing_kmh[0] > 0
+
+
+def test_tornado_without_an_uncertain_input_is_empty():
+    s = sensitivity(reconstruct(18.76, **APPENDIX_B, samples=2))
+    assert list(s.columns) == COLUMNS and len(s) == 0
+
+
+def test_tornado_without_an_accepted_sample_uses_every_draw():
+    """No sample has a solution (900 m): the percentiles and medians are over all draws,
+    each bar end is still a one-at-a-time solve, and no rank correlation exists."""
+    kw = dict(APPENDIX_B, restitution=uniform(0.0, 0.3), ground_drag=uniform(0.45, 0.75))
+    r = reconstruct(900.0, **kw, samples=50, seed=2)
+    assert not r.valid.any()
+    s = sensitivity(r)
+    assert sorted(s.input) == ["ground_drag", "restitution"]
+    for row in s.itertuples():
+        assert row.low_value == np.percentile(r.draws[row.input], 5)
+        assert row.high_value == np.percentile(r.draws[row.input], 95)
+        assert np.isnan(row.speed_kmh_at_low) and np.isnan(row.spearman)
+
+
+def test_tornado_rank_correlation_from_the_first_200000_samples():
+    """Over 200 000 samples the correlation is taken from the first 200 000 (those accepted
+    among them); the rejected samples beyond never enter it."""
+    kw = dict(APPENDIX_B, impact_angle=np.radians(5.0), impulse_ratio=uniform(0.0, 0.2))
+    r = reconstruct(18.76, **kw, samples=200_050, seed=0, progress=False)
+    assert not r.valid[200_000:].all()
+    ok = r.valid[:200_000]
+    rho = spearmanr(r.draws["impulse_ratio"][:200_000][ok], r.speed_kmh[:200_000][ok]).statistic
+    assert sensitivity(r).spearman[0] == pytest.approx(rho, rel=1e-12)
+
+
+# --- the summaries: Reconstruction.as_dict, launch_angle_percentiles_deg, describe, Bounds ---
+
+
+def test_reconstruction_as_dict_keys_and_values():
+    kw = dict(APPENDIX_B, restitution=uniform(0.0, 0.3), launch_height=uniform(0.6, 0.7))
+    r = reconstruct(18.76, **kw, samples=400, seed=5)
+    d = r.as_dict()
+    assert set(d) == {
+        "speed_kmh_p05",
+        "speed_kmh_p50",
+        "speed_kmh_p95",
+        "speed_kmh_p05_se",
+        "speed_kmh_p50_se",
+        "speed_kmh_p95_se",
+        "interval_meaning",
+        "percentile_se_method",
+        "samples",
+        "samples_without_solution",
+        "reasons_without_solution",
+        "seed",
+        "inputs",
+        "projection",
+        "projection_detail",
+        "launch_angle_deg_accepted",
+        "formulas",
+        "warnings",
+        "not_covered",
+    }
+    method = d["percentile_se_method"]
+    assert method.startswith("order statistics: half the spread between the order statistics")
+    assert method.endswith("one binomial sd of the rank either side of the percentile")
+    # each input described in its own unit (m for h; none for e)
+    assert d["inputs"]["restitution"] == "uniform 0 to 0.3"
+    assert d["inputs"]["launch_height"] == "uniform 0.6 to 0.7 m"
+    assert d["inputs"]["vehicle_mass"] == "2350 kg"
+    assert d["projection"] == r.projection.kind == "unknown"  # no leading-edge height given
+    assert d["projection_detail"] == r.projection.as_dict()
+    theta = np.degrees(r.launch_angle[r.valid])
+    expected = {"min": 0, "p05": 5, "p50": 50, "p95": 95, "max": 100}
+    assert d["launch_angle_deg_accepted"] == {
+        k: pytest.approx(float(np.percentile(theta, q)), abs=1e-12) for k, q in expected.items()
+    }
+    assert d["warnings"] == r.warnings
+    # Without a projection at all (the field's default) the summary says so.
+    bare = dataclasses.replace(r, projection=None).as_dict()
+    assert bare["projection"] == "unknown" and bare["projection_detail"] is None
+
+
+def test_summary_without_an_accepted_sample_has_no_launch_angle():
+    r = reconstruct(900.0, **dict(APPENDIX_B, restitution=uniform(0.0, 0.3)), samples=4)
+    assert r.as_dict()["launch_angle_deg_accepted"] is None
+    th = r.launch_angle_percentiles_deg()
+    assert list(th) == [0, 5, 50, 95, 100] and all(np.isnan(x) for x in th.values())
+    assert list(r.launch_angle_percentiles_deg((25, 75))) == [25, 75]
+
+
+@pytest.mark.parametrize(
+    ("dist", "unit", "text"),
+    [
+        (fixed(0.5), "", "0.5"),
+        (fixed(0.5), "m", "0.5 m"),
+        (uniform(0.1, 0.3), "", "uniform 0.1 to 0.3"),
+        (uniform(0.1, 0.3), "m", "uniform 0.1 to 0.3 m"),
+        (triangular(0.1, 0.2, 0.4), "", "triangular 0.1 to 0.4, mode 0.2"),
+        (triangular(0.1, 0.2, 0.4), "g", "triangular 0.1 to 0.4 g, mode 0.2"),
+        (normal(0.6, 0.05), "", "normal, mean 0.6, sd 0.05 (truncated at ±3 sd)"),
+        (normal(0.6, 0.05), "rad", "normal, mean 0.6, sd 0.05 rad (truncated at ±3 sd)"),
+    ],
+)
+def test_distribution_describe(dist, unit, text):
+    assert (dist.describe(unit) if unit else dist.describe()) == text
+
+
+def test_describe_of_a_kind_without_a_branch_of_its_own():
+    assert Distribution("fixed", (2.0,)).describe("kg") == "2 kg"
+
+
+def test_bounds_as_dict_meaning_reads_whole():
+    r = reconstruct(18.76, **dict(APPENDIX_B, restitution=uniform(0.0, 0.3)), samples=50)
+    b = speed_bounds(r, starts=1)
+    d = b.as_dict()
+    assert d["speed_kmh_min"] == b.speed_kmh_min and d["at_max"] == b.at_max
+    text = d["bounds_meaning"]
+    assert text.startswith("deterministic minimum and maximum impact speed over the box of the ")
+    for phrase in (
+        "the box of the uncertain inputs (uniform and triangular: their range;",
+        "normal: mean ± 3 sd cut to the physical range), subject to the same",
+        "admissibility and scene constraints as the samples; found by",
+    ):
+        assert phrase in text
+    assert text.endswith("found by constrained optimisation (scipy SLSQP)")
