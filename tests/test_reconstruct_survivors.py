@@ -369,6 +369,28 @@ def test_the_tighter_of_two_scene_constraints_sets_the_bounds(tight):
     _assert_contains_samples(r, b)
 
 
+def test_vehicle_travel_filter_in_the_sheet_convention():
+    """With braking during contact the sheet convention's vehicle travel exceeds the
+    momentum one (here by about 2 cm): the filter must use the convention asked for."""
+    point = dict(SCENE)
+    v = reconstruct(12.4, **point, samples=1).speed_kmh[0] / KMH
+    travel = {
+        c: float(_throw(v, point, vehicle_convention=c).vehicle_travel)
+        for c in ("momentum", "sheet")
+    }
+    assert travel["sheet"] - travel["momentum"] > 0.02
+    for measured, kept in ((travel["sheet"], True), (travel["momentum"], False)):
+        r = reconstruct(
+            12.4,
+            **point,
+            vehicle_convention="sheet",
+            vehicle_travel=measured,
+            vehicle_travel_tolerance=0.005,
+            samples=1,
+        )
+        assert bool(r.valid[0]) is kept
+
+
 # --- sensitivity: the tornado against one-at-a-time reconstructions --------------------------
 
 COLUMNS = [
@@ -508,13 +530,21 @@ def test_tornado_without_an_accepted_sample_uses_every_draw():
 
 def test_tornado_rank_correlation_from_the_first_200000_samples():
     """Over 200 000 samples the correlation is taken from the first 200 000 (those accepted
-    among them); the rejected samples beyond never enter it."""
-    kw = dict(APPENDIX_B, impact_angle=np.radians(5.0), impulse_ratio=uniform(0.0, 0.2))
-    r = reconstruct(18.76, **kw, samples=200_050, seed=0, progress=False)
-    assert not r.valid[200_000:].all()
+    among them): the accepted sample 200 000 and the rejected ones beyond never enter it.
+    (e is uncertain too, so the correlation of μ with the speed is not ±1.)"""
+    kw = dict(
+        APPENDIX_B,
+        impact_angle=np.radians(5.0),
+        impulse_ratio=uniform(0.0, 0.2),
+        restitution=uniform(0.0, 0.3),
+    )
+    r = reconstruct(18.76, **kw, samples=200_050, seed=1, progress=False)
+    assert r.valid[200_000] and not r.valid[200_000:].all()
     ok = r.valid[:200_000]
     rho = spearmanr(r.draws["impulse_ratio"][:200_000][ok], r.speed_kmh[:200_000][ok]).statistic
-    assert sensitivity(r).spearman[0] == pytest.approx(rho, rel=1e-12)
+    assert sensitivity(r).set_index("input").spearman["impulse_ratio"] == pytest.approx(
+        rho, rel=1e-12
+    )
 
 
 # --- the summaries: Reconstruction.as_dict, launch_angle_percentiles_deg, describe, Bounds ---
