@@ -952,10 +952,10 @@ def speed_bounds(result: Reconstruction, starts: int = 4) -> Bounds:
     satisfy: a positive normal impulse and vehicle speed after contact, Eq 5 >= 0,
     ``μ <= μ_c`` (unless ``allow_sliding_reversal``), ``θ <= γ`` for a measured launch
     angle, and the vehicle-travel and rest-gap tolerances. The optimiser starts from the
-    ``starts`` accepted samples with the lowest (highest) speeds and from the box centre;
-    the answer is the best point the optimiser returns that satisfies the constraints
-    (to 1e-9 m of throw distance), so every sample lies inside the bounds to the root
-    finder's tolerance.
+    ``starts`` accepted samples with the lowest (highest) speeds; the answer is the best of
+    the points the optimiser returns that satisfy the constraints (to 1e-9 m of throw
+    distance) and of the starting samples themselves, so every sample lies inside the
+    bounds to the root finder's tolerance even where SLSQP stops early.
 
     Parameters
     ----------
@@ -1083,8 +1083,10 @@ def speed_bounds(result: Reconstruction, starts: int = 4) -> Bounds:
                 options={"ftol": 1e-12, "maxiter": 500},
             )
             z = polish(np.clip(res.x, [b[0] for b in bounds], [b[1] for b in bounds]))
-            if feasible(z) and (best is None or sign * z[0] < sign * best[0]):
-                best, best_res = z, res
+            # the start (an accepted sample) is a candidate too: the bound is never inside it
+            for cand in (z, start_point(i)):
+                if feasible(cand) and (best is None or sign * cand[0] < sign * best[0]):
+                    best, best_res = cand, res
         if best is None:
             raise RuntimeError("speed_bounds: the optimiser found no point meeting the constraints")
         case = parts(best)[0]
