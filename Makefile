@@ -99,11 +99,23 @@ simulate: $(STAMP) ## re-run the open multibody grid (MuJoCo; a few minutes on 2
 	$(BIN)/pedthrow simulate --vehicle SUV --pedestrian male50 --speed-kmh 40 \
 	  --frames data/generated/open_frames_SUV_male50_40.csv > /dev/null
 
-.PHONY: mutate
-mutate: $(STAMP) ## mutation testing (mutmut; config in pyproject): impact, throw, fit, reconstruct, formulas; MUTANTS='src.pedthrow.formulas*' for a subset; long, not in make test
+.PHONY: mutate mutate-resume mutate-survivors mutate-summary
+mutate: $(STAMP) ## mutation testing from scratch (mutmut; config in pyproject): impact, throw, fit, reconstruct, formulas; MUTANTS='pedthrow.formulas.*' for a subset; hours on 2 cores, not in make test
 	rm -rf mutants
 	$(BIN)/mutmut run --max-children 2 $(MUTANTS)
-	$(BIN)/mutmut results --all true
+	@$(MAKE) --no-print-directory mutate-summary
+
+mutate-resume: $(STAMP) ## continue an interrupted make mutate (mutants already decided are kept; changed functions are re-run)
+	$(BIN)/mutmut run --max-children 2
+	@$(MAKE) --no-print-directory mutate-summary
+
+mutate-survivors: $(STAMP) ## re-run the surviving and untested mutants of the last run against today's tests
+	$(BIN)/mutmut run --max-children 2 $$($(BIN)/mutmut results --all true | awk -F': ' '/: (survived|no tests)$$/ {gsub(/ /, "", $$1); print $$1}')
+	@$(MAKE) --no-print-directory mutate-summary
+
+mutate-summary: $(STAMP) ## kill rate of the last mutation run, per module, into build/mutate.txt
+	@mkdir -p build
+	$(BIN)/mutmut results --all true | $(BIN)/python benchmarks/mutation_summary.py --functions | tee build/mutate.txt
 
 lock: ## regenerate requirements.lock from a fresh venv of pyproject.toml's pins (then update environment.yml)
 	rm -rf build/lockenv && $(PYTHON) -m venv build/lockenv
