@@ -65,7 +65,7 @@ import pandas as pd
 from IPython.display import Markdown, display
 from IPython.utils.capture import capture_output
 
-from pedthrow import data, diagrams, plotting
+from pedthrow import data, diagrams, params, plotting
 from pedthrow.impact import braking_impulse, critical_impulse_ratio, max_energy_impulse_ratio
 from pedthrow.sheet import inputs_from_sheet
 from pedthrow.throw import throw
@@ -83,6 +83,7 @@ references = {
     key: throw(**inputs_from_sheet(data.sheet(key))) for key in REFERENCES if key != "none"
 }
 out_dir = plotting.figures_dir(figures_dir)
+run_case = params.case_of("06_explorer", globals())  # checks every parameter's range
 
 
 def case_inputs(vehicle, pedestrian, speed_kmh, bonnet_angle_deg, restitution, braking):
@@ -200,7 +201,8 @@ def draw(
 # ## The default case (what a headless run shows)
 #
 # The SUV and the 50th-percentile male at Table 1's fit, with Appendix B's OneBox and child
-# dashed for comparison.
+# dashed for comparison. A run with other parameters (papermill's `-p`) draws its own case and
+# says, above the figure, which parameters differ from Table 1's.
 
 # %%
 defaults = dict(
@@ -216,6 +218,8 @@ defaults = dict(
     braking=braking_during_contact,
     reference=reference,
 )
+if not run_case.paper:  # the default case is Table 1's fit, the paper's
+    display(Markdown(f"**Not the paper's case**: {run_case.changes}. The figure is this case."))
 fig, (path_data, diagram_data, energy) = draw(**defaults)
 plotting.save_figure(
     fig,

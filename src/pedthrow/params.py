@@ -324,13 +324,18 @@ class NotebookCase:
     changed: dict = field(default_factory=dict)
 
     @property
+    def changes(self) -> str:
+        """The parameters that differ, ``name = value (the paper's value)``, comma-separated."""
+        return ", ".join(
+            f"{k} = {_show(v)} (the paper's {_show(d)})" for k, (v, d) in self.changed.items()
+        )
+
+    @property
     def note(self) -> str:
         """One sentence: empty for the paper's case, else which parameters differ."""
         if self.paper:
             return ""
-        parts = ", ".join(
-            f"{k} = {_show(v)} (the paper's {_show(d)})" for k, (v, d) in self.changed.items()
-        )
+        parts = self.changes
         return (
             f"**Not the paper's case**: {parts}. The checks against the paper are shown, "
             "not asserted."
