@@ -326,8 +326,9 @@ SD_ROWS = [
     (2, "sd_throw_distance", "(0, inf) m"),
 ]
 
-# Boundary values whose acceptance would take too long to run (10⁸ Monte Carlo samples);
-# their closedness is pinned by the ``]`` of the allowed text.
+# Boundary values whose acceptance would take too long to run (10⁸ Monte Carlo samples):
+# left out of the acceptance test; their closedness is pinned by the ``]`` of the allowed
+# text, and the value just outside is still refused.
 SLOW_TO_ACCEPT = {("reconstruct.reconstruct", "samples", 1e8)}
 
 _INTERVAL = re.compile(r"^([\[(])(\S+), (\S+)([\])])( .+)?$")
@@ -399,12 +400,16 @@ def test_first_value_outside_raises(row, bound, closed, outward):
     assert err.value == value
 
 
-@pytest.mark.parametrize(("row", "bound", "closed", "outward"), _OUTSIDE)
+# the bounds that can be run (not SLOW_TO_ACCEPT: left out, not skipped)
+_AT_BOUND = [
+    p for p in _OUTSIDE if (p.values[0][0], p.values[0][1], p.values[1]) not in SLOW_TO_ACCEPT
+]
+
+
+@pytest.mark.parametrize(("row", "bound", "closed", "outward"), _AT_BOUND)
 def test_bound_itself_accepted_exactly_when_closed(row, bound, closed, outward):
     fn_name, param, _, _, allowed = row
     if closed:
-        if (fn_name, param, bound) in SLOW_TO_ACCEPT:
-            pytest.skip("too slow to run at this bound; closedness pinned by the allowed text")
         _call(fn_name, **{param: bound})
     else:
         err = _raises(fn_name, param, bound)
