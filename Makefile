@@ -100,6 +100,7 @@ simulate: $(STAMP) ## re-run the open multibody grid (MuJoCo; a few minutes on 2
 	  --frames data/generated/open_frames_SUV_male50_40.csv > /dev/null
 
 .PHONY: mutate mutate-resume mutate-survivors mutate-summary
+MUTATE_RESULTS := build/mutate_results.txt
 mutate: $(STAMP) ## mutation testing from scratch (mutmut; config in pyproject): impact, throw, fit, reconstruct, formulas; MUTANTS='pedthrow.formulas.*' for a subset; hours on 2 cores, not in make test
 	rm -rf mutants
 	$(BIN)/mutmut run --max-children 2 $(MUTANTS)
@@ -109,13 +110,17 @@ mutate-resume: $(STAMP) ## continue an interrupted make mutate (mutants already 
 	$(BIN)/mutmut run --max-children 2
 	@$(MAKE) --no-print-directory mutate-summary
 
-mutate-survivors: $(STAMP) ## re-run the surviving and untested mutants of the last run against today's tests
-	$(BIN)/mutmut run --max-children 2 $$($(BIN)/mutmut results --all true | awk -F': ' '/: (survived|no tests)$$/ {gsub(/ /, "", $$1); print $$1}')
-	@$(MAKE) --no-print-directory mutate-summary
+mutate-survivors: $(STAMP) ## re-run the mutants that survived or that no test reached, against today's tests and code, overlaid on the last run
+	@mkdir -p build
+	$(BIN)/mutmut results --all true > build/mutate_results_before.txt
+	$(BIN)/mutmut run --max-children 2 $$(awk -F': ' '/: (survived|no tests)$$/ {gsub(/ /, "", $$1); print $$1}' build/mutate_results_before.txt)
+	$(BIN)/mutmut results --all true > $(MUTATE_RESULTS)
+	$(BIN)/python benchmarks/mutation_summary.py --functions build/mutate_results_before.txt $(MUTATE_RESULTS) | tee build/mutate.txt
 
 mutate-summary: $(STAMP) ## kill rate of the last mutation run, per module, into build/mutate.txt
 	@mkdir -p build
-	$(BIN)/mutmut results --all true | $(BIN)/python benchmarks/mutation_summary.py --functions | tee build/mutate.txt
+	$(BIN)/mutmut results --all true > $(MUTATE_RESULTS)
+	$(BIN)/python benchmarks/mutation_summary.py --functions $(MUTATE_RESULTS) | tee build/mutate.txt
 
 lock: ## regenerate requirements.lock from a fresh venv of pyproject.toml's pins (then update environment.yml)
 	rm -rf build/lockenv && $(PYTHON) -m venv build/lockenv
