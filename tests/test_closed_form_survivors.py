@@ -10,40 +10,13 @@ from hypothesis import strategies as st
 
 from pedthrow.fit import closed_form
 from pedthrow.impact import critical_impulse_ratio, max_energy_impulse_ratio
-from pedthrow.throw import throw
 
 from . import strategies as S
+from .cases import SUV, forward, targets
 
 G = 9.81
-SUV = dict(
-    vehicle_speed=40 / 3.6,
-    vehicle_mass=1700.0,
-    pedestrian_mass=75.7,
-    impact_angle=np.radians(76.6),
-    launch_height=0.959,
-    vehicle_decel=0.8,
-    contact_distance=1.11,
-)
-
-
-def _forward(e, mu, f_p, **kw):
-    fx = {**SUV, **kw}
-    return throw(
-        fx["vehicle_speed"],
-        fx["vehicle_mass"],
-        fx["pedestrian_mass"],
-        fx["impact_angle"],
-        e,
-        mu,
-        f_p,
-        fx["launch_height"],
-        fx["vehicle_decel"],
-        fx["contact_distance"],
-    )
-
-
-def _targets(r):
-    return float(r.launch_speed), float(r.launch_angle_deg), float(r.throw_distance)
+_forward = forward
+_targets = targets
 
 
 @given(

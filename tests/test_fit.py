@@ -14,16 +14,9 @@ from pedthrow.formulas import toor_araszewski_distance
 from pedthrow.impact import critical_impulse_ratio
 from pedthrow.throw import throw
 
+from .cases import SUV
+
 # Table 1 case: SUV (Appendix A inputs), 50th male (cg 0.959 m), 40 km/h; MADYMO 9.4 / 17.5 / 12.4.
-SUV = dict(
-    vehicle_speed=40 / 3.6,
-    vehicle_mass=1700.0,
-    pedestrian_mass=75.7,
-    impact_angle=np.radians(76.6),
-    launch_height=0.959,
-    vehicle_decel=0.8,
-    contact_distance=1.11,
-)
 
 
 def test_table1_fit():

@@ -9,40 +9,19 @@ import pytest
 from pedthrow._validate import ParameterError
 from pedthrow.fit import LOWER, fit_throw
 from pedthrow.impact import critical_impulse_ratio, max_energy_impulse_ratio
-from pedthrow.throw import throw
 
-SUV = dict(
-    vehicle_speed=40 / 3.6,
-    vehicle_mass=1700.0,
-    pedestrian_mass=75.7,
-    impact_angle=np.radians(76.6),
-    launch_height=0.959,
-    vehicle_decel=0.8,
-)
+from .cases import SUV as CASE
+from .cases import forward, targets
+
+SUV = {k: v for k, v in CASE.items() if k != "contact_distance"}  # x_L given where used
 TABLE1 = (9.4, 17.465, 12.4)  # the SUV's MADYMO targets: inexact, e on its upper bound
 
 
 def _forward(e, mu, f_p, **kw):
-    fx = {**SUV, "contact_distance": 0.0, **kw}
-    return throw(
-        fx["vehicle_speed"],
-        fx["vehicle_mass"],
-        fx["pedestrian_mass"],
-        fx["impact_angle"],
-        e,
-        mu,
-        f_p,
-        fx["launch_height"],
-        fx["vehicle_decel"],
-        fx["contact_distance"],
-        fx.get("uniform_distance", 0.0),
-        fx.get("gravity", 9.81),
-        fx.get("contact_decel"),
-    )
+    return forward(e, mu, f_p, {**SUV, "contact_distance": 0.0}, **kw)
 
 
-def _targets(r):
-    return float(r.launch_speed), float(r.launch_angle_deg), float(r.throw_distance)
+_targets = targets
 
 
 def test_defaults_are_no_contact_distance_and_no_uniform_travel():

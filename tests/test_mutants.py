@@ -2,22 +2,13 @@
 
 import json
 
-import numpy as np
 import pytest
 
 from pedthrow.cli import main
 from pedthrow.fit import fit_throw
 from pedthrow.throw import throw
 
-SUV = dict(
-    vehicle_speed=40 / 3.6,
-    vehicle_mass=1700.0,
-    pedestrian_mass=75.7,
-    impact_angle=np.radians(76.6),
-    launch_height=0.959,
-    vehicle_decel=0.8,
-    contact_distance=1.11,
-)
+from .cases import SUV
 
 
 def test_vehicle_pushed_backwards_by_the_impact_raises():
