@@ -272,6 +272,14 @@ def test_road_grade_and_contact_decel_reach_the_model():
             r.speed_kmh[0] / 3.6, *[suv[k] for k in list(suv)[:-1]], contact_distance=1.11, **kw
         )
         assert float(s.throw_distance) == pytest.approx(12.4, abs=1e-4)
+        graded = [w for w in r.warnings if w.startswith("road grade")]
+        if "road_grade" in kw:  # the Type I formulas do not know the grade: said so
+            assert graded == [
+                "road grade 4°: the model includes it, but the Type I formulas "
+                "(Toor-Araszewski, Searle) are for a level road and are shown without it"
+            ]
+        else:
+            assert graded == [] and not any("road grade" in w for w in base.warnings)
 
 
 def test_launch_angle_sets_the_impulse_ratio():

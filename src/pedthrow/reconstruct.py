@@ -807,6 +807,14 @@ def _warnings(result: Reconstruction, dists, n) -> list[str]:
             f"(5th to 95th percentile {th[5]:.1f}° to {th[95]:.1f}°); compare with a measured "
             "or multibody launch angle"
         )
+    grade = _span(dists, "road_grade")
+    if grade is not None and (grade[0] != 0.0 or grade[1] != 0.0):
+        lo, hi = (f"{np.degrees(x):g}°" for x in grade)
+        out.append(
+            f"road grade {lo if lo == hi else f'{lo} to {hi}'}: the model "
+            "includes it, but the Type I formulas (Toor-Araszewski, Searle) are for a level "
+            "road and are shown without it"
+        )
     ok = result.valid.sum()
     if ok == 0:
         out.append("no sample has an admissible solution")
