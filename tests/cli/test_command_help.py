@@ -1,6 +1,9 @@
 """What ``--help`` shows a user: each command's line in ``pedthrow --help``, the units and
 ranges named by metavars and option help, and a command's description."""
 
+import sys
+from pathlib import Path
+
 import pytest
 
 from pedthrow.cli import main
@@ -52,3 +55,37 @@ def test_toor_help_names_the_throw_distance_in_metres_and_json_in_si(capsys, mon
     text = help_text(capsys, monkeypatch, "toor")
     assert "--throw-distance M throw distance s_p [m]" in text
     assert "print one JSON object (SI units)" in text and "XX" not in text
+
+
+# --- every command's whole --help, against the committed text -------------------------------
+
+HELP = Path(__file__).with_name("help")  # pedthrow.txt (the top level), then one per command
+WIDTH = "100"  # COLUMNS the committed texts were written at (argparse wraps at COLUMNS - 2)
+
+
+def _commands():
+    from pedthrow.cli import build_parser
+
+    sub = next(a for a in build_parser()._actions if a.dest == "command")
+    return list(sub.choices)
+
+
+def test_every_command_has_a_committed_help_text():
+    assert sorted(p.stem for p in HELP.glob("*.txt")) == sorted(["pedthrow", *_commands()])
+
+
+@pytest.mark.skipif(
+    sys.version_info[:2] not in ((3, 11), (3, 12)),
+    reason="argparse's layout of aliases and metavars changed in Python 3.13",
+)
+@pytest.mark.parametrize("command", ["pedthrow", *_commands()])
+def test_help_is_the_committed_text(capsys, monkeypatch, command):
+    """The whole help a user reads (usage, description, every option's names, metavar and
+    help, the groups), at 100 columns. To rewrite a text after a deliberate change:
+    ``COLUMNS=100 pedthrow COMMAND --help > tests/cli/help/COMMAND.txt``, then read its diff."""
+    monkeypatch.setenv("COLUMNS", WIDTH)
+    with pytest.raises(SystemExit) as stop:
+        main(["--help"] if command == "pedthrow" else [command, "--help"])
+    out, err = capsys.readouterr()
+    assert (stop.value.code, err) == (0, "")
+    assert out == (HELP / f"{command}.txt").read_text(encoding="utf-8")

@@ -546,29 +546,82 @@ def test_options_are_never_abbreviated(capsys):
 # --- case files checked like the command line -------------------------------------------------
 
 
-@pytest.mark.parametrize(
-    "name, words",
-    [
-        ("misspelt_key.toml", ["[speed] throw-distnce", "did you mean 'throw-distance'"]),
-        ("abbreviation.toml", ["[speed] bound", "did you mean 'bounds'", "in full"]),
-        ("help.toml", ["[speed] help", "help is not a key"]),
-        ("flag_as_text.toml", ["[speed] bounds", "true or false", "'yes'"]),
-        ("value_as_flag.toml", ["[speed] samples", "takes a value", "not true"]),
-        ("misspelt_table.toml", ["unknown table 'sped'", "did you mean 'speed'"]),
-        ("misspelt_title.toml", ["unknown key 'titel'", "did you mean 'title'"]),
-        ("given_twice.toml", ["[speed] throw_distance", "given twice", "throw-distance"]),
-        ("list_value.toml", ["[speed] samples", "a number or text"]),
-        ("bad_value.toml", ["[speed]", "--samples", "'many'"]),
-        ("title_not_text.toml", ["title must be text"]),
-        ("latin1.toml", ["not UTF-8", "byte 0xe9 on line 1"]),
-    ],
-)
-def test_a_bad_case_file_is_refused_in_one_line(tmp_path, capsys, name, words):
-    err = one_line(capsys, "report", str(CASES / name), "--out", str(tmp_path))
-    assert name in err
-    for w in words:
-        assert w in err, (w, err)
+CASE_FILE_REFUSALS = {
+    "misspelt_key.toml": "[speed] throw-distnce: not an option of pedthrow speed; did you mean "
+    "'throw-distance'? (names are written in full; pedthrow speed --help lists them)",
+    "abbreviation.toml": "[speed] bound: not an option of pedthrow speed; did you mean 'bounds'? "
+    "(names are written in full; pedthrow speed --help lists them)",
+    "help.toml": "[speed] help: help is not a key: the options are listed by pedthrow speed --help",
+    "flag_as_text.toml": "[speed] bounds: a flag: must be true or false, not 'yes'",
+    "value_as_flag.toml": "[speed] samples: takes a value (a number or text), not true",
+    "misspelt_table.toml": "unknown table 'sped'; did you mean 'speed'? (a case file holds "
+    "title, speed)",
+    "misspelt_title.toml": "unknown key 'titel'; did you mean 'title'? (a case file holds "
+    "title, speed)",
+    "given_twice.toml": "[speed] throw_distance: given twice (also as throw-distance)",
+    "list_value.toml": "[speed] samples: must be a number or text",
+    "bad_value.toml": "[speed] argument --samples: invalid integer value: 'many'",
+    "title_not_text.toml": "title must be text (in quotes)",
+    "latin1.toml": "the file is not UTF-8 (byte 0xe9 on line 1); save it as UTF-8",
+}
+
+
+@pytest.mark.parametrize("name", list(CASE_FILE_REFUSALS))
+def test_a_bad_case_file_is_refused_in_one_line(tmp_path, capsys, name, monkeypatch):
+    monkeypatch.chdir(CASES)  # the file as a user in its folder names it
+    err = one_line(capsys, "report", name, "--out", str(tmp_path))
+    assert err == f"pedthrow: error: {name}: {CASE_FILE_REFUSALS[name]}\n"
     assert list(tmp_path.iterdir()) == []
+
+
+# each differs from base.toml's [speed] table (or its whole text) as its name says
+EDITED_CASES = {
+    "date_value": (
+        'samples = 2000\n',
+        "samples = 1979-05-27\n",
+        "[speed] samples: must be a number or text",
+    ),
+    "error_in_value": (
+        "samples = 2000\n",
+        'samples = "x: error: y"\n',
+        "[speed] argument --samples: invalid integer value: 'x: error: y'",
+    ),
+    "unknown_key": (
+        'title = "',
+        'zzz = 1\ntitle = "',
+        "unknown key 'zzz' (a case file holds title, speed)",
+    ),
+    "no_speed_table": ("[speed]", "[nospeed]", "unknown table 'nospeed'; did you mean 'speed'? "
+                       "(a case file holds title, speed)"),
+    "bad_toml": ("samples = 2000\n", "samples = \n", "Invalid value (at line 12, column 11)"),
+}  # fmt: skip
+
+
+@pytest.mark.parametrize("edit", list(EDITED_CASES))
+def test_a_case_file_edited_in_one_place_is_refused_in_one_line(tmp_path, capsys, edit):
+    old, new, message = EDITED_CASES[edit]
+    text = (CASES / "base.toml").read_text(encoding="utf-8")
+    assert old in text
+    (tmp_path / "c.toml").write_text(text.replace(old, new, 1), encoding="utf-8")
+    out = tmp_path / "out"
+    err = one_line(capsys, "report", str(tmp_path / "c.toml"), "--out", str(out))
+    assert err == f"pedthrow: error: {tmp_path / 'c.toml'}: {message}\n"
+    assert not out.exists()
+
+
+def test_a_case_file_without_a_speed_table_or_that_cannot_be_read(tmp_path, capsys):
+    (tmp_path / "t.toml").write_text('title = "only a title"\n', encoding="utf-8")
+    err = one_line(capsys, "report", str(tmp_path / "t.toml"))
+    assert err == f"pedthrow: error: {tmp_path / 't.toml'}: no [speed] table of options\n"
+    err = one_line(capsys, "report", str(tmp_path / "none.toml"))
+    missing = tmp_path / "none.toml"
+    assert err == f"pedthrow: error: cannot read {missing}: No such file or directory\n"
+    (tmp_path / "l.toml").write_bytes(b'title = "a"\n# caf\xe9\n[speed]\n')
+    err = one_line(capsys, "report", str(tmp_path / "l.toml"))
+    assert err == (
+        f"pedthrow: error: {tmp_path / 'l.toml'}: the file is not UTF-8 (byte 0xe9 on line 2); "
+        "save it as UTF-8\n"
+    )
 
 
 def test_the_fixture_case_file_itself_is_good():

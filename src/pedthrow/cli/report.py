@@ -31,7 +31,7 @@ def register(sub) -> None:
     p = sub.add_parser(
         "report",
         help="case report from a case file: one self-contained HTML file and a PDF",
-        description=__doc__.splitlines()[0],
+        description=__doc__.splitlines()[0].replace("``", ""),  # no reST markup in --help
     )
     p.add_argument("case", type=Path, metavar="CASE.toml", help="case file (see examples/)")
     p.add_argument(

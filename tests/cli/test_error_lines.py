@@ -1,0 +1,172 @@
+"""The one line a refused command prints on stderr, in full, and its exit status: a missing
+command or option, a value out of range, an operating-system failure naming its files."""
+
+import errno
+
+import pytest
+
+from pedthrow import __version__
+from pedthrow.cli import main
+
+TABLE_1 = [
+    "fit",
+    "--vehicle", "SUV", "--pedestrian", "male50", "--speed-kmh", "40",
+    "--launch-speed", "9.4", "--launch-angle", "17.5", "--throw-distance", "12.4",
+]  # fmt: skip
+
+
+def refused(capsys, *argv, code=2):
+    """stderr of a refused command: nothing on stdout, the status ``code``."""
+    got = main(list(argv))
+    out, err = capsys.readouterr()
+    assert (got, out) == (code, ""), (got, out, err)
+    return err
+
+
+def test_no_command_is_refused_naming_the_missing_command(capsys):
+    err = refused(capsys)
+    assert err == "pedthrow: error: the following arguments are required: command\n"
+
+
+def test_version_prints_the_package_version(capsys):
+    with pytest.raises(SystemExit) as stop:
+        main(["--version"])
+    assert stop.value.code == 0
+    assert capsys.readouterr().out == f"pedthrow {__version__}\n"
+
+
+def test_toor_needs_a_throw_distance_or_a_speed(capsys):
+    err = refused(capsys, "toor")
+    required = "one of the arguments --throw-distance --speed-kmh is required"
+    assert err == f"pedthrow toor: error: {required}\n"
+
+
+def test_toor_refuses_a_speed_of_zero_naming_its_range_in_kmh(capsys):
+    err = refused(capsys, "toor", "--speed-kmh", "0")
+    assert err == (
+        "pedthrow: error: --speed-kmh=0 is outside the allowed range (0, 2.51369e+190] km/h\n"
+    )
+
+
+@pytest.mark.parametrize(
+    ("option", "value"),
+    [("--sd-launch-speed", "0"), ("--sd-launch-angle", "0"), ("--sd-throw-distance", "2e6")],
+)
+def test_fit_refuses_a_standard_deviation_out_of_range_naming_it(capsys, option, value):
+    err = refused(capsys, *TABLE_1, option, value)
+    shown = "0" if value == "0" else "2e+06"
+    assert err == (
+        f"pedthrow: error: {option}={shown} is outside the allowed range [1e-06, 1e+06] "
+        "(a standard deviation; only the ratios of the three matter)\n"
+    )
+
+
+def _failing(monkeypatch, exc):
+    import pedthrow.cli.presets as presets
+
+    def fails(args):
+        raise exc
+
+    monkeypatch.setattr(presets, "run", fails)  # register() binds run when main builds
+
+
+@pytest.mark.parametrize(
+    ("exc", "line"),
+    [
+        (
+            OSError(errno.EXDEV, "Invalid cross-device link", "/a/t.tmp", None, "/b/out.csv"),
+            "/a/t.tmp -> /b/out.csv: Invalid cross-device link",
+        ),
+        (
+            OSError(errno.ENOSPC, "No space left on device", "/x/out.csv"),
+            "/x/out.csv: No space left on device",
+        ),
+        (OSError("the disk went away"), "the disk went away"),
+        (OSError(), "OSError"),
+    ],
+    ids=["two files", "one file", "no file", "nothing"],
+)
+def test_an_os_failure_is_one_line_naming_its_files(capsys, monkeypatch, exc, line):
+    _failing(monkeypatch, exc)
+    assert refused(capsys, "presets") == f"pedthrow: error: {line}\n"
+
+
+def test_an_unknown_preset_is_one_line_with_status_2(capsys):
+    err = refused(capsys, "case", "--vehicle", "nosuch", "--speed-kmh", "40")
+    assert err == (
+        "pedthrow: error: unknown vehicle 'nosuch'; presets with values: SUV, SUV-text, "
+        "OneBox, average (compact, sedan, van, sports-car: named in the paper, no values "
+        "printed)\n"
+    )
+
+
+def test_a_value_the_model_refuses_is_one_line_with_status_2(capsys):
+    err = refused(capsys, "case", "--sheet", "A", "--restitution", "2")
+    assert err == "pedthrow: error: --restitution=2 is outside the allowed range [0, 1]\n"
+
+
+FIT_A = ["fit", "--sheet", "A", "--launch-speed", "9.4", "--launch-angle", "17.5"]
+SPEED_A = ["speed", "--sheet", "A", "--throw-distance", "12", "--samples", "100"]
+BEYOND = "these inputs are beyond what floating-point arithmetic can carry"
+
+
+@pytest.mark.parametrize(
+    ("args", "line"),
+    [
+        (
+            ["case", "--sheet", "B", "--launch-height", "1e308"],
+            "--launch-height=1e+308 m is too large to compute (the arithmetic overflows); with "
+            "the other inputs as given it computes up to about 9.16e+306 m",
+        ),
+        (
+            ["case", "--sheet", "A", "--ground-drag", "1e-310"],
+            "--ground-drag=1e-310 is too small to compute (the arithmetic overflows); with the "
+            "other inputs as given it computes down to about 2.21e-308",
+        ),
+        (
+            ["case", "--sheet", "A", "--speed-kmh", "1e200"],
+            "--speed-kmh=1e+200 km/h is too large to compute (the arithmetic overflows); with "
+            "the other inputs as given it computes up to about 8.42e+152 km/h",
+        ),
+        (
+            ["case", "--sheet", "A", "--vehicle-mass", "1e308", "--pedestrian-mass", "1e308"],
+            f"{BEYOND} (the arithmetic overflows); no single option is to blame",
+        ),
+        (
+            [*FIT_A, "--throw-distance", "12.4", "--launch-height", "1e308"],
+            "--launch-height=1e+308 m is too large to compute (the fit's residuals would not be "
+            "finite); with the other inputs as given it computes up to about 9.16e+306 m",
+        ),
+        (
+            [*FIT_A, "--throw-distance", "12.4", "--gravity", "1e-300"],
+            "--gravity=1e-300 m/s² is too small to compute (the fit's residuals would not be "
+            "finite); with the other inputs as given it computes down to about 7.15e-154 m/s²",
+        ),
+        (
+            [*SPEED_A, "--vehicle-mass", "1e308"],
+            "--vehicle-mass=1e+308 kg is too large to compute (the model overflows); with the "
+            "other inputs as given it computes up to about 4.66e+303 kg",
+        ),
+        (
+            [*SPEED_A, "--gravity", "1e-200", "--launch-height", "1e200"],
+            "--gravity=1e-200 m/s² is too small to compute (the model overflows); with the "
+            "other inputs as given it computes down to about 1.11e-108 m/s²",
+        ),
+        (
+            [*SPEED_A, "--vehicle-mass", "1e308", "--pedestrian-mass", "1e308"],
+            f"{BEYOND} (the model overflows); no single option is to blame",
+        ),
+    ],
+)
+def test_inputs_the_arithmetic_cannot_carry_are_refused_blaming_one_option(capsys, args, line):
+    """The option blamed, its value in its own unit, and how far the case computes."""
+    assert refused(capsys, *args) == f"pedthrow: error: {line}\n"
+
+
+def test_a_fit_whose_speed_puts_the_model_far_from_the_targets_blames_the_speed_in_kmh(capsys):
+    err = refused(capsys, *FIT_A, "--throw-distance", "12.4", "--speed-kmh", "1e100")
+    start = (
+        "pedthrow: error: --speed-kmh=1e+100 km/h puts the model's results orders of magnitude "
+        "away from the targets, so the fit cannot be computed ("
+    )
+    assert err.startswith(start) and err.endswith(")\n")  # then scipy's reason, in brackets
