@@ -166,3 +166,92 @@ def test_case_json_ends_with_its_notes_and_the_vehicle_convention(capsys):
     )  # fmt: skip
     assert list(out)[-2:] == ["notes", "vehicle_convention"]
     assert (out["notes"], out["vehicle_convention"]) == ([], "momentum")
+
+
+CASE_SUV_TEXT = [
+    "case", "--vehicle", "SUV-text", "--pedestrian", "male50", "--speed-kmh", "40",
+    "--restitution", "0.2", "--impulse-ratio", "3", "--ground-drag", "0.5",
+]  # fmt: skip
+
+CASE_SUV_TEXT_SHEET = """\
+Analysis of Pedestrian Throw Distance from Initial Conditions (enhanced Han-Brach model)
+INPUT INFORMATION (KNOWNS):
+  a2                —  g     deceleration of vehicle (f_c) (not given)
+  fp             0.50  -     drag coefficient of pedestrian over distance s
+  g              9.81  m/s²  acceleration of gravity
+  h             0.959  m     launch height (pedestrian cg)
+  s1             0.00  m     vehicle travel at uniform speed (no braking) (default)
+  Vc0           11.11  m/s   initial speed of vehicle
+  Vc0            40.0  km/h  initial speed of vehicle
+  e             0.200  -     coefficient of restitution
+  γ             76.60  deg   launch-surface slope from vertical
+  fpc           3.000  -     impulse ratio μ = P_t / P_n (tangential to normal impulse)
+  mc           1700.0  kg    mass of vehicle
+  mp            75.70  kg    mass of pedestrian
+  xL             0.00  m     contact distance (s0) (default)
+OUTPUT INFORMATION (UNKNOWNS):
+  v'c0          10.70  m/s   velocity of vehicle after impact with pedestrian
+  Vp0            9.35  m/s   initial (launch) speed of pedestrian
+  θ              5.03  deg   launch angle of pedestrian
+  R              4.97  m     range of pedestrian throw, launch to ground impact
+  tp1            0.53  s     time from impact to pedestrian initial contact with ground
+  s              5.16  m     pedestrian ground contact distance, impact to rest
+  sp            10.13  m     throw distance, initial contact to pedestrian rest
+  tp             1.98  s     total time of travel of pedestrian, initial contact to rest
+  tc1            0.00  s     time of vehicle travel from initial contact to s0 + s1
+  s0             0.00  m     distance of travel of vehicle with pedestrian contact
+  PB             0.00  N·s   impulse due to brake application during contact
+  KE_loss      4378.2  J     kinetic energy lost in the contact (Eq 5)
+  KE_loss%      4.172  %     Eq 5 as a percentage of the vehicle's initial KE
+  μc            3.498  -     critical impulse ratio (sliding ends at separation)
+"""
+CASE_SUV_TEXT_WARNINGS = [
+    "wrap projection: e and μ are effective values that re-express the launch angle and speed "
+    "ratio, not a restitution and a friction",
+    "projection inconsistent: cg height h = 0.959 m <= leading edge b = 0.960 m says forward "
+    "projection by the height rule (Brach 2016), but the launch surface γ = 76.6° from the "
+    "vertical is a bonnet (γ >= 45°), a wrap by pedthrow's surface rule; treated as a wrap (h "
+    "is within 0.001 m of b)",
+    "μ = 3 > 1: an effective value, not a friction coefficient",
+]
+CASE_SUV_TEXT_NOTES = [
+    "--contact-distance not given: 0 m assumed (the default)",
+    "--uniform-distance not given: 0 m assumed (the default)",
+    "--vehicle-decel not given: the vehicle's travel to rest (s2, sveh, tc, d) is not computed "
+    "(x_L = 0, so there is no braking during contact)",
+]
+
+
+def test_case_text_is_the_sheet_then_its_warnings_then_its_notes(capsys):
+    """A preset without a_2 or x_L: a2 shown as not given, the defaults flagged, the vehicle's
+    rows to rest left out; each warning on stdout after the sheet and once on stderr."""
+    code = main(CASE_SUV_TEXT)
+    out, err = capsys.readouterr()
+    assert code == 0
+    assert out == (
+        CASE_SUV_TEXT_SHEET
+        + "".join(f"  warning: {w}\n" for w in CASE_SUV_TEXT_WARNINGS)
+        + "".join(f"  note: {n}\n" for n in CASE_SUV_TEXT_NOTES)
+    )
+    assert err == "".join(f"pedthrow: warning: {w}\n" for w in CASE_SUV_TEXT_WARNINGS)
+
+
+def test_case_json_carries_the_same_warnings_and_notes(capsys):
+    out = json.loads(answer(capsys, *CASE_SUV_TEXT, "--json"))
+    assert (out["warnings"], out["notes"]) == (CASE_SUV_TEXT_WARNINGS, CASE_SUV_TEXT_NOTES)
+    assert out["inputs"]["vehicle_decel"] is None and out["vehicle_speed_after"] is not None
+
+
+def test_fit_of_targets_the_model_reaches_says_exact_match(capsys):
+    """Targets from a forward run at e = 0.3, μ = 2.3, f_p = 0.6 on Appendix A's case."""
+    argv = ["fit", "--sheet", "A", "--launch-speed", "7.601246", "--launch-angle", "10.098566"]
+    lines = answer(capsys, *argv, "--throw-distance", "7.513721").splitlines()
+    assert lines[1:4] == [
+        "  e    = 0.300   (bounds [0, 1])",
+        "  f_pc = 2.300   (impulse ratio μ; critical 3.173, at or below critical)",
+        "  f_p  = 0.600",
+    ]
+    assert lines[8].startswith("  residual sum of squares ") and lines[8].endswith("; exact match")
+    assert (
+        lines[9] == "  closed-form inversion (exact, bounds ignored): e = 0.3, μ = 2.3, f_p = 0.6"
+    )

@@ -170,3 +170,91 @@ def test_a_fit_whose_speed_puts_the_model_far_from_the_targets_blames_the_speed_
         "away from the targets, so the fit cannot be computed ("
     )
     assert err.startswith(start) and err.endswith(")\n")  # then scipy's reason, in brackets
+
+
+PRESETS_HINT = "(pedthrow presets lists what each preset provides)"
+CASE_PARAMETERS = ["--restitution", "0.2", "--impulse-ratio", "0.05", "--ground-drag", "0.5"]
+
+
+@pytest.mark.parametrize(
+    ("args", "line"),
+    [
+        (
+            ["--speed-kmh", "40"],
+            "missing --vehicle-mass, --pedestrian-mass, --bonnet-angle, --launch-height, "
+            "--restitution, --impulse-ratio, --ground-drag; a --vehicle/--pedestrian preset can "
+            f"supply some {PRESETS_HINT}",
+        ),
+        (
+            ["--vehicle", "compact", "--speed-kmh", "40"],
+            "missing --vehicle-mass, --pedestrian-mass, --bonnet-angle, --launch-height, "
+            "--restitution, --impulse-ratio, --ground-drag; vehicle preset 'compact' is named in "
+            f"the paper without values; a --vehicle/--pedestrian preset can supply some "
+            f"{PRESETS_HINT}",
+        ),
+        (
+            ["--vehicle", "SUV-text", "--pedestrian", "male50", "--speed-kmh", "40"],
+            "missing --restitution, --impulse-ratio, --ground-drag",
+        ),
+        (
+            ["--vehicle", "OneBox", "--pedestrian", "male95", "--speed-kmh", "40",
+             *CASE_PARAMETERS],
+            "missing --pedestrian-mass, --launch-height; pedestrian preset 'male95' is named in "
+            f"the paper without values {PRESETS_HINT}",
+        ),
+        (
+            ["--vehicle", "SUV-text", "--pedestrian", "male50", "--speed-kmh", "40",
+             "--contact-distance", "1", *CASE_PARAMETERS],
+            "missing --vehicle-decel (braking during contact, f_c = a_2, since --contact-distance "
+            f"> 0); vehicle preset 'SUV-text' has no --vehicle-decel {PRESETS_HINT}",
+        ),
+    ],
+)  # fmt: skip
+def test_case_names_every_missing_option_and_why_a_preset_did_not_give_it(capsys, args, line):
+    assert refused(capsys, "case", *args) == f"pedthrow: error: {line}\n"
+
+
+TARGETS = ["--launch-speed", "9.4", "--launch-angle", "17.5", "--throw-distance", "12.4"]
+
+
+@pytest.mark.parametrize(
+    ("args", "line"),
+    [
+        (["--csv", "T", "--launch-speed", "9"], "--launch-speed and --csv exclude each other"),
+        (["--csv", "T", "--throw-distance", "9"], "--throw-distance and --csv exclude each other"),
+        (["--sheet", "A", "--launch-speed", "9"], "--launch-angle is required (or --csv FILE)"),
+        (["--sheet", "A", "--launch-angle", "9"], "--launch-speed is required (or --csv FILE)"),
+        (["--sheet", "A", *TARGETS[:4]], "--throw-distance is required (or --csv FILE)"),
+        (["--sheet", "A", *TARGETS, "--out", "x.csv"], "--out needs --csv"),
+        (["--csv", "T", "--assume-vehicle-decel", "-1"], "--assume-* values must be >= 0"),
+        (["--csv", "T", "--assume-contact-distance", "-1"], "--assume-* values must be >= 0"),
+        (
+            ["--sheet", "A", "--launch-speed", "nan", *TARGETS[2:]],
+            "--launch-speed=nan is not a finite number",
+        ),
+        (
+            ["--sheet", "A", *TARGETS[:2], "--launch-angle", "inf", *TARGETS[4:]],
+            "--launch-angle=inf is not a finite number",
+        ),
+    ],
+)
+def test_fit_refuses_a_bad_combination_of_options_in_one_line(capsys, args, line):
+    from pedthrow.paths import ROOT
+
+    table = str(ROOT / "examples" / "multibody_runs.csv")
+    args = [table if a == "T" else a for a in args]
+    assert refused(capsys, "fit", *args) == f"pedthrow: error: {line}\n"
+
+
+def test_a_count_or_seed_that_is_not_an_integer_at_least_0_is_refused(capsys):
+    speed = ["speed", "--sheet", "A", "--throw-distance", "12"]
+    err = refused(capsys, *speed, "--seed=-1")
+    assert err == "pedthrow speed: error: argument --seed: -1 is negative; give an integer >= 0\n"
+    err = refused(capsys, *speed, "--samples", "x")
+    assert err == "pedthrow speed: error: argument --samples: invalid integer value: 'x'\n"
+
+
+def test_running_out_of_memory_suggests_a_smaller_run(capsys, monkeypatch):
+    _failing(monkeypatch, MemoryError())
+    err = refused(capsys, "presets")
+    assert err == "pedthrow: error: out of memory (fewer --samples, a smaller grid or table?)\n"
