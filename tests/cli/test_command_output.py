@@ -2,6 +2,7 @@
 line by line, the keys of their JSON, and exit status 0 (an int, not None)."""
 
 import json
+import math
 
 import pytest
 
@@ -255,3 +256,31 @@ def test_fit_of_targets_the_model_reaches_says_exact_match(capsys):
     assert (
         lines[9] == "  closed-form inversion (exact, bounds ignored): e = 0.3, μ = 2.3, f_p = 0.6"
     )
+
+
+def test_json_is_indented_by_two_spaces_and_keeps_non_ascii_text(capsys):
+    text = answer(capsys, "presets", "--json")
+    assert text.startswith('{\n  "vehicles": [\n    {\n      "name": "SUV",\n')
+    text = answer(capsys, "fit", "--csv", str(TABLE), "--json")
+    assert text.startswith('{\n  "source": ') and text.endswith("\n}\n")
+    assert "\\u" not in text  # μ, γ and the like as they are (ensure_ascii=False)
+
+
+def test_case_json_gives_the_inputs_in_si_with_kmh_and_degrees(capsys):
+    out = json.loads(answer(capsys, *CASE_SUV_TEXT, "--json"))
+    assert out["inputs"] == {
+        "vehicle_decel": None,
+        "vehicle_mass": 1700.0,
+        "pedestrian_mass": 75.7,
+        "restitution": 0.2,
+        "impulse_ratio": 3.0,
+        "ground_drag": 0.5,
+        "launch_height": 0.959,
+        "contact_distance": 0.0,
+        "uniform_distance": 0.0,
+        "vehicle_speed": pytest.approx(40 / 3.6, rel=1e-15),
+        "impact_angle": pytest.approx(math.radians(76.6), rel=1e-15),
+        "gravity": 9.81,
+        "speed_kmh": pytest.approx(40.0, rel=1e-15),
+        "impact_angle_deg": pytest.approx(76.6, rel=1e-15),
+    }

@@ -258,3 +258,18 @@ def test_running_out_of_memory_suggests_a_smaller_run(capsys, monkeypatch):
     _failing(monkeypatch, MemoryError())
     err = refused(capsys, "presets")
     assert err == "pedthrow: error: out of memory (fewer --samples, a smaller grid or table?)\n"
+
+
+@pytest.mark.parametrize(
+    ("value", "reason"),
+    [
+        ("0.3:0.1", "'0.3:0.1': uniform range 0.3:0.1 needs low <= high"),
+        ("abc", "'abc': could not convert string to float: 'abc'"),
+    ],
+)
+def test_a_malformed_range_is_refused_with_the_parser_s_reason(capsys, value, reason):
+    err = refused(capsys, "speed", "--sheet", "A", "--throw-distance", "12", "--restitution", value)
+    assert err == (
+        f"pedthrow speed: error: argument --restitution: {reason}; use V, LOW:HIGH, "
+        "tri:LOW:MODE:HIGH or normal:MEAN:SD\n"
+    )

@@ -593,6 +593,8 @@ EDITED_CASES = {
     ),
     "no_speed_table": ("[speed]", "[nospeed]", "unknown table 'nospeed'; did you mean 'speed'? "
                        "(a case file holds title, speed)"),
+    "json_key": ("samples = 2000\n", "json = true\n",
+                 "[speed] json: json is not a key: the report is HTML and PDF"),
     "bad_toml": ("samples = 2000\n", "samples = \n", "Invalid value (at line 12, column 11)"),
 }  # fmt: skip
 
@@ -628,7 +630,27 @@ def test_the_fixture_case_file_itself_is_good():
     from pedthrow.cli.report import read_case, speed_argv
 
     argv = speed_argv(read_case(CASES / "base.toml"), "base.toml")
-    assert argv[:3] == ["speed", "--vehicle", "SUV"] and argv[-1] == "--bounds"
+    assert argv == [
+        "speed", "--vehicle", "SUV", "--pedestrian", "male50", "--throw-distance", "12.4",
+        "--launch-angle", "16.5:18.5", "--restitution", "0.9:1", "--ground-drag", "0.42:0.55",
+        "--samples", "2000", "--seed", "1", "--bounds",
+    ]  # fmt: skip
+
+
+def test_a_case_file_s_flags_are_given_when_true_and_bounds_once():
+    from pedthrow.cli.report import speed_argv
+
+    table = {"throw_distance": 12.4, "bounds": True, "allow-sliding-reversal": False}
+    assert speed_argv({"speed": table}, "c.toml") == [
+        "speed",
+        "--throw-distance",
+        "12.4",
+        "--bounds",
+    ]
+    table = {"throw-distance": "12", "allow_sliding_reversal": True}
+    assert speed_argv({"speed": table}, "c.toml") == [
+        "speed", "--throw-distance", "12", "--allow-sliding-reversal", "--bounds",
+    ]  # fmt: skip
 
 
 def test_a_limit_message_prints_the_value_given_not_a_rounding_of_it():

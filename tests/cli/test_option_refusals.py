@@ -99,3 +99,13 @@ def test_unknown_preset_lists_the_named_only_presets_comma_separated(capsys):
     named = err.split(" (")[1].split(": named in the paper")[0]
     assert "sedan" in named.split(", ")
     assert all(n and n.strip() == n and "XX" not in n for n in named.split(", "))
+
+
+def test_a_negative_value_after_a_long_option_is_joined_to_it():
+    from pedthrow.cli.common import join_negative_values as join
+
+    assert join(["--road-grade", "-5:5", "--json"]) == ["--road-grade=-5:5", "--json"]
+    assert join(["--a", "-.5", "--b", "-inf", "--c", "-3"]) == ["--a=-.5", "--b=-inf", "--c=-3"]
+    assert join(["-5", "--a=1", "-5", "--b", "-h", "--c", "-infx"]) == [
+        "-5", "--a=1", "-5", "--b", "-h", "--c", "-infx",
+    ]  # fmt: skip
