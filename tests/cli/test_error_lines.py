@@ -2,6 +2,7 @@
 command or option, a value out of range, an operating-system failure naming its files."""
 
 import errno
+import warnings
 
 import pytest
 
@@ -164,7 +165,11 @@ def test_inputs_the_arithmetic_cannot_carry_are_refused_blaming_one_option(capsy
 
 
 def test_a_fit_whose_speed_puts_the_model_far_from_the_targets_blames_the_speed_in_kmh(capsys):
-    err = refused(capsys, *FIT_A, "--throw-distance", "12.4", "--speed-kmh", "1e100")
+    """The one line only: no numpy overflow warning from the failed fit before it."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        err = refused(capsys, *FIT_A, "--throw-distance", "12.4", "--speed-kmh", "1e100")
+    assert [str(w.message) for w in caught] == []
     start = (
         "pedthrow: error: --speed-kmh=1e+100 km/h puts the model's results orders of magnitude "
         "away from the targets, so the fit cannot be computed ("
