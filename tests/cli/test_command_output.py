@@ -112,32 +112,6 @@ def test_presets_json_has_each_preset_s_fields_and_option_values(capsys):
     assert (sedan["has_values"], sedan["options"]) == (False, {})
 
 
-FIT_TABLE_1 = [
-    "Least-squares fit (unweighted) of the enhanced Han-Brach model to a multibody result",
-    "  e    = 1.000   (bounds [0, 1])",
-    "  f_pc = 1.673   (impulse ratio μ; critical 2.022, at or below critical)",
-    "  f_p  = 0.491",
-    "                    target     model  residual        sd",
-    "  launch speed        9.40      9.27    -0.129         1  m/s",
-    "  launch angle       17.50     17.47    -0.035         1  deg",
-    "  throw distance     12.40     12.40    -0.000         1  m",
-    "  residual sum of squares 0.0177; not an exact match; active bounds: restitution=1 (upper)",
-    "  closed-form inversion (exact, bounds ignored): e = 1.029, μ = 1.671, f_p = 0.4899; "
-    "outside the model: launch speed 9.4 m/s above the model's 9.262 m/s at e = 1 "
-    "(μ = 1.671): it needs e = 1.029",
-    "  sensitivity d(parameter)/d(target):  per m/s    per deg      per m",
-    "    restitution                               +0         +0         +0",
-    "    impulse_ratio                       +0.01673   -0.06179         +0",
-    "    ground_drag                        +0.009547   -0.03526   -0.06592",
-]
-
-
-def test_fit_text_of_table_1_line_by_line(capsys):
-    """Table 1's SUV / male50 at 40 km/h: e on its upper bound, so not an exact match, and
-    the closed form says which target lies outside the model."""
-    assert answer(capsys, *TABLE_1).splitlines() == FIT_TABLE_1
-
-
 def test_fit_weighted_by_sds_says_weighted_and_prints_each_sd(capsys):
     lines = answer(capsys, *TABLE_1, "--sigma", "2", "3", "4", "--sd-throw-distance", "0.5")
     assert lines.splitlines()[0].startswith("Least-squares fit (weighted) of the enhanced")

@@ -1,4 +1,5 @@
-"""A bug found while writing the book's CLI guide (left for the owner of cli/fit.py to fix)."""
+"""What ``pedthrow fit`` prints for Table 1's case: every line, and no round-off (a bug found
+while writing the book's CLI guide: sensitivities of 1e-12 and below printed)."""
 
 import re
 
@@ -12,6 +13,31 @@ TABLE_1 = [
 
 
 def test_fit_sensitivity_table_prints_no_round_off(capsys):
-    assert main(TABLE_1) == 0
-    table = capsys.readouterr().out.split("sensitivity d(parameter)/d(target):", 1)[1]
+    code = main(TABLE_1)
+    out = capsys.readouterr().out
+    assert code == 0 and type(code) is int
+    table = out.split("sensitivity d(parameter)/d(target):", 1)[1]
     assert not re.search(r"\de-(1[2-9]|[2-9]\d|\d{3})\b", table), table
+    # Table 1's SUV / male50 at 40 km/h: e on its upper bound, so not an exact match, and
+    # the closed form says which target lies outside the model
+    assert out.splitlines() == FIT_TABLE_1
+
+
+FIT_TABLE_1 = [
+    "Least-squares fit (unweighted) of the enhanced Han-Brach model to a multibody result",
+    "  e    = 1.000   (bounds [0, 1])",
+    "  f_pc = 1.673   (impulse ratio μ; critical 2.022, at or below critical)",
+    "  f_p  = 0.491",
+    "                    target     model  residual        sd",
+    "  launch speed        9.40      9.27    -0.129         1  m/s",
+    "  launch angle       17.50     17.47    -0.035         1  deg",
+    "  throw distance     12.40     12.40    -0.000         1  m",
+    "  residual sum of squares 0.0177; not an exact match; active bounds: restitution=1 (upper)",
+    "  closed-form inversion (exact, bounds ignored): e = 1.029, μ = 1.671, f_p = 0.4899; "
+    "outside the model: launch speed 9.4 m/s above the model's 9.262 m/s at e = 1 "
+    "(μ = 1.671): it needs e = 1.029",
+    "  sensitivity d(parameter)/d(target):  per m/s    per deg      per m",
+    "    restitution                               +0         +0         +0",
+    "    impulse_ratio                       +0.01673   -0.06179         +0",
+    "    ground_drag                        +0.009547   -0.03526   -0.06592",
+]
