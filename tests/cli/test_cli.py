@@ -133,34 +133,46 @@ def test_toor(capsys):
     assert json.loads(out)["throw_distance"] == pytest.approx(18.772, abs=1e-3)
 
 
+RANGE = "is outside the allowed range"
+FINITE = "(must be a finite number)"
 BAD = [
-    (["--vehicle-mass", "0"], "--vehicle-mass=0 is outside the allowed range (0, inf) kg"),
-    (["--pedestrian-mass", "-5"], "--pedestrian-mass=-5 is outside the allowed range (0, inf) kg"),
-    (["--restitution", "1.2"], "--restitution=1.2 is outside the allowed range [0, 1]"),
-    (["--restitution", "-0.1"], "--restitution=-0.1 is outside"),
-    (["--impulse-ratio", "-1"], "--impulse-ratio=-1 is outside the allowed range [0, inf)"),
-    (["--ground-drag", "0"], "--ground-drag=0 is outside the allowed range (0, inf)"),
-    (["--bonnet-angle", "90"], "--bonnet-angle=90 is outside the allowed range [0, 90) deg"),
-    (["--bonnet-angle", "-1"], "--bonnet-angle=-1 is outside"),
-    (["--launch-height", "-0.2"], "--launch-height=-0.2 is outside the allowed range [0, inf) m"),
-    (["--contact-distance", "-1"], "--contact-distance=-1 is outside the allowed range [0, inf) m"),
-    (["--uniform-distance", "-1"], "--uniform-distance=-1 is outside"),
-    (["--speed-kmh", "0"], "--speed-kmh=0 is outside the allowed range (0, inf) km/h"),
-    (["--speed-kmh", "nan"], "--speed-kmh=nan is outside the allowed range (0, inf) km/h (must be"),
-    (["--vehicle-decel", "inf"], "--vehicle-decel=inf is outside"),
-    (["--gravity", "0"], "--gravity=0 is outside"),
-    (["--impulse-ratio", "5"], "--impulse-ratio=5 is outside the allowed range [0, 0.93"),
+    (["--vehicle-mass", "0"], f"--vehicle-mass=0 {RANGE} (0, inf) kg"),
+    (["--pedestrian-mass", "-5"], f"--pedestrian-mass=-5 {RANGE} (0, inf) kg"),
+    (["--restitution", "1.2"], f"--restitution=1.2 {RANGE} [0, 1]"),
+    (["--restitution", "-0.1"], f"--restitution=-0.1 {RANGE} [0, 1]"),
+    (["--impulse-ratio", "-1"], f"--impulse-ratio=-1 {RANGE} [0, inf)"),
+    (["--ground-drag", "0"], f"--ground-drag=0 {RANGE} (0, inf)"),
+    (["--bonnet-angle", "90"], f"--bonnet-angle=90 {RANGE} [0, 90) deg"),
+    (["--bonnet-angle", "-1"], f"--bonnet-angle=-1 {RANGE} [0, 90) deg"),
+    (["--launch-height", "-0.2"], f"--launch-height=-0.2 {RANGE} [0, inf) m"),
+    (["--contact-distance", "-1"], f"--contact-distance=-1 {RANGE} [0, inf) m"),
+    (["--uniform-distance", "-1"], f"--uniform-distance=-1 {RANGE} [0, inf) m"),
+    (["--speed-kmh", "0"], f"--speed-kmh=0 {RANGE} (0, inf) km/h"),
+    (["--speed-kmh", "nan"], f"--speed-kmh=nan {RANGE} (0, inf) km/h {FINITE}"),
+    (["--vehicle-decel", "inf"], f"--vehicle-decel=inf {RANGE} (0, inf) g {FINITE}"),
+    (["--gravity", "0"], f"--gravity=0 {RANGE} (0, inf) m/s²"),
+    (
+        ["--impulse-ratio", "5"],
+        f"--impulse-ratio=5 {RANGE} [0, 0.9332] (a larger impulse ratio makes Eq 5 negative: "
+        "the contact would create energy)",
+    ),
     (["--vehicle-mass", "heavy"], "argument --vehicle-mass: invalid float value: 'heavy'"),
-    (["--vehicle", "bus"], "unknown vehicle 'bus'"),
+    (
+        ["--vehicle", "bus"],
+        "unknown vehicle 'bus'; presets with values: SUV, SUV-text, OneBox, average (compact, "
+        "sedan, van, sports-car: named in the paper, no values printed)",
+    ),
 ]
 
 
 @pytest.mark.parametrize(("extra", "message"), BAD)
 def test_bad_option_exits_2_with_one_line(capsys, extra, message):
+    """The whole line: the option, the value as given, the range in the option's unit."""
     code, out, err = run(capsys, "case", *APPENDIX_B, *extra)
     assert code == 2
     assert out == ""
-    assert err.count("\n") == 1 and message in err, err
+    prog = "pedthrow case" if message.startswith("argument") else "pedthrow"
+    assert err == f"{prog}: error: {message}\n"
 
 
 def test_missing_preset_value_says_what_is_missing(capsys):
