@@ -416,16 +416,21 @@ def test_report_refuses_a_bad_out_folder_before_the_analysis(tmp_path, capsys, m
     a_file = tmp_path / "file"
     a_file.write_text("x", encoding="utf-8")
     err = one_line(capsys, "report", str(case), "--out", str(a_file))
-    assert "not a folder" in err
+    assert err == f"pedthrow: error: --out {a_file}: not a folder\n"
+    under = a_file / "sub" / "x"
+    err = one_line(capsys, "report", str(case), "--out", str(under))
+    assert err == f"pedthrow: error: --out {under}: {a_file} is a file, not a folder\n"
     out = tmp_path / "reports"
     out.mkdir()
     (out / "base.html").mkdir()  # the report's file name is taken by a folder
     err = one_line(capsys, "report", str(case), "--out", str(out))
-    assert "base.html" in err and "a folder" in err
+    taken = "is a folder; only a regular file is replaced"
+    assert err == f"pedthrow: error: --out {out / 'base.html'}: {taken}\n"
     os.mkfifo(out / "base.pdf")
     (out / "base.html").rmdir()
     err = one_line(capsys, "report", str(case), "--out", str(out))
-    assert "base.pdf" in err and "FIFO" in err
+    taken = "is a FIFO (named pipe); only a regular file is replaced"
+    assert err == f"pedthrow: error: --out {out / 'base.pdf'}: {taken}\n"
 
 
 def test_report_refuses_an_out_folder_it_cannot_create_naming_both(tmp_path, capsys, monkeypatch):
