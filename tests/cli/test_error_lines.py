@@ -278,3 +278,9 @@ def test_a_malformed_range_is_refused_with_the_parser_s_reason(capsys, value, re
         f"pedthrow speed: error: argument --restitution: {reason}; use V, LOW:HIGH, "
         "tri:LOW:MODE:HIGH or normal:MEAN:SD\n"
     )
+
+
+@pytest.mark.parametrize("option", ["--throw-distance", "--speed-kmh"])
+def test_toor_refuses_a_value_that_is_not_a_number(capsys, option):
+    err = refused(capsys, "toor", option, "abc")
+    assert err == f"pedthrow toor: error: argument {option}: invalid float value: 'abc'\n"
