@@ -1,0 +1,260 @@
+"""What a command prints when it answers: the whole text of ``toor``, ``presets`` and ``fit``
+line by line, the keys of their JSON, and exit status 0 (an int, not None)."""
+
+import json
+import math
+
+import pytest
+
+from pedthrow.cli import main
+from pedthrow.paths import ROOT
+
+TABLE = ROOT / "examples" / "multibody_runs.csv"
+TABLE_1 = [
+    "fit",
+    "--vehicle", "SUV", "--pedestrian", "male50", "--speed-kmh", "40",
+    "--launch-speed", "9.4", "--launch-angle", "17.5", "--throw-distance", "12.4",
+]  # fmt: skip
+
+
+def answer(capsys, *argv):
+    """stdout of a command that succeeds (status exactly 0)."""
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    assert code == 0 and type(code) is int, (code, err)
+    return out
+
+
+def test_toor_text_from_a_throw_distance(capsys):
+    assert answer(capsys, "toor", "--throw-distance", "20").splitlines() == [
+        "Toor-Araszewski forward projection (Brach 2016 Eq 8): v_c = 2.29 s_p^0.6147",
+        "  throw distance s_p       20.00 m",
+        "  vehicle speed  v_c       14.44 m/s  (52.0 km/h)",
+    ]
+
+
+def test_toor_from_a_speed_in_kmh_gives_the_distance_of_that_speed_in_m_per_s(capsys):
+    out = json.loads(answer(capsys, "toor", "--speed-kmh", "40", "--json"))
+    assert out == {
+        "throw_distance": pytest.approx((40 / 3.6 / 2.29) ** (1 / 0.6147), rel=1e-12),
+        "vehicle_speed": pytest.approx(40 / 3.6, rel=1e-15),
+        "speed_kmh": 40.0,
+    }
+    text = answer(capsys, "toor", "--speed-kmh", "40").splitlines()
+    assert text[1:] == [
+        "  throw distance s_p       13.06 m",
+        "  vehicle speed  v_c       11.11 m/s  (40.0 km/h)",
+    ]
+
+
+PRESETS_TEXT = """\
+Presets (names are case-insensitive; explicit options override a preset's values)
+Vehicle presets (--vehicle NAME, from data/vehicles.csv):
+  SUV          Hamacher et al. (2012) SUV as in Appendix A
+               provides --vehicle-mass 1700, --bonnet-angle 76.6, --vehicle-decel 0.8, \
+--contact-distance 1.11, --uniform-distance 0
+  SUV-text     Hamacher et al. (2012) SUV as in the text
+               provides --vehicle-mass 1700, --bonnet-angle 76.6
+               not printed in the paper: --vehicle-decel, --contact-distance, --uniform-distance
+  OneBox       Hamacher et al. (2012) OneBox; grille launch surface at 0 deg as in Appendix B
+               provides --vehicle-mass 2350, --bonnet-angle 0, --vehicle-decel 0.7, \
+--contact-distance 0, --uniform-distance 0
+  average      Average of the six Hamacher et al. (2012) vehicles
+               provides --vehicle-mass 1642, --bonnet-angle 71.3
+               not printed in the paper: --vehicle-decel, --contact-distance, --uniform-distance
+  compact      Hamacher et al. (2012) compact car
+               no values: named in the paper only, so not usable alone
+  sedan        Hamacher et al. (2012) sedan
+               no values: named in the paper only, so not usable alone
+  van          Hamacher et al. (2012) van
+               no values: named in the paper only, so not usable alone
+  sports-car   Hamacher et al. (2012) sports car
+               no values: named in the paper only, so not usable alone
+Pedestrian presets (--pedestrian NAME, from data/pedestrians.csv):
+  male50       50th-percentile male (MADYMO), cg height as used in Appendix A
+               provides --pedestrian-mass 75.7, --launch-height 0.959
+  male50-text  50th-percentile male (MADYMO), cg height as stated in the text
+               provides --pedestrian-mass 75.7, --launch-height 0.8438
+  child6       6-year-old child (MADYMO)
+               provides --pedestrian-mass 23, --launch-height 0.666
+  male95       95th-percentile male (MADYMO)
+               no values: named in the paper only, so not usable alone
+  female5      5th-percentile female (MADYMO)
+               no values: named in the paper only, so not usable alone
+"""
+
+
+def test_presets_text_lists_every_preset_with_what_it_provides(capsys):
+    """The shipped data/vehicles.csv and pedestrians.csv as ``pedthrow presets`` shows them
+    (checked against the files: the SUV's 1700 kg, 76.6 deg, 0.8 g, 1.11 m; male50's 75.7 kg
+    and 0.959 m; the named-only presets without values)."""
+    assert answer(capsys, "presets") == PRESETS_TEXT
+
+
+def test_presets_json_has_each_preset_s_fields_and_option_values(capsys):
+    out = json.loads(answer(capsys, "presets", "--json"))
+    assert list(out) == ["vehicles", "pedestrians"]
+    keys = ["name", "description", "has_values", "options", "other_values", "source"]
+    for row in out["vehicles"] + out["pedestrians"]:
+        assert list(row) == keys
+    suv = out["vehicles"][0]
+    assert (suv["name"], suv["has_values"]) == ("SUV", True)
+    assert suv["description"] == "Hamacher et al. (2012) SUV as in Appendix A"
+    assert suv["options"] == {
+        "--vehicle-mass": 1700.0,
+        "--bonnet-angle": 76.6,
+        "--vehicle-decel": 0.8,
+        "--contact-distance": 1.11,
+        "--uniform-distance": 0.0,
+    }
+    assert out["pedestrians"][0]["options"] == {"--pedestrian-mass": 75.7, "--launch-height": 0.959}
+    sedan = next(r for r in out["vehicles"] if r["name"] == "sedan")
+    assert (sedan["has_values"], sedan["options"]) == (False, {})
+
+
+def test_fit_weighted_by_sds_says_weighted_and_prints_each_sd(capsys):
+    lines = answer(capsys, *TABLE_1, "--sigma", "2", "3", "4", "--sd-throw-distance", "0.5")
+    assert lines.splitlines()[0].startswith("Least-squares fit (weighted) of the enhanced")
+    sds = [line.split()[-2] for line in lines.splitlines()[5:8]]
+    assert sds == ["2", "3", "0.5"]  # --sd-throw-distance overrides --sigma's third
+
+
+def test_fit_csv_out_says_how_many_runs_were_fitted_and_where(capsys, tmp_path):
+    out = tmp_path / "fitted.csv"
+    text = answer(capsys, "fit", "--csv", str(TABLE), "--out", str(out))
+    assert text == f"pedthrow fit: 6 of 7 runs fitted; table written to {out}\n"
+    assert out.read_text(encoding="utf-8").count("\n") == 8  # header + 7 runs, \n endings
+
+
+def test_fit_csv_json_names_its_source_comments_and_runs(capsys):
+    out = json.loads(answer(capsys, "fit", "--csv", str(TABLE), "--json"))
+    assert list(out) == ["source", "comments", "runs"]
+    assert out["source"] == str(TABLE) and len(out["runs"]) == 7
+    assert sum(r["status"] == "fitted" for r in out["runs"]) == 6
+
+
+def test_case_json_ends_with_its_notes_and_the_vehicle_convention(capsys):
+    out = json.loads(
+        answer(capsys, "case", "--vehicle", "SUV", "--pedestrian", "male50", "--speed-kmh", "40",
+               "--restitution", "0.9", "--impulse-ratio", "0.5", "--ground-drag", "0.5",
+               "--json")
+    )  # fmt: skip
+    assert list(out)[-2:] == ["notes", "vehicle_convention"]
+    assert (out["notes"], out["vehicle_convention"]) == ([], "momentum")
+
+
+CASE_SUV_TEXT = [
+    "case", "--vehicle", "SUV-text", "--pedestrian", "male50", "--speed-kmh", "40",
+    "--restitution", "0.2", "--impulse-ratio", "3", "--ground-drag", "0.5",
+]  # fmt: skip
+
+CASE_SUV_TEXT_SHEET = """\
+Analysis of Pedestrian Throw Distance from Initial Conditions (enhanced Han-Brach model)
+INPUT INFORMATION (KNOWNS):
+  a2                —  g     deceleration of vehicle (f_c) (not given)
+  fp             0.50  -     drag coefficient of pedestrian over distance s
+  g              9.81  m/s²  acceleration of gravity
+  h             0.959  m     launch height (pedestrian cg)
+  s1             0.00  m     vehicle travel at uniform speed (no braking) (default)
+  Vc0           11.11  m/s   initial speed of vehicle
+  Vc0            40.0  km/h  initial speed of vehicle
+  e             0.200  -     coefficient of restitution
+  γ             76.60  deg   launch-surface slope from vertical
+  fpc           3.000  -     impulse ratio μ = P_t / P_n (tangential to normal impulse)
+  mc           1700.0  kg    mass of vehicle
+  mp            75.70  kg    mass of pedestrian
+  xL             0.00  m     contact distance (s0) (default)
+OUTPUT INFORMATION (UNKNOWNS):
+  v'c0          10.70  m/s   velocity of vehicle after impact with pedestrian
+  Vp0            9.35  m/s   initial (launch) speed of pedestrian
+  θ              5.03  deg   launch angle of pedestrian
+  R              4.97  m     range of pedestrian throw, launch to ground impact
+  tp1            0.53  s     time from impact to pedestrian initial contact with ground
+  s              5.16  m     pedestrian ground contact distance, impact to rest
+  sp            10.13  m     throw distance, initial contact to pedestrian rest
+  tp             1.98  s     total time of travel of pedestrian, initial contact to rest
+  tc1            0.00  s     time of vehicle travel from initial contact to s0 + s1
+  s0             0.00  m     distance of travel of vehicle with pedestrian contact
+  PB             0.00  N·s   impulse due to brake application during contact
+  KE_loss      4378.2  J     kinetic energy lost in the contact (Eq 5)
+  KE_loss%      4.172  %     Eq 5 as a percentage of the vehicle's initial KE
+  μc            3.498  -     critical impulse ratio (sliding ends at separation)
+"""
+CASE_SUV_TEXT_WARNINGS = [
+    "wrap projection: e and μ are effective values that re-express the launch angle and speed "
+    "ratio, not a restitution and a friction",
+    "projection inconsistent: cg height h = 0.959 m <= leading edge b = 0.960 m says forward "
+    "projection by the height rule (Brach 2016), but the launch surface γ = 76.6° from the "
+    "vertical is a bonnet (γ >= 45°), a wrap by pedthrow's surface rule; treated as a wrap (h "
+    "is within 0.001 m of b)",
+    "μ = 3 > 1: an effective value, not a friction coefficient",
+]
+CASE_SUV_TEXT_NOTES = [
+    "--contact-distance not given: 0 m assumed (the default)",
+    "--uniform-distance not given: 0 m assumed (the default)",
+    "--vehicle-decel not given: the vehicle's travel to rest (s2, sveh, tc, d) is not computed "
+    "(x_L = 0, so there is no braking during contact)",
+]
+
+
+def test_case_text_is_the_sheet_then_its_warnings_then_its_notes(capsys):
+    """A preset without a_2 or x_L: a2 shown as not given, the defaults flagged, the vehicle's
+    rows to rest left out; each warning on stdout after the sheet and once on stderr."""
+    code = main(CASE_SUV_TEXT)
+    out, err = capsys.readouterr()
+    assert code == 0
+    assert out == (
+        CASE_SUV_TEXT_SHEET
+        + "".join(f"  warning: {w}\n" for w in CASE_SUV_TEXT_WARNINGS)
+        + "".join(f"  note: {n}\n" for n in CASE_SUV_TEXT_NOTES)
+    )
+    assert err == "".join(f"pedthrow: warning: {w}\n" for w in CASE_SUV_TEXT_WARNINGS)
+
+
+def test_case_json_carries_the_same_warnings_and_notes(capsys):
+    out = json.loads(answer(capsys, *CASE_SUV_TEXT, "--json"))
+    assert (out["warnings"], out["notes"]) == (CASE_SUV_TEXT_WARNINGS, CASE_SUV_TEXT_NOTES)
+    assert out["inputs"]["vehicle_decel"] is None and out["vehicle_speed_after"] is not None
+
+
+def test_fit_of_targets_the_model_reaches_says_exact_match(capsys):
+    """Targets from a forward run at e = 0.3, μ = 2.3, f_p = 0.6 on Appendix A's case."""
+    argv = ["fit", "--sheet", "A", "--launch-speed", "7.601246", "--launch-angle", "10.098566"]
+    lines = answer(capsys, *argv, "--throw-distance", "7.513721").splitlines()
+    assert lines[1:4] == [
+        "  e    = 0.300   (bounds [0, 1])",
+        "  f_pc = 2.300   (impulse ratio μ; critical 3.173, at or below critical)",
+        "  f_p  = 0.600",
+    ]
+    assert lines[8].startswith("  residual sum of squares ") and lines[8].endswith("; exact match")
+    assert (
+        lines[9] == "  closed-form inversion (exact, bounds ignored): e = 0.3, μ = 2.3, f_p = 0.6"
+    )
+
+
+def test_json_is_indented_by_two_spaces_and_keeps_non_ascii_text(capsys):
+    text = answer(capsys, "presets", "--json")
+    assert text.startswith('{\n  "vehicles": [\n    {\n      "name": "SUV",\n')
+    text = answer(capsys, "fit", "--csv", str(TABLE), "--json")
+    assert text.startswith('{\n  "source": ') and text.endswith("\n}\n")
+    assert "\\u" not in text  # μ, γ and the like as they are (ensure_ascii=False)
+
+
+def test_case_json_gives_the_inputs_in_si_with_kmh_and_degrees(capsys):
+    out = json.loads(answer(capsys, *CASE_SUV_TEXT, "--json"))
+    assert out["inputs"] == {
+        "vehicle_decel": None,
+        "vehicle_mass": 1700.0,
+        "pedestrian_mass": 75.7,
+        "restitution": 0.2,
+        "impulse_ratio": 3.0,
+        "ground_drag": 0.5,
+        "launch_height": 0.959,
+        "contact_distance": 0.0,
+        "uniform_distance": 0.0,
+        "vehicle_speed": pytest.approx(40 / 3.6, rel=1e-15),
+        "impact_angle": pytest.approx(math.radians(76.6), rel=1e-15),
+        "gravity": 9.81,
+        "speed_kmh": pytest.approx(40.0, rel=1e-15),
+        "impact_angle_deg": pytest.approx(76.6, rel=1e-15),
+    }
