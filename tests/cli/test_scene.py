@@ -102,3 +102,264 @@ def test_the_projection_of_uncertain_inputs_is_that_of_their_midpoints():
     p = projection_of(argparse.Namespace(bonnet_edge_height=0.8), kw)
     assert p.kind == "wrap" and p.launch_height == pytest.approx(0.95)
     assert p.bonnet_edge_height == 0.8
+
+
+ONEBOX_CHILD = [
+    *("case", "--vehicle", "OneBox", "--pedestrian", "child6", "--speed-kmh", "30"),
+    *("--restitution", "0.3", "--impulse-ratio", "0.1", "--ground-drag", "0.6"),
+]
+NOT_GIVEN = {
+    "gravity": "default (9.81 m/s²)",
+    "road_grade": "default (0, level)",
+    "contact_decel": "default (equal to the vehicle deceleration a_2)",
+}
+
+
+@pytest.mark.parametrize(
+    ("argv", "sources"),
+    [
+        (
+            ["case", "--sheet", "A"],
+            {
+                **{
+                    k: "sheet A"
+                    for k in (
+                        *("speed_kmh", "vehicle_mass", "pedestrian_mass", "bonnet_angle"),
+                        *("launch_height", "restitution", "impulse_ratio", "ground_drag"),
+                        *("vehicle_decel", "contact_distance", "uniform_distance", "gravity"),
+                        "bonnet_edge_height",
+                    )
+                },
+                "road_grade": NOT_GIVEN["road_grade"],
+                "contact_decel": NOT_GIVEN["contact_decel"],
+            },
+        ),
+        (
+            ONEBOX_CHILD,
+            {
+                "speed_kmh": "user",
+                "vehicle_mass": "preset OneBox (Appendix B)",
+                "pedestrian_mass": "preset child6 (Appendix B)",
+                "bonnet_angle": "preset OneBox (Appendix B)",
+                "launch_height": "preset child6 (Appendix B)",
+                "restitution": "user",
+                "impulse_ratio": "user",
+                "ground_drag": "user",
+                "vehicle_decel": "preset OneBox (Appendix B)",
+                "contact_distance": "preset OneBox (Appendix B)",
+                "uniform_distance": "preset OneBox (Appendix B)",
+                "gravity": NOT_GIVEN["gravity"],
+                "bonnet_edge_height": "preset OneBox (Appendix B)",
+                "road_grade": NOT_GIVEN["road_grade"],
+                "contact_decel": NOT_GIVEN["contact_decel"],
+            },
+        ),
+        (
+            [*ONEBOX_CHILD, "--gravity", "9.8", "--contact-decel", "0.5", "--road-grade", "2"],
+            {
+                "speed_kmh": "user",
+                "vehicle_mass": "preset OneBox (Appendix B)",
+                "pedestrian_mass": "preset child6 (Appendix B)",
+                "bonnet_angle": "preset OneBox (Appendix B)",
+                "launch_height": "preset child6 (Appendix B)",
+                "restitution": "user",
+                "impulse_ratio": "user",
+                "ground_drag": "user",
+                "vehicle_decel": "preset OneBox (Appendix B)",
+                "contact_distance": "preset OneBox (Appendix B)",
+                "uniform_distance": "preset OneBox (Appendix B)",
+                "gravity": "user",
+                "bonnet_edge_height": "preset OneBox (Appendix B)",
+                "road_grade": "user",
+                "contact_decel": "user",
+            },
+        ),
+        (
+            [
+                *("case", "--vehicle", "average", "--pedestrian", "male50", "--speed-kmh", "40"),
+                *("--restitution", "0.3", "--impulse-ratio", "0.3", "--ground-drag", "0.6"),
+                *("--bonnet-angle-from-horizontal", "20", "--bonnet-edge-height", "0.9"),
+            ],
+            {
+                "speed_kmh": "user",
+                "vehicle_mass": "preset average (text)",
+                "pedestrian_mass": "preset male50 (Appendix A, Table 1)",
+                "bonnet_angle": "user (--bonnet-angle-from-horizontal)",
+                "launch_height": "preset male50 (Appendix A, Table 1)",
+                "restitution": "user",
+                "impulse_ratio": "user",
+                "ground_drag": "user",
+                "vehicle_decel": "default",
+                "contact_distance": "default",
+                "uniform_distance": "default",
+                "gravity": NOT_GIVEN["gravity"],
+                "bonnet_edge_height": "user",
+                "road_grade": NOT_GIVEN["road_grade"],
+                "contact_decel": NOT_GIVEN["contact_decel"],
+            },
+        ),
+    ],
+    ids=["sheet A", "OneBox child6", "OneBox child6 scene given", "from the horizontal"],
+)
+def test_case_json_names_the_source_of_every_input(capsys, argv, sources):
+    code, out, err = _json(capsys, *argv)
+    assert code == 0, err
+    assert out["input_sources"] == sources
+    assert list(out["input_sources"]) == list(sources)  # the options' order, then the scene's
+
+
+def test_the_bonnet_edge_height_of_the_sheet_sets_the_projection(capsys):
+    """--sheet B alone: b = 1.021 m of Appendix B's sheet against h = 0.666 m, a forward
+    projection, the source "sheet B"."""
+    _, out, _ = _json(capsys, "case", "--sheet", "B")
+    assert out["projection"] == "forward"
+    assert out["projection_detail"]["launch_height_m"] == 0.666
+    assert out["projection_detail"]["bonnet_edge_height_m"] == 1.021
+    assert out["input_sources"]["bonnet_edge_height"] == "sheet B"
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        (["--road-grade", "31"], "--road-grade=31 is outside the allowed range [-30, 30] deg"),
+        (
+            ["--road-grade", "-30.5"],
+            "--road-grade=-30.5 is outside the allowed range [-30, 30] deg",
+        ),
+        (
+            ["--contact-decel", "-0.1"],
+            "--contact-decel=-0.1 is outside the allowed range [0, inf) g",
+        ),
+        (
+            ["--bonnet-edge-height", "0"],
+            "--bonnet-edge-height=0 is outside the allowed range (0, inf) m",
+        ),
+        (
+            ["--bonnet-angle-from-horizontal", "0"],
+            "--bonnet-angle-from-horizontal=0 is outside the allowed range (0, 90] deg",
+        ),
+        (
+            ["--bonnet-angle-from-horizontal", "90.5"],
+            "--bonnet-angle-from-horizontal=90.5 is outside the allowed range (0, 90] deg",
+        ),
+        (
+            ["--bonnet-angle", "10", "--bonnet-angle-from-horizontal", "20"],
+            "give --bonnet-angle (from the vertical) or --bonnet-angle-from-horizontal, not both",
+        ),
+    ],
+)
+def test_a_scene_option_out_of_range_is_refused_in_one_line(capsys, extra, message):
+    assert main(["case", "--sheet", "A", *extra]) == 2
+    out, err = capsys.readouterr()
+    assert (out, err) == ("", f"pedthrow: error: {message}\n")
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        (["--road-grade", "0:31"], "--road-grade=31 is outside the allowed range [-30, 30] deg"),
+        (
+            ["--contact-decel", "-1:0.5"],
+            "--contact-decel=-1 is outside the allowed range [0, inf) g",
+        ),
+        (
+            ["--bonnet-angle-from-horizontal", "normal:0:1"],
+            "--bonnet-angle-from-horizontal=0 is outside the allowed range (0, 90] deg",
+        ),
+    ],
+)
+def test_each_end_of_a_scene_range_is_checked(capsys, extra, message):
+    argv = ["speed", "--sheet", "A", "--throw-distance", "12", "--samples", "20", *extra]
+    assert main(argv) == 2
+    out, err = capsys.readouterr()
+    assert (out, err) == ("", f"pedthrow: error: {message}\n")
+
+
+def test_speed_takes_the_bonnet_edge_height_as_one_value_only(capsys):
+    argv = ["speed", "--sheet", "A", "--throw-distance", "12", "--samples", "20"]
+    assert main([*argv, "--bonnet-edge-height", "0.8:0.9"]) == 2
+    assert capsys.readouterr().err.splitlines()[-1] == (
+        "pedthrow speed: error: argument --bonnet-edge-height: invalid float value: '0.8:0.9'"
+    )
+
+
+def test_fit_has_no_road_grade_and_case_takes_one_value(capsys):
+    """fit's launch is fitted on a level road: no --road-grade; case's scene options are
+    single values (float), speed's ranges."""
+    fit = ["fit", "--sheet", "A", "--launch-speed", "9", "--launch-angle", "20"]
+    assert main([*fit, "--throw-distance", "12", "--road-grade", "2"]) == 2
+    assert "unrecognized arguments: --road-grade 2" in capsys.readouterr().err
+    assert main(["case", "--sheet", "A", "--contact-decel", "0:0.5"]) == 2
+    assert (
+        capsys.readouterr()
+        .err.splitlines()[-1]
+        .startswith(
+            "pedthrow case: error: argument --contact-decel-g/--contact-decel: invalid float value"
+        )
+    )
+
+
+def test_apply_scene_adds_the_grade_in_radians_and_the_contact_deceleration_in_g():
+    import argparse
+    import math
+
+    from pedthrow.analysis.reconstruct import Distribution
+    from pedthrow.cli.scene import apply_scene
+
+    ns = argparse.Namespace
+    assert apply_scene(ns(road_grade=None, contact_decel=None), {"a": 1}) == {"a": 1}
+    assert apply_scene(ns(), {}) == {}  # fit: neither option offered
+    kw = apply_scene(ns(road_grade=3.0, contact_decel=0.25), {"a": 1})
+    assert kw == {"a": 1, "road_grade": pytest.approx(math.radians(3.0)), "contact_decel": 0.25}
+    grade = apply_scene(ns(road_grade=Distribution("uniform", (1.0, 3.0))), {})["road_grade"]
+    assert (grade.kind, grade.params) == (
+        "uniform",
+        pytest.approx((math.radians(1.0), math.radians(3.0))),
+    )
+
+
+def test_the_projection_of_a_normal_input_is_that_of_its_mean():
+    """h at its mean against b; γ at its mean for the surface rule (a bonnet at 70°, a front
+    at 20°)."""
+    import argparse
+    import math
+
+    from pedthrow.analysis.reconstruct import Distribution
+    from pedthrow.cli.scene import projection_of
+
+    def at(b, gamma_deg):
+        kw = {
+            "launch_height": Distribution("normal", (0.95, 0.02)),
+            "impact_angle": Distribution("normal", (math.radians(gamma_deg), math.radians(2))),
+        }
+        return projection_of(argparse.Namespace(bonnet_edge_height=b), kw)
+
+    p = at(0.8, 20.0)
+    assert (p.kind, p.launch_height, p.bonnet_edge_height) == ("wrap", 0.95, 0.8)
+    front = at(1.0, 20.0)
+    assert (front.kind, front.inconsistent) == ("forward", False)
+    bonnet = at(1.0, 70.0)
+    assert (bonnet.kind, bonnet.inconsistent) == ("wrap", True)
+
+
+def test_a_published_case_s_contact_distance_and_deceleration_are_flagged_by_preset(capsys):
+    code, out, err = _json(
+        capsys,
+        *("case", "--vehicle", "SUV", "--pedestrian", "male50", "--speed-kmh", "40"),
+        *("--restitution", "0.3", "--impulse-ratio", "0.5", "--ground-drag", "0.7"),
+    )
+    assert code == 0
+    flags = [w for w in out["warnings"] if " comes from " in w]
+    assert flags == [
+        f"{dest} comes from preset SUV (Appendix A, Table 1): the value of one published case, "
+        "not measured for this one"
+        for dest in ("contact_distance", "vehicle_decel")
+    ]
+    assert all(f"pedthrow: warning: {w}\n" in err for w in flags)
+    _, given, _ = _json(
+        capsys,
+        *("case", "--vehicle", "SUV", "--pedestrian", "male50", "--speed-kmh", "40"),
+        *("--restitution", "0.3", "--impulse-ratio", "0.5", "--ground-drag", "0.7"),
+        *("--contact-distance", "1", "--vehicle-decel", "0.7"),
+    )
+    assert not any(" comes from " in w for w in given["warnings"])
