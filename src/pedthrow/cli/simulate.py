@@ -91,7 +91,13 @@ def register(sub) -> None:
     )
     g.add_argument("--fronts", metavar="A,B", help="grid fronts (default: all four)")
     g.add_argument("--pedestrians", metavar="A,B", help="grid pedestrians (default: all four)")
-    g.add_argument("--speeds-kmh", metavar="V,W", help="grid speeds (default: 20,30,40,50)")
+    g.add_argument(
+        "--speeds-kmh",
+        metavar="V,W",
+        help="grid speeds (default: "
+        + ",".join(f"{v:g}" for v in DEFAULT_GRID["speeds_kmh"])
+        + ")",
+    )
     g.add_argument("--details", metavar="CSV", help="also write the per-run bookkeeping CSV")
     g.add_argument(
         "--sensitivity",
