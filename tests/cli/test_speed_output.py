@@ -1,0 +1,181 @@
+"""What ``pedthrow speed`` prints, line for line: a wrap case on the calibrated priors and a
+forward case with ranges and --bounds (tests/cli/speed_text/*.out and *.err, written by the
+command and read), the admissibility line for each way the rule is chosen, the scene
+tolerances, every input's source in the JSON and the one-line refusals of the inputs that
+exclude each other. Small sample counts: the numbers are those of the seeds given."""
+
+import json
+from pathlib import Path
+
+import pytest
+
+from pedthrow.cli import main
+
+TEXT = Path(__file__).parent / "speed_text"
+WRAP = ["speed", "--vehicle", "average", "--pedestrian", "male50", "--throw-distance", "20"]
+ONEBOX = [
+    *("speed", "--vehicle", "OneBox", "--pedestrian", "child6", "--throw-distance", "18.76"),
+    *("--restitution", "0:0.3", "--impulse-ratio", "0:0.1", "--ground-drag", "0.45:0.75"),
+    *("--bonnet-angle", "0:10", "--launch-height", "0.6:0.7"),
+]
+NO_PRESET = [
+    *("speed", "--vehicle-mass", "1500", "--pedestrian-mass", "70", "--bonnet-angle", "70"),
+    *("--launch-height", "0.9", "--throw-distance", "15", "--samples", "50"),
+]
+
+
+def _expected(name):
+    return (
+        (TEXT / f"{name}.out").read_text(encoding="utf-8"),
+        (TEXT / f"{name}.err").read_text(encoding="utf-8"),
+    )
+
+
+@pytest.mark.parametrize(
+    ("name", "argv"),
+    [
+        ("wrap", [*WRAP, "--samples", "400"]),
+        ("onebox_bounds", [*ONEBOX, "--samples", "300", "--seed", "3", "--bounds"]),
+    ],
+)
+def test_speed_prints_every_line_it_printed_before(capsys, name, argv):
+    """The wrap case: inputs with their sources (the calibrated prior's named), μ as k μ_c,
+    the rule reported but not applied, Wood's both curves, sensitivity; the OneBox: samples
+    rejected by μ <= μ_c with the reason, bounds, Searle as impact speed."""
+    assert main(argv) == 0
+    out, err = capsys.readouterr()
+    want_out, want_err = _expected(name)
+    assert out.splitlines() == want_out.splitlines()
+    assert err.splitlines() == want_err.splitlines()
+
+
+def _line(capsys, argv, start):
+    assert main(argv) == 0
+    return next(ln for ln in capsys.readouterr().out.splitlines() if ln.startswith(start))
+
+
+RULE = "  admissibility μ <= μ_c: "
+
+
+@pytest.mark.parametrize(
+    ("argv", "line"),
+    [
+        ([*WRAP, "--require-no-sliding-reversal"], "applied (required)"),
+        ([*ONEBOX, "--allow-sliding-reversal"], "not applied (--allow-sliding-reversal)"),
+        ([*ONEBOX], "applied (forward projection)"),
+        (
+            [*NO_PRESET, "--restitution", "0.2", "--ground-drag", "0.6", "--launch-angle", "10"],
+            "applied (unknown projection)",
+        ),
+    ],
+    ids=["required", "allowed", "forward", "unknown"],
+)
+def test_the_admissibility_line_says_how_the_rule_was_chosen(capsys, argv, line):
+    assert _line(capsys, [*argv, "--samples", "50"], RULE) == RULE + line
+
+
+@pytest.mark.parametrize(
+    ("extra", "accepted", "reason"),
+    [
+        ([], 196, None),
+        (["--vehicle-travel", "11.5"], 29, "the vehicle's travel is more than 0.5 m from the "),
+        (
+            ["--vehicle-travel", "11.5", "--vehicle-travel-tolerance", "3"],
+            156,
+            "the vehicle's travel is more than 3 m from the measured 11.5 m",
+        ),
+        (["--rest-gap", "-5"], 10, "the rest gap d is more than 0.5 m from the measured -5 m"),
+        (
+            ["--rest-gap", "-5", "--rest-gap-tolerance", "4"],
+            142,
+            "the rest gap d is more than 4 m from the measured -5 m",
+        ),
+    ],
+)
+def test_the_vehicle_travel_and_rest_gap_keep_the_samples_within_their_tolerance(
+    capsys, extra, accepted, reason
+):
+    assert main([*ONEBOX, "--samples", "300", "--json", *extra]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["samples_accepted"] == accepted
+    reasons = list(d["reasons_without_solution"])
+    assert reasons[0].startswith("μ above the critical impulse ratio μ_c")
+    if reason is None:
+        assert len(reasons) == 1
+    else:
+        assert len(reasons) == 2 and reasons[1].startswith(reason)
+
+
+def test_speed_json_names_the_source_of_every_input(capsys):
+    assert main([*ONEBOX, "--samples", "50", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    preset = {"vehicle": "preset OneBox (Appendix B)", "pedestrian": "preset child6 (Appendix B)"}
+    assert d["input_sources"] == {
+        "vehicle_mass": preset["vehicle"],
+        "pedestrian_mass": preset["pedestrian"],
+        "bonnet_angle": "user",
+        "launch_height": "user",
+        "restitution": "user",
+        "impulse_ratio": "user",
+        "ground_drag": "user",
+        "vehicle_decel": preset["vehicle"],
+        "contact_distance": preset["vehicle"],
+        "uniform_distance": preset["vehicle"],
+        "gravity": "default (9.81 m/s²)",
+        "bonnet_edge_height": preset["vehicle"],
+        "road_grade": "default (0, level)",
+        "contact_decel": "default (equal to the vehicle deceleration a_2)",
+        "throw_distance": "user",
+    }
+    assert list(d)[-4:] == ["formulas", "warnings", "not_covered", "input_sources"]
+
+
+def test_a_fraction_given_sets_mu_and_says_so(capsys):
+    argv = [*WRAP, "--impulse-ratio-fraction", "0.5:0.9", "--samples", "50", "--json"]
+    assert main(argv) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["inputs"]["impulse_ratio_fraction"] == "uniform 0.5 to 0.9"
+    assert d["input_sources"]["impulse_ratio_fraction"] == "user"
+    assert d["input_sources"]["impulse_ratio"] == (
+        "from the fraction of the critical ratio: μ = k μ_c"
+    )
+    prior = "prior calibrated-wrap (data/priors/calibrated_priors.csv, Wood et al. 2005)"
+    assert d["input_sources"]["restitution"] == d["input_sources"]["ground_drag"] == prior
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        (
+            ["--launch-angle", "10", "--impulse-ratio-fraction", "0.5"],
+            "give --launch-angle or --impulse-ratio-fraction, not both",
+        ),
+        (
+            ["--launch-angle", "10", "--impulse-ratio", "0.5"],
+            "--impulse-ratio is set by --launch-angle or --impulse-ratio-fraction; give one of "
+            "them",
+        ),
+        (
+            ["--impulse-ratio-fraction", "0.5", "--impulse-ratio", "0.5"],
+            "--impulse-ratio is set by --launch-angle or --impulse-ratio-fraction; give one of "
+            "them",
+        ),
+        (
+            [],
+            "--priors calibrated needs the projection type, which is unknown (no bonnet "
+            "leading-edge height b given (--bonnet-edge-height or a vehicle preset)); give "
+            "--priors calibrated-wrap or calibrated-forward, or --restitution --impulse-ratio "
+            "--ground-drag",
+        ),
+        (
+            ["--restitution", "0.2"],
+            "--priors calibrated needs the projection type, which is unknown (no bonnet "
+            "leading-edge height b given (--bonnet-edge-height or a vehicle preset)); give "
+            "--priors calibrated-wrap or calibrated-forward, or --impulse-ratio --ground-drag",
+        ),
+    ],
+)
+def test_speed_refuses_inputs_that_exclude_each_other_in_one_line(capsys, extra, message):
+    assert main([*NO_PRESET, *extra]) == 2
+    out, err = capsys.readouterr()
+    assert (out, err) == ("", f"pedthrow: error: {message}\n")
