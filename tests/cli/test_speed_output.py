@@ -179,3 +179,44 @@ def test_speed_refuses_inputs_that_exclude_each_other_in_one_line(capsys, extra,
     assert main([*NO_PRESET, *extra]) == 2
     out, err = capsys.readouterr()
     assert (out, err) == ("", f"pedthrow: error: {message}\n")
+
+
+def _text_and_json(capsys, argv):
+    assert main(argv) == 0
+    text = capsys.readouterr().out.splitlines()
+    assert main([*argv, "--json"]) == 0
+    return text, json.loads(capsys.readouterr().out)
+
+
+def test_samples_beyond_the_search_limit_are_shown_at_it_and_null_in_json(capsys):
+    argv = ["speed", "--sheet", "B", "--throw-distance", "7000:9000", "--samples", "20"]
+    text, d = _text_and_json(capsys, argv)
+    limit = "≥ 1000 (search limit)"
+    assert (
+        f"  speed, km/h: 5th 983.7 ± 5.75   median {limit}   95th {limit}  (± Monte Carlo SE)"
+        in (text)
+    )
+    assert "  15 samples need more than the search limit (1000 km/h): ranked above every other" in (
+        text
+    )
+    assert (d["speed_kmh_p50"], d["speed_kmh_p95"], d["speed_kmh_p95_se"]) == (None, None, None)
+    assert d["percentiles_at_search_limit"] == [50, 95]
+    assert (d["samples_above_search_limit"], d["search_limit_kmh"]) == (15, 1000.0)
+
+
+def test_one_sample_has_no_standard_error(capsys):
+    argv = ["speed", "--sheet", "B", "--throw-distance", "10", "--samples", "1"]
+    text, d = _text_and_json(capsys, argv)
+    na = "36.2 (SE not available)"
+    assert f"  speed, km/h: 5th {na}   median {na}   95th {na}  (± Monte Carlo SE)" in text
+    assert all(d[f"speed_kmh_p{q}_se"] is None for q in ("05", "50", "95"))
+    assert round(d["speed_kmh_p50"], 1) == 36.2
+    assert not any(ln.startswith("  sensitivity") for ln in text)  # needs three accepted
+
+
+def test_wood_s_wrap_curve_is_not_defined_below_its_range(capsys):
+    text, d = _text_and_json(
+        capsys, ["speed", "--sheet", "B", "--throw-distance", "0.5", "--samples", "3"]
+    )
+    assert "    Wood et al. (2005) wrap: not defined at this throw distance" in text
+    assert d["formulas"]["wood_2005"]["wrap"]["mean_kmh"] is None
