@@ -48,11 +48,14 @@ def test_calibrate_fits_each_prior_with_20000_samples_and_seed_0_by_default(caps
     assert out[-2:] == [f"wrote {cal.PRIORS_FILE}", f"wrote {cal.FIT_FILE}"]
 
 
-def test_calibrate_passes_samples_seed_and_output_dir_on(capsys, stand_in, tmp_path):
-    argv = ["calibrate", "--samples", "1500", "--seed", "7", "--output-dir", str(tmp_path)]
+@pytest.mark.parametrize("samples", [1000, 1500])
+def test_calibrate_passes_samples_seed_and_output_dir_on(capsys, stand_in, tmp_path, samples):
+    """1000 samples, the fewest the 0.1 and 99.9 percentiles need, are taken."""
+    argv = ["calibrate", "--samples", str(samples), "--seed", "7", "--output-dir", str(tmp_path)]
     assert main(argv) == 0
     assert stand_in["calibrate"] == [
-        (name, {"samples": 1500, "seed": 7}) for name in ("calibrated-wrap", "calibrated-forward")
+        (name, {"samples": samples, "seed": 7})
+        for name in ("calibrated-wrap", "calibrated-forward")
     ]
     [(results, paths)] = stand_in["write"]
     assert paths == (tmp_path / "calibrated_priors.csv", tmp_path / "calibration_fit.csv")
