@@ -220,3 +220,25 @@ def test_wood_s_wrap_curve_is_not_defined_below_its_range(capsys):
     )
     assert "    Wood et al. (2005) wrap: not defined at this throw distance" in text
     assert d["formulas"]["wood_2005"]["wrap"]["mean_kmh"] is None
+
+
+def test_extreme_speeds_are_printed_to_three_significant_digits_on_every_line(capsys):
+    """At a throw distance of 1e300 m every speed is beyond 1e7 km/h: Toor-Araszewski, Searle,
+    Wood's curves and Searle as impact speed each in three significant digits, not a number of
+    150 digits."""
+    argv = ["speed", "--sheet", "B", "--throw-distance", "1e300", "--samples", "3"]
+    assert main(argv) == 0
+    text = capsys.readouterr().out.splitlines()
+    assert "  Type I, same throw distance: Toor-Araszewski 2.12e+185 km/h (forward projection)" in (
+        text
+    )
+    assert any(ln.startswith("    Searle 1.06e+151 to 1.24e+151 km/h: ") for ln in text)
+    assert any(
+        ln.startswith(
+            "    Wood et al. (2005) forward_projection: mean 1.33e+151 km/h, 0.1-99.9 percentile "
+            "9e+150 to 1.66e+151 km/h (applies; "
+        )
+        for ln in text
+    )
+    assert any(ln.startswith("    as impact speed: 1e+151 to 1.17e+151 km/h (") for ln in text)
+    assert max(len(w) for ln in text for w in ln.split()) < 40

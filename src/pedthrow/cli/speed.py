@@ -452,17 +452,20 @@ def run(args) -> int:
             print(f"    Wood et al. (2005) {model}: not defined at this throw distance")
             continue
         band = (
-            f"{w['p0_1_kmh']:.1f} to {w['p99_9_kmh']:.1f}"
+            f"{_num(w['p0_1_kmh'], 1)} to {_num(w['p99_9_kmh'], 1)}"
             if w["p0_1_kmh"] is not None
-            else f"below {w['p99_9_kmh']:.1f}"
+            else f"below {_num(w['p99_9_kmh'], 1)}"
         )
         print(
-            f"    Wood et al. (2005) {model}: mean {w['mean_kmh']:.1f} km/h, 0.1-99.9 percentile "
+            f"    Wood et al. (2005) {model}: mean {_num(w['mean_kmh'], 1)} km/h, 0.1-99.9 "
+            "percentile "
             f"{band} km/h ({label[w['applies']]}; {w['applicability']})"
         )
     if f["searle_impact_kmh"] is not None:
         lo, hi = f["searle_impact_kmh"]
-        print(f"    as impact speed: {lo:.1f} to {hi:.1f} km/h ({f['searle_impact_note']})")
+        print(
+            f"    as impact speed: {_num(lo, 1)} to {_num(hi, 1)} km/h ({f['searle_impact_note']})"
+        )
     if result.draws and result.valid.sum() > 2:
         print(
             "  sensitivity (speed with each input at its 5th / 95th percentile, others at median):"
