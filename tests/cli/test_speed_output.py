@@ -242,3 +242,52 @@ def test_extreme_speeds_are_printed_to_three_significant_digits_on_every_line(ca
     )
     assert any(ln.startswith("    as impact speed: 1e+151 to 1.17e+151 km/h (") for ln in text)
     assert max(len(w) for ln in text for w in ln.split()) < 40
+
+
+def test_json_leaves_out_a_stand_in_vehicle_deceleration(capsys):
+    """No a_2 given and none needed (x_L = 0): neither its value nor its source is in the JSON;
+    the OneBox's a_2 (its preset's) is in both."""
+    assert main([*WRAP, "--samples", "20", "--json"]) == 0
+    wrap = json.loads(capsys.readouterr().out)
+    assert "vehicle_decel" not in wrap["inputs"] and "vehicle_decel" not in wrap["input_sources"]
+    assert main([*ONEBOX, "--samples", "20", "--json"]) == 0
+    onebox = json.loads(capsys.readouterr().out)
+    assert onebox["inputs"]["vehicle_decel"] == "0.7 g"
+    assert onebox["input_sources"]["vehicle_decel"] == "preset OneBox (Appendix B)"
+
+
+@pytest.mark.parametrize(
+    ("argv", "meaning"),
+    [
+        (
+            [*ONEBOX],
+            "in a forward projection V_p can exceed v_c, so Searle's minimum is not a lower "
+            "bound on the impact speed",
+        ),
+        (
+            [*WRAP],
+            "in a wrap V_p < v_c, so Searle's minimum is a conservative lower bound on the "
+            "impact speed",
+        ),
+        (
+            [*NO_PRESET, "--restitution", "0.2", "--ground-drag", "0.6", "--launch-angle", "10"],
+            "projection unknown: in a wrap V_p < v_c, so Searle's minimum is a conservative "
+            "lower bound on the impact speed; in a forward projection V_p can exceed v_c, so "
+            "Searle's minimum is not a lower bound on the impact speed",
+        ),
+    ],
+    ids=["forward", "wrap", "unknown"],
+)
+def test_json_says_what_searle_s_minimum_means_for_the_projection(capsys, argv, meaning):
+    assert main([*argv, "--samples", "20", "--json"]) == 0
+    formulas = json.loads(capsys.readouterr().out)["formulas"]
+    assert formulas["searle_min_as_impact_speed"] == meaning
+    assert list(formulas["wood_2005"]) == ["wrap", "forward_projection"]
+
+
+def test_command_line_quotes_each_argument_for_a_shell():
+    from pedthrow.cli.speed import command_line
+
+    assert command_line(["speed", "--throw-distance", "12:14", "--vehicle", "my car"]) == (
+        "pedthrow speed --throw-distance 12:14 --vehicle 'my car'"
+    )
