@@ -69,3 +69,70 @@ def test_comparison_table_shows_each_run_at_printed_precision():
     table = comparison(rows, {"run": sheet_values(throw(**inputs_from_sheet(rows)))})
     assert list(table["row"]) == [r["symbol"] for r in rows if r["section"] == "output"]
     assert (table["run"] == table["printed"]).sum() == len(table) - 1  # only d differs
+
+
+def test_outputs_are_every_row_in_order_at_its_own_precision():
+    from pedthrow.paper.sheet import EXTRA_ROWS, outputs
+
+    rows = sheet("appendix_b")
+    run = throw(**inputs_from_sheet(rows))
+    values = sheet_values(run)
+    got = outputs(run)
+    assert [row for row, _ in got] == [*OUTPUT_ROWS, *EXTRA_ROWS]
+    assert [text for _, text in got] == [
+        round_printed(values[r.key], r.decimals) for r in (row for row, _ in got)
+    ]
+    shown = dict((row.key, text) for row, text in got)
+    printed = {r["key"]: r["printed"] for r in rows if r["section"] == "output"}
+    assert {k: shown[k] for k in printed if k != "rest_gap"} == {
+        k: v for k, v in printed.items() if k != "rest_gap"
+    }
+    assert [r.decimals for r in EXTRA_ROWS] == [1, 3, 3]
+    assert len(shown["ke_loss_percent"].split(".")[1]) == 3
+
+
+def test_the_sheets_inputs_are_the_models_keyword_arguments_in_si():
+    import math
+
+    rows = sheet("appendix_a")
+    printed = {r["key"]: float(r["printed"]) for r in rows if r["section"].startswith("input")}
+    got = inputs_from_sheet(rows)
+    assert got == {
+        "vehicle_speed": printed["speed_kmh"] / 3.6,
+        "vehicle_mass": printed["vehicle_mass"],
+        "pedestrian_mass": printed["pedestrian_mass"],
+        "impact_angle": math.radians(printed["impact_angle_deg"]),
+        "restitution": printed["restitution"],
+        "impulse_ratio": printed["impulse_ratio"],
+        "ground_drag": printed["ground_drag"],
+        "launch_height": printed["launch_height"],
+        "vehicle_decel": printed["vehicle_decel"],
+        "contact_distance": printed["contact_distance"],
+        "uniform_distance": printed["uniform_distance"],
+        "gravity": printed["gravity"],
+    }
+    assert got["vehicle_speed"] == pytest.approx(40 / 3.6) and got["gravity"] == 9.81
+
+
+def test_the_comparison_table_has_its_columns_in_order_with_the_documented_reason():
+    from pedthrow.paper.sheet import comparison
+
+    rows = sheet("appendix_b")
+    values = sheet_values(throw(**inputs_from_sheet(rows)))
+    table = comparison(rows, {"run A": values, "run B": {k: v + 1.0 for k, v in values.items()}})
+    out = [r for r in rows if r["section"] == "output"]
+    assert list(table.columns) == [
+        "row",
+        "description",
+        "printed",
+        "run A",
+        "run B",
+        "documented difference (printed inputs)",
+    ]
+    assert table["description"].tolist() == [r["description"] for r in out]
+    assert table["printed"].tolist() == [r["printed"] for r in out]
+    assert table["run B"].tolist() == [
+        round_printed(values[r["key"]] + 1.0, decimals_of(r["printed"])) for r in out
+    ]
+    assert table["documented difference (printed inputs)"].tolist() == [r["reason"] for r in out]
+    assert table.set_index("row").loc["d", "documented difference (printed inputs)"] != ""

@@ -101,3 +101,113 @@ def test_user_claims_say_the_direction_found(e, expected):
     assert out["e rises with speed (each pedestrian group)"] == expected
     assert out["f_pc falls with speed (each pedestrian group)"] == "holds"
     assert out["mean f_p over the fits"] == "0.420"
+
+
+CLAIM_NAMES = [
+    "e rises with speed (each pedestrian)",
+    "f_pc falls with speed (each pedestrian)",
+    "percentage KE loss falls with speed",
+    "μ at or below the critical impulse ratio",
+    "all matches exact (sum of squares zero)",
+    "mean f_p over the fits",
+]
+
+
+def test_without_fitted_runs_every_claim_is_no_data_saying_what_is_missing():
+    t = _table(RISING, FALLING, FALLING)
+    t["status"] = "missing: launch speed"
+    missing = "no MADYMO values for the test runs in data/madymo_hamacher2012.csv"
+    got = checks.madymo_claims(t, "the test runs")
+    assert got == [checks.claim(q, None, missing) for q in CLAIM_NAMES[:5]] + [
+        checks.no_data("mean f_p over the fits", "0.42", missing)
+    ]
+
+
+@pytest.mark.parametrize(("n", "runs"), [(1, "1 fitted run"), (2, "2 fitted runs")])
+def test_a_trend_without_two_speeds_says_how_many_runs_were_fitted(n, runs):
+    t = _table([0.3, 0.4][:n], [0.8, 0.7][:n], [20.0, 18.0][:n], speeds=(30, 30)[:n])
+    t["pedestrian"] = ["male50", "male95"][:n]
+    why = (
+        f"a trend needs fitted runs at two or more speeds of one pedestrian (the test runs has "
+        f"{runs} at no more than one speed each)"
+    )
+    got = checks.madymo_claims(t, "the test runs")
+    assert [c.quantity for c in got] == CLAIM_NAMES
+    assert got[:3] == [checks.claim(q, None, why) for q in CLAIM_NAMES[:3]]
+    assert [c.reproduced for c in got[3:5]] == ["holds", "holds"]
+    assert got[5] == checks.check("mean f_p over the fits", "0.42", [0.40, 0.41][n - 1])
+
+
+def test_claims_that_hold_and_fail_read_back_in_full():
+    got = checks.madymo_claims(_table(RISING, RISING, FALLING, exact=False), "x")
+    assert [(c.quantity, c.printed, c.reproduced, c.outcome, c.expected, c.why) for c in got] == [
+        (CLAIM_NAMES[0], "stated", "holds", "reproduced", "reproduced", ""),
+        (CLAIM_NAMES[1], "stated", "does not hold", "differs", "reproduced", "see notebook"),
+        (CLAIM_NAMES[2], "stated", "holds", "reproduced", "reproduced", ""),
+        (CLAIM_NAMES[3], "stated", "holds", "reproduced", "reproduced", ""),
+        (CLAIM_NAMES[4], "stated", "does not hold", "differs", "reproduced", "see notebook"),
+        (CLAIM_NAMES[5], "0.42", "0.42", "reproduced", "reproduced", ""),
+    ]
+
+
+def test_mu_exactly_at_the_critical_ratio_is_at_or_below_it():
+    t = _table(RISING, FALLING, FALLING, mu_c=FALLING)
+    assert _verdicts(t)["μ at or below the critical impulse ratio"] == "holds"
+
+
+USER_CLAIMS = [
+    "e rises with speed (each pedestrian group)",
+    "f_pc falls with speed (each pedestrian group)",
+    "percentage KE loss falls with speed",
+    "μ at or below the critical impulse ratio",
+    "all matches exact (sum of squares zero)",
+    "mean f_p over the fits",
+]
+
+
+def test_user_claims_table_in_full_with_its_note_on_the_first_row():
+    t = _table(RISING, FALLING, RISING, exact=False)
+    out = user_claims(_Sec(t))
+    assert list(out.columns) == ["claim", "on these runs", "note"]
+    assert out["claim"].tolist() == USER_CLAIMS
+    assert out["on these runs"].tolist() == [
+        "holds",
+        "holds",
+        "does not hold",
+        "holds",
+        "does not hold",
+        "0.420",
+    ]
+    assert out["note"].tolist() == [
+        "on 3 fitted of 3 runs from a test table; not the paper's runs, so not compared with "
+        "its values (the paper: e rises, f_pc falls, the loss falls, μ ≤ μ_c, every match "
+        "exact, mean f_p 0.42)",
+        *[""] * 5,
+    ]
+
+
+def test_user_claims_without_fitted_runs_or_without_two_speeds_say_so():
+    t = _table(RISING, FALLING, FALLING)
+    t["status"] = ["fitted", "missing: x", "unfittable"]
+    out = user_claims(_Sec(t))["on these runs"].tolist()
+    trend = "not judged: no pedestrian group has fitted runs at two or more speeds"
+    assert out == [trend, trend, trend, "holds", "holds", "0.400"]
+    t["status"] = "missing: x"
+    out = user_claims(_Sec(t))
+    none = "no fitted runs to judge"
+    assert out["on these runs"].tolist() == [trend, trend, trend, none, none, "no fitted runs"]
+    assert out["note"][0].startswith("on 0 fitted of 3 runs from a test table;")
+
+
+def test_user_trends_average_runs_at_the_same_speed():
+    """Two runs at 30 km/h (e 0.2 and 0.4, mean 0.3) between 0.25 at 20 and 0.35 at 40: a rise."""
+    t = pd.concat(
+        [
+            _table([0.25, 0.2, 0.35], [0.9] * 3, [1.0] * 3, speeds=(20, 30, 40)),
+            _table([0.4], [0.9], [1.0], speeds=(30,)),
+        ],
+        ignore_index=True,
+    )
+    out = user_claims(_Sec(t)).set_index("claim")["on these runs"]
+    assert out[USER_CLAIMS[0]] == "holds"
+    assert out[USER_CLAIMS[1]] == "does not hold"  # flat

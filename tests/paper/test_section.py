@@ -79,3 +79,127 @@ def test_without_fitted_runs_the_speed_axis_is_the_papers_15_to_45_kmh(saved):
     [fig] = section.draw(_section([20, 30], missing), ["fig5"], "unused")
     (e_x, e_y), (mu_x, _) = _limits(fig)
     assert e_x == mu_x == (15.0, 45.0) and e_y == (0.0, 1.05)
+
+
+def _runs_csv(tmp_path, *run_ids):
+    """A run table of the template's rows ``run_ids`` (examples/multibody_runs.csv)."""
+    from pedthrow.paths import ROOT
+
+    lines = (ROOT / "examples" / "multibody_runs.csv").read_text(encoding="utf-8").splitlines()
+    header = next(i for i, line in enumerate(lines) if line.startswith("run_id,"))
+    rows = [line for line in lines[header + 1 :] if line.split(",", 1)[0] in run_ids]
+    assert len(rows) == len(run_ids)
+    path = tmp_path / "runs.csv"
+    path.write_text("\n".join([lines[header], *rows]) + "\n", encoding="utf-8")
+    return path
+
+
+KW = dict(vehicle_decel_g=0.8, contact_distance_m=0.0, what="the average vehicle")
+
+
+def test_the_paper_file_gives_one_row_per_wanted_case_in_order_missing_where_not_listed():
+    sec = section.analyse(
+        "data/madymo_hamacher2012.csv",
+        vehicle="SUV",
+        pedestrians=["male50", "male95"],
+        speeds_kmh=[40, 45],
+        **KW,
+    )
+    res = sec.results
+    assert res[["vehicle", "pedestrian", "speed_kmh"]].values.tolist() == [
+        ["SUV", "male50", 40.0],
+        ["SUV", "male50", 45.0],
+        ["SUV", "male95", 40.0],
+        ["SUV", "male95", 45.0],
+    ]
+    missing = "missing: not listed in the file"
+    assert res.status.tolist() == ["fitted", missing, missing, missing]
+    assert (sec.file, sec.paper_data, sec.paper_cases) == ("madymo_hamacher2012.csv", True, True)
+    assert sec.what == "the average vehicle"
+    assert "Hamacher" in sec.source
+    assert list(res.index) == [0, 1, 2, 3]
+
+
+def test_a_user_table_is_taken_whole_each_group_prefixed_by_its_vehicle_when_several(tmp_path):
+    path = _runs_csv(
+        tmp_path,
+        "synthetic-average-male50-20",
+        "synthetic-OneBox-child6-40",
+        "synthetic-explicit-35",
+    )
+    sec = section.analyse(
+        str(path), vehicle="average", pedestrians=["male50"], speeds_kmh=[20], **KW
+    )
+    assert sec.results.pedestrian.tolist() == [
+        "average / male50",
+        "explicit vehicle / 60 kg, h 0.9 m",
+        "OneBox / child6",
+    ]
+    assert sec.results.vehicle.tolist() == ["average", "explicit vehicle", "OneBox"]
+    assert (sec.file, sec.paper_data, sec.paper_cases) == ("runs.csv", False, False)
+    assert sec.what == "the runs of runs.csv"
+
+
+def test_a_user_table_of_one_vehicle_names_its_groups_by_pedestrian_alone(tmp_path):
+    path = _runs_csv(tmp_path, "synthetic-average-male50-20", "synthetic-average-male50-30")
+    sec = section.analyse(str(path), vehicle="average", pedestrians=["x"], speeds_kmh=[1], **KW)
+    assert sec.results.pedestrian.tolist() == ["male50", "male50"]
+    assert sec.results.status.tolist() == ["fitted", "fitted"]
+
+
+def test_claims_select_by_the_start_of_their_quantity():
+    sec = _section([20, 30, 40])
+    sec.results["critical_impulse_ratio"] = 2.0
+    sec.results["exact"] = True
+    sec.results["ground_drag"] = 0.42
+    every = section.claims(sec)
+    assert len(every) == 6 and every == section.claims(sec, ("all",))
+    assert [c.quantity for c in section.claims(sec, ("e rises", "mean"))] == [
+        "e rises with speed (each pedestrian)",
+        "mean f_p over the fits",
+    ]
+
+
+def _texts(fig):
+    return [t.get_text() for ax in fig.axes for t in ax.texts]
+
+
+def test_each_figure_has_its_size_markers_labels_and_title(saved):
+    import matplotlib.pyplot as plt
+
+    sec = _section([20, 30, 40])
+    fig5, fig6 = section.draw(sec, ["fig5", "fig6"], "unused")
+    assert tuple(fig5.get_size_inches()) == pytest.approx((9.2, 4.4))
+    assert tuple(fig6.get_size_inches()) == pytest.approx((6.4, 4.4))
+    e, mu = fig5.axes
+    assert [ln.get_marker() for ln in e.lines] == ["o"] and [
+        ln.get_marker() for ln in mu.lines
+    ] == ["s"]
+    assert [ax.get_xlabel() for ax in fig5.axes] == ["vehicle speed, km/h"] * 2
+    assert [ax.get_ylabel() for ax in fig5.axes] == [
+        "coefficient of restitution e",
+        "impulse ratio f_pc",
+    ]
+    assert e.get_legend() is None  # the legend on the last panel only
+    assert [t.get_text() for t in mu.get_legend().get_texts()] == ["male50"]
+    assert mu.get_legend().get_texts()[0].get_fontsize() == 8
+    assert (
+        fig5._suptitle.get_text()
+        == "Figure 5: impact coefficients, the runs\ndata: runs.csv (test)"
+    )
+    assert fig5._suptitle.get_fontsize() == 10
+    assert fig6.axes[0].get_ylabel() == "impact KE loss, % of vehicle's initial KE"
+    assert list(saved) == ["fig5_impact_coefficients", "fig6_percent_energy_loss"]
+    plt.close("all")
+
+
+def test_unfitted_cases_are_named_with_the_file_they_come_from(saved):
+    import matplotlib.pyplot as plt
+
+    sec = _section([20, 30, 40], ["fitted", "fitted", "missing: MADYMO values"])
+    (fig,) = section.draw(sec, ["fig6"], "unused")
+    assert _texts(fig) == ["no data for 1 of 3 cases:\nmale50 40 km/h\n(runs.csv)"]
+    paper = section.Section(sec.results, "the paper", "madymo_hamacher2012.csv", True, True, "w")
+    (fig,) = section.draw(paper, ["fig6"], "unused")
+    assert _texts(fig)[0].endswith("\n(data/madymo_hamacher2012.csv)")
+    plt.close("all")

@@ -131,8 +131,60 @@ def test_refit_rejects_an_unknown_form():
         symbolic.fit_under_eq1_form("typed", *TABLE1, **FIXED_A)
 
 
+HAND_STEPS = [
+    ("speed in m/s", "m/s"),
+    ("contact time", "s"),
+    ("braking impulse during contact (Eq 7)", "N s"),
+    ("reduced mass (Eq 6)", "kg"),
+    ("normal impulse", "N s"),
+    ("pedestrian's normal velocity (Eq 1)", "m/s"),
+    ("launch speed", "m/s"),
+    ("launch angle", "deg"),
+    ("horizontal launch velocity", "m/s"),
+    ("vertical launch velocity", "m/s"),
+    ("vehicle speed after contact", "m/s"),
+    ("vertical speed at landing", "m/s"),
+    ("flight time", "s"),
+    ("range", "m"),
+    ("time to the ground", "s"),
+    ("speed after the ground impact", "m/s"),
+    ("slide", "m"),
+    ("slide time", "s"),
+    ("throw distance", "m"),
+    ("pedestrian's time to rest", "s"),
+    ("vehicle's braking distance", "m"),
+    ("vehicle's travel", "m"),
+    ("vehicle's time to rest", "s"),
+    ("rest gap", "m"),
+    ("throw distance in closed form (unclipped)", "m"),
+    ("energy lost in the contact (Eq 5)", "J"),
+]
+
+
 def test_hand_calculation_of_appendix_b():
-    hand = symbolic.hand_calculation(SHEET_B, 50.0).set_index("step")
+    table = symbolic.hand_calculation(SHEET_B, 50.0)
+    assert list(table.columns) == [
+        "step",
+        "formula",
+        "numbers",
+        "value",
+        "unit",
+        "package",
+        "difference",
+        "error_bound",
+    ]
+    assert list(zip(table.step, table.unit, strict=True)) == HAND_STEPS
+    assert table.formula.tolist()[:4] == [
+        r"v_{c} = \frac{V_{kmh}}{3.6}",
+        r"t_{0} = \frac{x_{L}}{v_{c}}",
+        r"P_{B} = - t_{0} f_{c} g m_{c}",
+        r"\bar{m} = \frac{m_{c} m_{p}}{m_{c} + m_{p}}",
+    ]
+    assert table.value[0] == 13.89 and table.package[0] == SHEET_B["vehicle_speed"]
+    assert table.difference[0] == pytest.approx(13.89 - 50 / 3.6, abs=1e-15)
+    assert table.numbers[0] == r"\frac{50}{3.6}"
+    hand = table.set_index("step")
+    assert hand.loc["reduced mass (Eq 6)", "package"] == pytest.approx(2350 * 23 / 2373, rel=1e-12)
     assert (hand["difference"].abs() <= 1.05 * hand["error_bound"]).all()
     printed = {r["key"]: r["printed"] for r in data.sheet("appendix_b")}
     for step, key in (
@@ -212,3 +264,23 @@ def test_the_papers_printed_forms_differ_from_the_derivation_in_eq1_only():
         assert gap["Eq 1: V_pn"] > 1e-3, gap
         assert all(gap[name] < 1e-12 for name in list(forms)[1:]), gap
     assert "inside the bracket" in forms["Eq 1: V_pn"][2]
+
+
+@pytest.mark.parametrize(
+    ("name", "bad", "message"),
+    [
+        ("vehicle_speed", 0.0, "vehicle_speed=0.0 is outside the allowed range (0, inf) m/s"),
+        ("vehicle_mass", 0.0, "vehicle_mass=0.0 is outside the allowed range (0, inf) kg"),
+        ("pedestrian_mass", -1.0, "pedestrian_mass=-1.0 is outside the allowed range (0, inf) kg"),
+        ("impact_angle", 2.0, "impact_angle=2.0 is outside the allowed range [0, 1.5708) rad"),
+        ("launch_height", -1.0, "launch_height=-1.0 is outside the allowed range [0, inf) m"),
+        ("gravity", 0.0, "gravity=0.0 is outside the allowed range (0, inf) m/s²"),
+        ("contact_distance", -1.0, "contact_distance=-1.0 is outside the allowed range [0, inf) m"),
+        ("vehicle_decel", 0.0, "vehicle_decel=0.0 is outside the allowed range (0, inf) g"),
+        ("contact_decel", -1.0, "contact_decel=-1.0 is outside the allowed range [0, inf)"),
+    ],
+)
+def test_refit_refuses_each_input_outside_its_range_by_name_and_unit(name, bad, message):
+    with pytest.raises(ParameterError) as err:
+        symbolic.fit_under_eq1_form("derived", *TABLE1, **{**FIXED_A, name: bad})
+    assert str(err.value) == message
