@@ -567,3 +567,245 @@ def _fixed_pdf_date():
     if epoch is None:
         return "D:20000101000000+00'00'"
     return time.strftime("D:%Y%m%d%H%M%S+00'00'", time.gmtime(int(epoch)))
+
+
+# --- every table's header, alignment and column widths; scene rows; ridges; figure sizes -----
+
+TABLE_LAYOUT = {
+    # id: (header, right-aligned columns, column widths %)
+    "t-inputs": (
+        ["input", "symbol", "value or distribution", "unit", "source"],
+        (),
+        (27, 8, 22, 7, 36),
+    ),
+    "t-projection-rules": (["rule", "made by", "in this case"], (), (48, 30, 22)),
+    "t-percentiles": (
+        ["quantity", "impact speed, km/h", "Monte Carlo SE, km/h"],
+        (1, 2),
+        (40, 30, 30),
+    ),
+    "t-accepted-inputs": (
+        ["input", "unit", "stated", "accepted 5th pct", "accepted median", "accepted 95th pct"],
+        (3, 4, 5),
+        (28, 7, 26, 13, 13, 13),
+    ),
+    "t-bounds": (
+        ["quantity", "unit", "at the minimum", "at the maximum"],
+        (2, 3),
+        (40, 12, 24, 24),
+    ),
+    "t-bounds-status": (["status", "minimum", "maximum"], (), (30, 35, 35)),
+    "t-type1": (["relation", "speed of", "km/h", "applies to"], (2,), (22, 17, 14, 47)),
+    "t-sensitivity": (
+        [
+            "input",
+            "unit",
+            "5th pct value",
+            "95th pct value",
+            "speed at 5th, km/h",
+            "speed at 95th, km/h",
+            "swing, km/h",
+        ],
+        (2, 3, 4, 5, 6),
+        (26, 7, 12, 12, 15, 15, 13),
+    ),
+    "t-median-sample": (["input", "unit", "value"], (2,), (60, 15, 25)),
+    "t-rejected": (["reason", "samples", "share of all, %"], (1, 2), (64, 16, 20)),
+}
+
+
+def _tables(ctx):
+    """Every table of a report context, by id."""
+    out = {}
+
+    def walk(x):
+        if isinstance(x, dict):
+            if "columns" in x and "id" in x:
+                out[x["id"]] = x
+            else:
+                for v in x.values():
+                    walk(v)
+        elif isinstance(x, list):
+            for v in x:
+                walk(v)
+
+    walk(ctx)
+    return out
+
+
+def test_every_table_has_its_header_alignment_and_column_widths(suv, adult):
+    tables = _tables(casereport.report_context(suv.analysis, title="t", command="c"))
+    tables |= {
+        "t-rejected": casereport.report_context(adult.analysis, title="t", command="c")["mc"][
+            "rejected"
+        ]
+    }
+    assert set(tables) == set(TABLE_LAYOUT)
+    for tid, (header, numeric, widths) in TABLE_LAYOUT.items():
+        t = tables[tid]
+        assert t["columns"] == header, tid
+        assert t["numeric"] == [k in numeric for k in range(len(header))], tid
+        assert t["widths"] == list(widths) and sum(widths) == 100, tid
+        assert all(len(row) == len(header) for row in t["rows"]), tid
+    # what the HTML shows: the header row, right-aligned cells and widths as given
+    (t,) = suv.tree.xpath("//table[@id='t-accepted-inputs']")
+    assert [" ".join(th.text_content().split()) for th in t.xpath(".//tr[1]/th")] == TABLE_LAYOUT[
+        "t-accepted-inputs"
+    ][0]
+
+
+def test_the_tables_notes_say_how_to_read_them(suv):
+    ctx = casereport.report_context(suv.analysis, title="t", command="c")
+    tables = _tables(ctx)
+    assert tables["t-inputs"]["notes"] == [
+        "Angles are shown in degrees (the model works in radians); ranges are the "
+        "reconstructionist's statement of how closely the model's parameters match this "
+        "accident (Brach 2016)."
+    ]
+    assert tables["t-percentiles"]["notes"] == [
+        "Standard errors by the order-statistic method (half the spread between the order "
+        "statistics one binomial sd of the rank either side of the percentile)."
+    ]
+    assert tables["t-sensitivity"]["notes"] == [
+        "Each input at the 5th and 95th percentile of the accepted samples, the others at "
+        "their medians, largest swing first; n/a where that end is inadmissible."
+    ]
+    assert tables["t-type1"]["notes"][0] == (
+        "Searle with f_p 0.426 to 0.544 (the 5th and 95th percentiles of its stated "
+        "distribution, not the ends of its range) and launch height 0.959 to 0.959 m (fixed) "
+        "over 11.29 m from the launch point; the formulas are for a level road."
+    )
+    for tid in ("t-projection-rules", "t-accepted-inputs", "t-bounds", "t-median-sample"):
+        assert tables[tid]["notes"] == [], tid
+
+
+def test_measured_vehicle_travel_and_rest_gap_are_listed_below_the_inputs(suv):
+    r = suv.r
+    options = {
+        **r.options,
+        "vehicle_travel": 30.0,
+        "vehicle_travel_tolerance": 1.25,
+        "rest_gap": 2.5,
+        "rest_gap_tolerance": 0.5,
+    }
+    analysis = dict(suv.analysis, result=dataclasses.replace(r, options=options))
+    inputs = casereport.report_context(analysis, title="t", command="c")["inputs"]
+    assert inputs["rows"][-2:] == [
+        ["measured vehicle travel to rest", "", "30", "m", "user; samples kept within ± 1.25 m"],
+        [
+            "measured rest gap (vehicle minus pedestrian rest)",
+            "d",
+            "2.5",
+            "m",
+            "user; samples kept within ± 0.5 m",
+        ],
+    ]
+    assert inputs["notes"][-1] == "The scene measurements below the inputs filter the samples."
+    plain = casereport.report_context(suv.analysis, title="t", command="c")["inputs"]
+    assert len(plain["notes"]) == 1
+    assert len(inputs["rows"]) == len(plain["rows"]) + 2
+    one = dict(options, rest_gap=None)
+    analysis = dict(suv.analysis, result=dataclasses.replace(r, options=one))
+    rows = casereport.report_context(analysis, title="t", command="c")["inputs"]["rows"]
+    assert rows[-1][0] == "measured vehicle travel to rest" and len(rows) == len(plain["rows"]) + 1
+
+
+def test_inputs_a_bound_does_not_fix_are_shown_as_a_ridge_and_named_in_its_note(suv):
+    b = dataclasses.replace(
+        suv.b, not_unique=(("restitution", "impulse_ratio"), ("impulse_ratio",))
+    )
+    bounds = casereport.report_context(dict(suv.analysis, bounds=b), title="t", command="c")[
+        "bounds"
+    ]
+    assert bounds["ridge_note"] == (
+        "“not unique (ridge)”: the bound does not fix impulse ratio (effective) μ and "
+        "restitution (effective) e: optimiser runs from different starts reached the same "
+        "speed with them at different values (for example where the throw depends only on "
+        "γ − atan μ), so no single value is the input at that bound."
+    )
+    rows = {row[0]: row for row in bounds["table"]["rows"]}
+    assert rows["impulse ratio (effective) μ"][2:] == ["not unique (ridge)"] * 2
+    e = rows["restitution (effective) e"]
+    assert e[2] == "not unique (ridge)" and e[3] == casereport._shown(
+        "restitution", b.at_max["restitution"]
+    )
+    plain = casereport.report_context(suv.analysis, title="t", command="c")["bounds"]
+    assert plain["ridge_note"] == ""
+    assert plain["meaning"][0].isupper()
+
+
+def test_searle_note_names_sample_percentiles_or_the_values_used(suv):
+    r = suv.r
+    draws = np.asarray(r.draws["ground_drag"])
+
+    def note(friction):
+        formulas = {**r.formulas, "searle_friction": friction}
+        analysis = dict(suv.analysis, result=dataclasses.replace(r, formulas=formulas))
+        return casereport.report_context(analysis, title="t", command="c")["type1"]["notes"][0]
+
+    assert "(its 5th and 95th percentile over the samples, not the ends of its range)" in note(
+        list(np.percentile(draws, [5, 95]))
+    )
+    assert "f_p 0.430 to 0.540 (the values the analysis used) and" in note([0.43, 0.54])
+    assert "f_p 0.420 to 0.550 (the ends of its range)" in note([0.42, 0.55])
+
+
+def test_sensitivity_cells_are_shown_to_their_stated_precision(report):
+    rows = casereport.report_context(report.analysis, title="t", command="c")["sensitivity"]["rows"]
+    for row, s in zip(rows, report.analysis["sensitivity"].itertuples(), strict=True):
+        k = 180 / math.pi if s.input in ("impact_angle", "launch_angle", "road_grade") else 1
+        assert row[2:] == [
+            casereport.sig(s.low_value * k),
+            casereport.sig(s.high_value * k),
+            casereport.num(s.speed_kmh_at_low, 1),
+            casereport.num(s.speed_kmh_at_high, 1),
+            casereport.num(s.swing_kmh, 1),
+        ]
+        assert all(re.fullmatch(r"n/a|−?\d+\.\d", c) for c in row[4:]), row
+
+
+def _png_inches(fig_div):
+    """The embedded PNG's width and height in inches at its 150 dpi."""
+    import base64
+    import struct
+
+    src = fig_div.xpath(".//img")[0].get("src")
+    png = base64.b64decode(src.split(",", 1)[1])
+    width, height = struct.unpack(">II", png[16:24])
+    return width / 150, height / 150
+
+
+def test_figures_are_sized_for_the_page_the_tornado_by_its_number_of_inputs(report):
+    figs = {f.get("id"): f for f in report.tree.xpath("//div[@class='figure']")}
+    n = len(report.analysis["sensitivity"])
+    w, h = _png_inches(figs["fig-sensitivity"])
+    assert abs(h - (0.9 + 0.4 * n)) < 0.4 and 5.5 < w < 7.0
+    w, h = _png_inches(figs["fig-speed"])
+    assert 5.5 < w < 7.0 and 2.9 < h < 3.6
+    w, h = _png_inches(figs["fig-trajectory"])
+    assert 6.5 < w < 8.2 and 2.9 < h < 3.6
+
+
+def test_figure_captions_in_full(suv):
+    def caption(fid):
+        (div,) = suv.tree.xpath(f"//div[@id='{fid}']")
+        return " ".join(div.xpath(".//p[@class='caption']")[0].text_content().split())
+
+    ok = int(suv.r.valid.sum())
+    assert caption("fig-speed") == (
+        "Figure. Impact speed of the accepted samples, with the 5th–95th percentile band, the "
+        "median, the bounds and the Type I formulas that apply as impact speeds. The band is "
+        f"input-propagated, not a confidence interval. Drawn from all {ok} accepted samples."
+    )
+    assert caption("fig-sensitivity") == (
+        "Figure. Sensitivity: the speed with each input at its 5th and 95th percentile, the "
+        "others at their medians (the sensitivity table). Drawn from the sensitivity table (one "
+        "input at a time about the median)."
+    )
+    i = casereport.median_sample(suv.r)
+    assert caption("fig-trajectory").endswith(
+        "the pedestrian's cg path with the vehicle's rest position, and both against time. "
+        f"Drawn from sample {i}, the accepted sample nearest the median."
+    )
+    (img,) = suv.tree.xpath("//div[@id='fig-speed']//img")
+    assert img.get("alt").startswith("Impact speed of the accepted samples")

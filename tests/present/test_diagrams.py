@@ -202,3 +202,189 @@ def test_no_label_of_the_impulse_diagram_overlaps_another(inputs, where):
     p = f"{speed * inputs['pedestrian_mass']:.0f}"  # |P| = m_p |V_p|, N s
     assert any(f"P = {p} N s" in t or f"P = $P_n$ = {p} N s" in t for t in texts), texts
     assert not any("-0.0°" in t for t in texts)  # no signed zero
+
+
+def _arrows(ax):
+    """The arrows of ``ax`` (annotations without text) as (tail, tip, width, style, colour)."""
+    from matplotlib.colors import to_hex
+
+    return [
+        (
+            tuple(np.round(a.xyann, 9)),
+            tuple(np.round(a.xy, 9)),
+            a.arrow_patch.get_linewidth(),
+            a.arrow_patch.get_linestyle(),
+            to_hex(a.arrow_patch.get_edgecolor()),
+        )
+        for a in ax.texts
+        if isinstance(a, matplotlib.text.Annotation) and a.get_text() == ""
+    ]
+
+
+def test_the_impulse_table_names_each_vector_with_its_unit_and_the_axes_are_fixed():
+    run, ref = throw(**SHEET_A), throw(**SHEET_B)
+    _fig, ax = plt.subplots()
+    frame = diagrams.draw_impulses(ax, run.impact, reference=ref.impact)
+    assert list(frame.columns) == ["vector", "x", "y", "magnitude", "unit"]
+    assert frame.vector.tolist() == [
+        "n (unit)",
+        "t (unit)",
+        "P_n",
+        "P_t",
+        "P",
+        "P_B (on vehicle)",
+        "reference P",
+    ]
+    assert frame.unit.tolist() == ["-", "-", "N s", "N s", "N s", "N s", "N s"]
+    pb = frame.set_index("vector").loc["P_B (on vehicle)"]
+    assert (pb.x, pb.y, pb.magnitude) == (
+        float(run.impact.braking_impulse),
+        0.0,
+        abs(float(run.impact.braking_impulse)),
+    )
+    assert ax.get_xlim() == (-1.15, 1.6) and ax.get_ylim() == (-1.5, 1.2)
+    assert not ax.get_xticks().size and not ax.get_yticks().size
+    assert ax.get_title() == "impulses on the pedestrian (μ = 1.67); dashed: reference"
+    _fig, ax = plt.subplots()
+    diagrams.draw_impulses(ax, run.impact, title="mine")
+    assert ax.get_title() == "mine"
+
+
+def test_each_impulse_arrow_has_its_colour_width_and_style_the_reference_thin_grey_dashed():
+    run, ref = throw(**SHEET_A), throw(**SHEET_B)
+    _fig, ax = plt.subplots()
+    frame = diagrams.draw_impulses(ax, run.impact, reference=ref.impact).set_index("vector")
+    k = 1.0 / frame.loc["P", "magnitude"]  # the resultant is drawn 1 unit long
+    arrows = _arrows(ax)
+    styles = [a[2:] for a in arrows]
+    assert styles == [
+        (1.0, "-", "#1f77b4"),  # n
+        (1.0, "-", "#2ca02c"),  # t
+        (2.0, "-", "#1f77b4"),  # P_n
+        (2.0, "--", "#2ca02c"),  # P_t, from P_n's tip
+        (2.6, "-", "#d62728"),  # P
+        (1.4, "--", "#999999"),  # the reference
+    ]
+    tip = arrows[-1][1]
+    assert tip == pytest.approx(
+        (k * frame.loc["reference P", "x"], k * frame.loc["reference P", "y"]), abs=1e-9
+    )
+    assert arrows[4][1] == pytest.approx((k * frame.loc["P", "x"], k * frame.loc["P", "y"]))
+    assert all(
+        a.arrow_patch.get_arrowstyle().__class__.__name__ == "CurveFilledB"
+        for a in ax.texts
+        if isinstance(a, matplotlib.text.Annotation) and not a.get_text()
+    )
+
+
+def test_angles_under_12_degrees_are_drawn_but_named_only_in_the_caption():
+    run = throw(**ONEBOX_RUB)  # γ 0°, θ = −atan 0.05 ≈ −2.9°
+    _fig, ax = plt.subplots()
+    diagrams.draw_impulses(ax, run.impact)
+    labels = [t.get_text() for t in ax.texts]
+    assert "θ" not in labels and "γ" not in labels and "atan μ" not in labels
+    arcs = [ln for ln in ax.lines if len(ln.get_xdata()) == 40]
+    assert len(arcs) == 2  # θ and atan μ drawn; γ = 0 has no arc
+    assert labels[-1].endswith("θ = γ − atan μ = -2.9°  (the launch)")
+    _fig, ax = plt.subplots()
+    diagrams.draw_impulses(ax, throw(**SHEET_A).impact)
+    labels = [t.get_text() for t in ax.texts]
+    assert {"θ", "γ", "atan μ"} <= set(labels)
+
+
+def test_the_velocity_diagram_labels_each_speed_below_or_beside_its_arrow():
+    run = throw(**SHEET_A)
+    v = SHEET_A["vehicle_speed"]
+    _fig, ax = plt.subplots()
+    frame = diagrams.draw_velocities(ax, run.impact, v)
+    assert list(frame.columns) == ["vector", "x", "y", "magnitude"]
+    assert frame.vector.tolist() == [
+        "vehicle before",
+        "vehicle after (x)",
+        "vehicle after (point-mass y)",
+        "pedestrian after",
+    ]
+    texts = [(t.get_text(), t.get_position()) for t in ax.texts if t.get_text()]
+    vcx = float(run.impact.vehicle_vx)
+    speed = float(run.launch_speed)
+    assert [t for t, _ in texts] == [
+        f"vehicle before: {v:.2f} m/s",
+        f"vehicle after: {vcx:.2f} m/s",
+        f"pedestrian after: {speed:.2f} m/s",
+    ]
+    off = 0.07 * v
+    assert texts[0][1] == pytest.approx((v, -1.8 * off))
+    assert texts[1][1] == pytest.approx((vcx, -4.0 * off))
+    styles = [a[2:] for a in _arrows(ax)]
+    assert styles == [(1.2, ":", "#404040"), (2.0, "-", "#404040"), (2.0, "-", "#ff7f0e")]
+    tails = [a[0] for a in _arrows(ax)]
+    assert np.allclose(tails, [(0, -1.4 * off), (0, -3.6 * off), (0, 0)], rtol=0, atol=1e-9)
+    vpy = float(run.impact.pedestrian_vy)
+    assert ax.get_xlim() == pytest.approx(
+        (-0.05 * v, 1.15 * max(v, float(run.impact.pedestrian_vx), vcx))
+    )
+    assert ax.get_ylim() == pytest.approx((min(vpy, 0) - 5.6 * off, max(vpy, 0) + 0.25 * v))
+    assert (ax.get_xlabel(), ax.get_ylabel()) == ("velocity x, m/s", "velocity y, m/s")
+    assert ax.get_title() == "velocities (the vehicle's along x, drawn below)"
+
+
+def test_the_impact_diagram_stacks_both_tables_with_their_panel_and_unit():
+    run = throw(**SHEET_A)
+    fig, data_ = diagrams.impact_diagram(run.impact, SHEET_A["vehicle_speed"], title="case")
+    assert fig._suptitle.get_text() == "case"
+    assert data_.panel.tolist() == ["impulses"] * 6 + ["velocities"] * 4
+    assert data_.unit.tolist()[6:] == ["m/s"] * 4
+    assert tuple(fig.get_size_inches()) == (9.5, 4.2)
+
+
+def test_the_energy_against_mu_legend_and_markers():
+    _fig, ax = plt.subplots()
+    frame = diagrams.plot_ke_loss_vs_mu(
+        ax, 12.0, 1500.0, 70.0, np.radians(70.0), [0, 1], mark=(0.5, 0.3, "the fit"), n=11
+    )
+    assert (
+        frame.restitution.dtype == float and frame.restitution.tolist() == [0.0] * 11 + [1.0] * 11
+    )
+    legend = ax.get_legend()
+    handles = {
+        t.get_text(): h for t, h in zip(legend.get_texts(), legend.legend_handles, strict=True)
+    }
+    assert list(handles) == ["e = 0", "e = 1", "μ_c: the peak", "μ_max: zero loss", "the fit"]
+    peak, zero, fit = handles["μ_c: the peak"], handles["μ_max: zero loss"], handles["the fit"]
+    assert (peak.get_marker(), peak.get_color()) == ("o", "0.3")
+    assert (zero.get_marker(), zero.get_color(), zero.get_markerfacecolor()) == (
+        "s",
+        "0.3",
+        "white",
+    )
+    assert (fit.get_marker(), fit.get_color(), fit.get_markersize()) == ("*", "k", 11)
+    assert ax.get_title() == "energy lost in the contact against μ, γ = 70.0°"
+    assert ax.get_xlabel() == "impulse ratio μ"
+    assert frame.impulse_ratio.iloc[0] == 0.0 and len(frame) == 22
+
+
+def test_the_explorer_figure_grid_and_the_reference_vehicle_against_time():
+    from pedthrow.model.throw import vehicle_path
+
+    run, ref = throw(**SHEET_A), throw(**SHEET_B)
+    fig, _ = diagrams.explorer_figure(
+        run,
+        SHEET_A["vehicle_speed"],
+        SHEET_A["vehicle_mass"],
+        SHEET_A["pedestrian_mass"],
+        reference=ref,
+        title="explorer",
+    )
+    grid = fig.axes[0].get_subplotspec().get_gridspec()
+    assert list(grid.get_width_ratios()) == [1.0, 1.0, 1.4]
+    assert list(grid.get_height_ratios()) == [3, 3, 2.6]
+    assert tuple(fig.get_size_inches()) == (11.5, 10.0)
+    assert fig._suptitle.get_text() == "explorer" and fig._suptitle.get_fontsize() == 11
+    ax_time = fig.axes[1]
+    veh = vehicle_path(ref)
+    dotted = [ln for ln in ax_time.lines if ln.get_linestyle() == ":"]
+    assert len(dotted) == 1
+    assert np.array_equal(dotted[0].get_xdata(), veh["t"]) and np.array_equal(
+        dotted[0].get_ydata(), veh["x"]
+    )
+    assert (dotted[0].get_color(), dotted[0].get_linewidth()) == ("0.55", 1.2)

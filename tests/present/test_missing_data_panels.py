@@ -47,3 +47,71 @@ def test_a_panel_without_fitted_rows_names_each_missing_case_and_what_else_is_no
         "available to this project; Brach quotes only Table 1's case "
         "To add: fill in data/madymo_hamacher2012.csv"
     ) in text
+
+
+def _some_fitted(status):
+    return pd.DataFrame(
+        {
+            "pedestrian": ["male50", "male50", "male95", "male95"],
+            "speed_kmh": [20.0, 30.0, 20.0, 27.5],
+            "status": status,
+            "restitution": [0.3, 0.4, 0.2, 0.3],
+        }
+    )
+
+
+def test_a_panel_with_some_fitted_rows_draws_them_and_names_the_rest_in_its_corner():
+    results = _some_fitted(["fitted", "fitted", "missing: MADYMO values", "missing: MADYMO values"])
+    _fig, ax = plt.subplots()
+    n = plotting.plot_vs_speed(ax, results, "restitution", source="runs.csv", color="C5")
+    assert n == 2
+    (line,) = ax.lines
+    assert list(line.get_xdata()) == [20.0, 30.0] and list(line.get_ydata()) == [0.3, 0.4]
+    assert (line.get_color(), line.get_marker(), line.get_label()) == ("C5", "o", "male50")
+    (note,) = ax.texts
+    assert (
+        note.get_text() == "no data for 2 of 4 cases:\nmale95 20 km/h, male95 27.5 km/h\n(runs.csv)"
+    )
+    assert note.get_position() == (0.02, 0.97) and note.get_transform() == ax.transAxes
+    assert (note.get_va(), note.get_ha(), note.get_fontsize(), note.get_color()) == (
+        "top",
+        "left",
+        8,
+        "0.35",
+    )
+
+
+def test_rows_with_data_that_were_not_fitted_are_called_not_fitted():
+    results = _some_fitted(["fitted", "unfittable", "fitted", "missing: x"])
+    _fig, ax = plt.subplots()
+    assert plotting.plot_vs_speed(ax, results, "restitution", label="{pedestrian} runs") == 2
+    assert [ln.get_label() for ln in ax.lines] == ["male50 runs", "male95 runs"]
+    assert [ln.get_color() for ln in ax.lines] == ["C0", "C1"]
+    assert ax.texts[0].get_text().startswith("not fitted for 2 of 4 cases:\n")
+    assert ax.texts[0].get_text().endswith("\n(data/madymo_hamacher2012.csv)")
+
+
+def test_the_waiting_panel_is_a_framed_box_with_its_heading_and_three_paragraphs():
+    _fig, ax = plt.subplots(figsize=(6.0, 4.0))
+    plotting.waiting_panel(ax, what="the runs", why="not published", how="add them")
+    heading, body = ax.texts
+    assert heading.get_text() == "WAITING FOR DATA"
+    assert (heading.get_fontsize(), heading.get_fontweight(), heading.get_color()) == (
+        12,
+        "bold",
+        "#8a5a00",
+    )
+    assert body.get_text() == "Missing: the runs\n\nWhy: not published\n\nTo add: add them"
+    assert body.get_position() == (0.06, 0.78) and body.get_fontsize() == 9
+    (box,) = ax.patches
+    assert box.get_facecolor()[:3] == pytest.approx(matplotlib.colors.to_rgb("#fff4e0"))
+    assert box.get_edgecolor()[:3] == pytest.approx(matplotlib.colors.to_rgb("#d08c00"))
+    assert not ax.axison
+
+
+def test_the_waiting_panel_wraps_its_text_to_the_axes_width():
+    _fig, ax = plt.subplots(figsize=(3.0, 4.0))
+    plotting.waiting_panel(ax, what="x " * 60, why="y")
+    width = max(len(line) for line in ax.texts[1].get_text().splitlines())
+    chars = max(30, int(0.85 * ax.get_position().width * 3.0 * 72 / (9.0 * 0.6)))
+    assert chars - 5 < width <= chars
