@@ -8,6 +8,7 @@ matplotlib.use("agg")
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
+import pytest
 
 from pedthrow.present import plotting
 
@@ -59,3 +60,72 @@ def test_each_layer_is_drawn_from_its_data_and_labelled():
     assert ax.get_xlim() == (0, 25) and ax.get_ylim() == (0, 100)
     assert ax.get_xlabel() == "throw distance S, m" and ax.get_ylabel() == "impact speed, km/h"
     plt.close(fig)
+
+
+def test_each_layer_has_its_colour_style_and_band_shading():
+    from matplotlib.colors import to_rgba
+
+    s = np.array([5.0, 10.0])
+    model = pd.DataFrame({"p05": [20.0, 30.0], "p50": [25.0, 38.0], "p95": [30.0, 46.0]})
+    runs = pd.DataFrame({"throw_distance_m": [8.0], "speed_kmh": [30.0]})
+    evidence = {"low": s, "mean": 2 * s, "high": 3 * s, "band_label": "b", "mean_label": "m"}
+    fig, ax = plt.subplots()
+    plotting.throw_speed_panel(
+        ax,
+        s,
+        evidence,
+        [("A", model, "C0", True)],
+        [(4 * s, "--", "C2", "Searle")],
+        [(runs, "^", "runs")],
+        xlim=(0, 25),
+        ylim=(0, 100),
+        title="the panel",
+    )
+    band, model_band = ax.collections
+    assert band.get_facecolor()[0] == pytest.approx(to_rgba("0.85"))
+    assert model_band.get_facecolor()[0] == pytest.approx(to_rgba("C0", 0.18))
+    top = band.get_paths()[0].vertices
+    assert set(np.round(top[:, 1], 9)) >= {5.0, 10.0, 15.0, 30.0}  # from low to high
+    lines = {ln.get_label(): ln for ln in ax.get_lines()}
+    mean = lines["m"]
+    assert (mean.get_color(), mean.get_linestyle(), mean.get_linewidth()) == ("k", "-", 2)
+    assert np.array_equal(mean.get_xdata(), s)
+    assert (lines["A: median"].get_color(), lines["A: median"].get_linestyle()) == ("C0", "-")
+    assert (lines["Searle"].get_color(), lines["Searle"].get_linestyle()) == ("C2", "--")
+    run = lines["runs"]
+    assert (run.get_marker(), run.get_color(), run.get_linestyle()) == ("^", "C4", "None")
+    assert ax.get_title() == "the panel"
+    plt.close(fig)
+
+
+def test_the_style_and_the_figures_folder(tmp_path):
+    import matplotlib as mpl
+
+    with plotting.style():
+        assert mpl.rcParams["axes.spines.top"] is False and mpl.rcParams["font.size"] == 10
+        assert mpl.rcParams["savefig.dpi"] == 150 and mpl.rcParams["pdf.fonttype"] == 42
+        assert mpl.rcParams["legend.frameon"] is False and mpl.rcParams["axes.grid"] is True
+    assert plotting.figures_dir(tmp_path / "new") == tmp_path / "new"
+    assert (tmp_path / "new").is_dir()
+
+
+def test_a_saved_figure_is_a_png_a_pdf_and_its_data(tmp_path):
+    fig, ax = plt.subplots()
+    ax.plot([0, 1], [0, 1])
+    data = pd.DataFrame({"x": [0.0, 1.0 / 3.0], "label": ["a", "b"]})
+    png = plotting.save_figure(fig, "fig9_test", data, tmp_path)
+    assert png == tmp_path / "fig9_test.png"
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert (tmp_path / "fig9_test.pdf").read_bytes()[:5] == b"%PDF-"
+    assert (tmp_path / "fig9_test.csv").read_text() == "x,label\n0,a\n0.333333,b\n"
+    plt.close(fig)
+
+
+def test_a_percentage_is_written_to_three_significant_figures_without_an_exponent():
+    assert [plotting._percent(v) for v in (100.0, 3.8712, 0.012345, 0, 250.4)] == [
+        "100",
+        "3.87",
+        "0.0123",
+        "0",
+        "250",
+    ]
