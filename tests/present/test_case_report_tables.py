@@ -809,3 +809,80 @@ def test_figure_captions_in_full(suv):
     )
     (img,) = suv.tree.xpath("//div[@id='fig-speed']//img")
     assert img.get("alt").startswith("Impact speed of the accepted samples")
+
+
+def test_the_suv_inputs_table_in_full(suv):
+    preset, male = "preset SUV (Appendix A, Table 1)", "preset male50 (Appendix A, Table 1)"
+    assert suv.table("t-inputs") == [
+        ["input", "symbol", "value or distribution", "unit", "source"],
+        ["throw distance", "s_p", "12.4", "m", "user"],
+        ["vehicle mass", "m_c", "1700", "kg", preset],
+        ["pedestrian mass", "m_p", "75.7", "kg", male],
+        ["launch surface angle from the vertical", "γ", "76.6", "°", preset],
+        ["restitution (effective)", "e", "uniform 0.9 to 1", "", "user"],
+        ["ground drag", "f_p", "uniform 0.42 to 0.55", "", "user"],
+        ["pedestrian cg (launch) height", "h", "0.959", "m", male],
+        ["vehicle deceleration after contact", "a_2", "0.8", "g", preset],
+        ["vehicle travel during contact", "x_L", "1.11", "m", preset],
+        ["vehicle travel before braking", "s_1", "0", "m", preset],
+        ["road grade", "φ", "0", "°", "default (0, level)"],
+        ["launch angle (measured)", "θ", "uniform 16.5 to 18.5", "°", "user"],
+        [
+            "impulse ratio (effective)",
+            "μ",
+            "per sample",
+            "",
+            "from the launch angle: μ = tan(γ - θ)",
+        ],
+        ["bonnet leading-edge height", "b", "0.965", "m", preset],
+        ["gravity", "g", "9.81", "m/s²", "default (9.81 m/s²)"],
+        [
+            "vehicle deceleration during contact",
+            "a_1",
+            "= a_2",
+            "g",
+            "default (equal to the vehicle deceleration a_2)",
+        ],
+    ]
+
+
+def test_an_unneeded_deceleration_and_a_missing_bonnet_edge_are_said_to_be_so(suv):
+    r = suv.r
+    analysis = dict(
+        suv.analysis,
+        omit=("vehicle_decel",),
+        result=dataclasses.replace(r, options={**r.options, "bonnet_edge_height": None}),
+    )
+    rows = {
+        row[0]: row
+        for row in casereport.report_context(analysis, title="t", command="c")["inputs"]["rows"]
+    }
+    assert rows["vehicle deceleration after contact"] == [
+        "vehicle deceleration after contact",
+        "a_2",
+        "not given",
+        "g",
+        "not needed: x_L = 0 and no vehicle travel or rest gap",
+    ]
+    assert rows["bonnet leading-edge height"][2:4] == ["not given", "m"]
+
+
+def test_the_launch_angles_and_the_accepted_share_are_stated(suv, child):
+    for rendered in (suv, child):
+        mc = casereport.report_context(rendered.analysis, title="t", command="c")["mc"]
+        theta = rendered.r.launch_angle_percentiles_deg()
+        assert mc["launch_angle"] == (
+            f"Launch angle of the accepted samples: {casereport.num(theta[0])}° to "
+            f"{casereport.num(theta[100])}° (5th to 95th percentile {casereport.num(theta[5])}° "
+            f"to {casereport.num(theta[95])}°)."
+        )
+        ok = int(rendered.r.valid.sum())
+        assert (mc["samples"], mc["accepted"]) == (rendered.r.samples, ok)
+        assert mc["accepted_share"] == casereport.num(100 * ok / rendered.r.samples, 1)
+        assert mc["meaning"][0].startswith("Meaning: input-propagated 5th to 95th percentiles")
+    mc = casereport.report_context(child.analysis, title="t", command="c")["mc"]
+    assert mc["meaning"][1].startswith(
+        "After filtering: 1017 of 3000 samples (33.9 %) were rejected"
+    )
+    assert mc["accepted_share"] == "66.1"
+    assert casereport.report_context(suv.analysis, title="t", command="c")["mc"]["rejected"] is None
