@@ -87,6 +87,7 @@ MATCH = {"0.1": 0.001, "mean": 0.5, "99.9": 0.999}
 # 185 cases) counts as much as the two extrapolated 0.1 / 99.9 percentile curves together.
 WEIGHTS = {"0.1": 0.5, "mean": 1.0, "99.9": 0.5}
 SPEED_GRID = np.geomspace(2.0, 60.0, 90)  # m/s: each sample's throw is interpolated over it
+_CHUNK_ELEMENTS = 100_000  # samples x grid speeds computed at once by model_speed_percentiles
 SOURCE = (
     "Wood D.P., Simms C.K., Walsh D.G. (2005), Vehicle-pedestrian collisions: validated models "
     "for pedestrian impact and projection, Proc IMechE Part D 219(2):183-195, Table 1 "
@@ -234,25 +235,37 @@ def model_speed_percentiles(
     else:
         mu = d["impulse_ratio"]
     v = SPEED_GRID[:, None]
-    s_p, _, _ = _throw_distance(
-        v,
-        case["vehicle_mass"],
-        case["pedestrian_mass"],
-        c,
-        s,
-        e[None],
-        mu[None],
-        d["ground_drag"][None],
-        case["launch_height"],
-        0.0,
-        gravity,
-        0.0,
-    )
-    log_s, log_v = np.log(s_p), np.log(SPEED_GRID)
+    log_targets = np.log(s_targets)
+    log_s = np.empty((SPEED_GRID.size, samples))
+    below = np.zeros((s_targets.size, samples), dtype=np.intp)
+    # A few grid speeds at a time, so that each step's arrays stay in the processor's cache
+    # (about twice as fast as the whole grid at once); every operation is element by element,
+    # so the values are those of the whole grid at once, bit for bit.
+    rows = max(1, _CHUNK_ELEMENTS // max(samples, 1))
+    for a in range(0, SPEED_GRID.size, rows):
+        s_p, _, _ = _throw_distance(
+            v[a : a + rows],
+            case["vehicle_mass"],
+            case["pedestrian_mass"],
+            c,
+            s,
+            e[None],
+            mu[None],
+            d["ground_drag"][None],
+            case["launch_height"],
+            0.0,
+            gravity,
+            0.0,
+        )
+        chunk = log_s[a : a + rows]
+        np.log(s_p, out=chunk)
+        for i, target in enumerate(log_targets):
+            below[i] += np.count_nonzero(chunk < target, axis=0)
+    log_v = np.log(SPEED_GRID)
     out = np.empty((s_targets.size, len(quantiles)))
     cols = np.arange(samples)
-    for i, target in enumerate(np.log(s_targets)):
-        j = np.count_nonzero(log_s < target, axis=0)  # first grid speed reaching the target
+    for i, target in enumerate(log_targets):
+        j = below[i]  # first grid speed reaching the target
         inside = (j > 0) & (j < SPEED_GRID.size)
         jj = np.clip(j, 1, SPEED_GRID.size - 1)
         s0, s1 = log_s[jj - 1, cols], log_s[jj, cols]
