@@ -493,6 +493,18 @@ def _finite_or_none(value) -> float | None:
     return float(value) if np.isfinite(value) else None
 
 
+# The sensitivities come from central differences of relative step 1e-6 (_sensitivity), whose
+# round-off is about eps / 1e-6 ~ 2e-10 of the outputs: an entry smaller than _SENS_FLOOR times
+# the largest of its column (the same target, the parameters all dimensionless) is below what
+# the differences resolve, and is shown as the zero it is, not as its round-off.
+_SENS_FLOOR = 1e-9
+
+
+def _drop_round_off(out: np.ndarray) -> np.ndarray:
+    scale = np.max(np.abs(np.where(np.isfinite(out), out, 0.0)), axis=-2, keepdims=True)
+    return np.where(np.abs(out) < _SENS_FLOOR * scale, 0.0, out) + 0.0
+
+
 def _solve_sensitivity(jac, weights, free) -> np.ndarray:
     """``d params / d targets`` (3×3) from the model's Jacobian ``jac`` (targets × params).
 
@@ -521,14 +533,14 @@ def _solve_sensitivity(jac, weights, free) -> np.ndarray:
             out[fp, :] = (unit_s - jac[2, rest] @ out[rest, :]) / jac[2, fp]
         except np.linalg.LinAlgError:
             out[free, :] = np.nan
-        return out + 0.0
+        return _drop_round_off(out)
     jf = jac[:, free]
     w2 = np.diag(weights**2)
     try:
         out[free, :] = np.linalg.solve(jf.T @ w2 @ jf, jf.T @ w2)
     except np.linalg.LinAlgError:
         out[free, :] = np.nan
-    return out + 0.0
+    return _drop_round_off(out)
 
 
 def _sensitivity(x, fx, weights, free) -> np.ndarray:

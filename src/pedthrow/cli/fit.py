@@ -211,7 +211,9 @@ def run(args) -> int:
         fit.sd,
         strict=True,
     ):
-        print(f"  {name:<15}{t:9.2f} {m:9.2f} {r:+9.3f} {s:9.4g}  {unit}")
+        # rounded before its sign is printed: a residual below 0.0005 is a zero, not "-0.000"
+        # (the sign of a round-off residual depends on the processor)
+        print(f"  {name:<15}{t:9.2f} {m:9.2f} {round(r, 3) + 0.0:+9.3f} {s:9.4g}  {unit}")
     print(
         f"  residual sum of squares {fit.residual_ssq:.3g}; "
         f"{'exact match' if fit.exact else 'not an exact match'}"
