@@ -17,3 +17,183 @@ def test_a_contact_time_scan_that_does_not_advance_is_refused(scan):
     with pytest.raises(ValueError, match="stop must be greater than start"):
         params.VALUE_CHECKS["scan_contact_times_s"]("scan_contact_times_s", scan)
     params.VALUE_CHECKS["scan_contact_times_s"]("scan_contact_times_s", [0.1, 0.2, 0.01])
+
+
+def test_papermill_long_forms_and_several_options_in_a_row():
+    args = ["--parameters", "a", "1.5", "--parameters_raw", "b", "True"]
+    args += ["--parameters_yaml", "c: [1]", "-p", "d", "None", "-p", "e", "text"]
+    got = params.parse_papermill_args(args)
+    assert got == {"a": 1.5, "b": "True", "c": [1], "d": None, "e": "text"}
+
+
+def _refusal(stem, values):
+    with pytest.raises(ValueError) as exc:
+        params.check(stem, values)
+    return str(exc.value)
+
+
+@pytest.mark.parametrize(
+    ("stem", "values", "message"),
+    [
+        (
+            "01_single_suv_case",
+            {"speedkmh": 1, "x": 2},
+            "01_single_suv_case has no parameter 'speedkmh', 'x'; it takes: vehicle, "
+            "pedestrian, speed_kmh, figures_dir",
+        ),
+        (
+            "01_single_suv_case",
+            {"speed_kmh": True},
+            "speed_kmh=True has the wrong type: 01_single_suv_case expects a number (default 40.0)",
+        ),
+        (
+            "05_speed_from_throw",
+            {"samples": 1.5},
+            "samples=1.5 has the wrong type: 05_speed_from_throw expects a whole number "
+            "(default 200000)",
+        ),
+        (
+            "05_speed_from_throw",
+            {"samples": True},
+            "samples=True has the wrong type: 05_speed_from_throw expects a whole number "
+            "(default 200000)",
+        ),
+        (
+            "06_explorer",
+            {"braking_during_contact": 1},
+            "braking_during_contact=1 has the wrong type: 06_explorer expects True or False "
+            "(default True)",
+        ),
+        (
+            "06_explorer",
+            {"reference": 3},
+            "reference=3 has the wrong type: 06_explorer expects text (default 'appendix_b')",
+        ),
+        (
+            "04_onebox_toor",
+            {"speeds_kmh": [20.0, "fast"]},
+            "speeds_kmh=[20.0, 'fast'] has the wrong type: 04_onebox_toor expects a list (use "
+            "-y 'NAME: [1, 2]') (default [20.0, 25.0, 30.0, 35.0, 40.0, 45.0, 50.0])",
+        ),
+        (
+            "02_average_vehicle",
+            {"pedestrians": ["male50", 3]},
+            "pedestrians=['male50', 3] has the wrong type: 02_average_vehicle expects a list "
+            "(use -y 'NAME: [1, 2]') (default ['male50', 'male95'])",
+        ),
+        (
+            "05_speed_from_throw",
+            {"restitution": "-0.5:0.5"},
+            "restitution=-0.5 is outside the allowed range [0, 1]",
+        ),
+        (
+            "05_speed_from_throw",
+            {"restitution": "0.5:1.5"},
+            "restitution=1.5 is outside the allowed range [0, 1]",
+        ),
+        (
+            "01_single_suv_case",
+            {"vehicle": "nocar"},
+            "vehicle: unknown vehicle 'nocar'; presets with values: SUV, SUV-text, OneBox, "
+            "average (compact, sedan, van, sports-car: named in the paper, no values printed)",
+        ),
+        (
+            "02_average_vehicle",
+            {"pedestrians": []},
+            "pedestrians=[] is empty; give at least one of: male50, male50-text, child6, male95, "
+            "female5",
+        ),
+        (
+            "04_onebox_toor",
+            {"scan_contact_times_s": [-0.1, 0.2, 0.01]},
+            "scan_contact_times_s=-0.1 is outside the allowed range [0, inf) s",
+        ),
+    ],
+)
+def test_each_refusal_names_the_parameter_value_and_what_is_allowed(stem, values, message):
+    assert _refusal(stem, values) == message
+
+
+@pytest.mark.parametrize(
+    ("stem", "values"),
+    [
+        ("01_single_suv_case", {"speed_kmh": 30.5, "vehicle": "suv"}),
+        ("01_single_suv_case", {"speed_kmh": 30}),  # an int is a number
+        ("04_onebox_toor", {"speeds_kmh": [20, 30.5], "scan_contact_times_s": [0.0, 0.1, 0.01]}),
+        ("02_average_vehicle", {"pedestrians": ["MALE50", "child6"]}),
+        ("05_speed_from_throw", {"restitution": 0.5, "samples": 10, "seed": 0}),
+        ("05_speed_from_throw", {"restitution": "0:1", "ground_drag": "0.4:0.75"}),
+        ("06_explorer", {"braking_during_contact": False, "reference": "none"}),
+    ],
+)
+def test_values_of_the_right_type_and_range_pass(stem, values):
+    params.check(stem, values)
+
+
+def test_presets_are_resolved_to_their_one_spelling_and_others_left_alone():
+    assert params.canonical("vehicle", "suv") == "SUV"
+    assert params.canonical("selfcheck_vehicle", "onebox") == "OneBox"
+    assert params.canonical("pedestrians", ["MALE50", "nobody", 3]) == ["male50", "nobody", 3]
+    assert params.canonical("speed_kmh", "suv") == "suv"
+
+
+def test_case_label_says_what_was_computed():
+    assert params.case_label("suv", "male50", 40) == "SUV, male50, 40 km/h"
+    assert params.case_label(None, ["male50", "female5"], [20, 30.5, 40]) == (
+        "male50 and female5, 20, 30.5 and 40 km/h"
+    )
+    assert params.case_label([], "child6", []) == "child6"
+    assert params.case_label(speed_kmh=25.0) == "25 km/h"
+    assert params.case_label() == ""
+
+
+def test_a_changed_case_names_each_change_and_the_papers_value():
+    case = params.notebook_case(
+        "01_single_suv_case", vehicle="onebox", pedestrian="male50", speed_kmh=30
+    )
+    assert case.changed == {"vehicle": ("OneBox", "SUV"), "speed_kmh": (30, 40.0)}
+    assert case.changes == "vehicle = OneBox (the paper's SUV), speed_kmh = 30 (the paper's 40)"
+    assert case.note == (
+        "**Not the paper's case**: vehicle = OneBox (the paper's SUV), speed_kmh = 30 (the "
+        "paper's 40). The checks against the paper are shown, not asserted."
+    )
+    assert case.subject("the SUV") == "the OneBox preset, not the paper's SUV"
+    assert case.subject("the male50", "pedestrian") == "the male50"
+    assert case.tag("e at 30 km/h", "vehicle", "pedestrian") == (
+        "e at 30 km/h (OneBox, male50; the paper's: SUV, male50)"
+    )
+    assert case.tag("e", "pedestrian") == "e"
+    assert case.resolved("vehicle") == "OneBox"
+    assert case.resolved("vehicle", "speed_kmh") == ("OneBox", 30)
+    assert case.values == {"vehicle": "OneBox", "pedestrian": "male50", "speed_kmh": 30}
+    paper = params.notebook_case("01_single_suv_case", vehicle="suv")
+    assert paper.paper and paper.note == "" and paper.subject("the SUV") == "the SUV"
+
+
+def test_a_list_changed_only_in_its_values_is_not_the_papers_case():
+    case = params.notebook_case("04_onebox_toor", grille_angles_deg=[0.0, 20.0])
+    assert case.changed == {"grille_angles_deg": ([0.0, 20.0], [0.0, 10.0])}
+    assert case.changes == "grille_angles_deg = [0, 20] (the paper's [0, 10])"
+    assert params.notebook_case("04_onebox_toor", grille_angles_deg=[0, 10]).paper
+    assert not params.notebook_case("04_onebox_toor", assert_against_paper=1 == 0).paper
+
+
+def test_a_parameters_cell_is_read_with_types_defaults_and_help(tmp_path):
+    src = tmp_path / "09_x.py"
+    src.write_text(
+        '# %%\nx = 1\n\n# %% tags=["parameters"]\nspeed_kmh: float = 40.0  # speed [km/h]\n'
+        "flag = True\n# a comment line\nnames: list = ['a']  # the names # of things\n"
+        "\n# %% [markdown]\n# text\n",
+        encoding="utf-8",
+    )
+    got = params.parameters(src)
+    assert list(got) == ["speed_kmh", "flag", "names"]
+    assert [(p.type, p.default, p.help) for p in got.values()] == [
+        ("float", 40.0, "speed [km/h]"),
+        ("bool", True, ""),
+        ("list", ["a"], "the names # of things"),
+    ]
+    assert params.defaults(src) == {"speed_kmh": 40.0, "flag": True, "names": ["a"]}
+    none = tmp_path / "09_y.py"
+    none.write_text("# %%\nx = 1\n", encoding="utf-8")
+    assert params.parameters(none) == {} and params.try_it_prompts(none) == []
