@@ -289,3 +289,263 @@ def test_check_sync_exits_0_for_pairs_in_sync_and_1_naming_the_pair_out_of_sync(
         "a: cell 0 differs",
         "out of sync: run 'make all' (the .py files are the source)",
     ]
+
+
+HELP = {
+    (): """\
+usage: python -m pedthrow.notebook.build [-h] {execute,run,check-sync,status} ...
+
+Build helpers behind ``make all``, ``make run`` and ``make sync`` (not physics).
+
+positional arguments:
+  {execute,run,check-sync,status}
+    status              rewrite the README's reproduction status from figures/checks/
+
+options:
+  -h, --help            show this help message and exit
+""",
+    ("run",): """\
+usage: python -m pedthrow.notebook.build run [-h] [--kernel KERNEL] [--timeout TIMEOUT]
+                                             [--out OUT] [--name NAME] [--no-page] [--from-env]
+                                             [number] ...
+
+positional arguments:
+  number
+  params
+
+options:
+  -h, --help         show this help message and exit
+  --kernel KERNEL
+  --timeout TIMEOUT
+  --out OUT          output folder (default build/run/NAME)
+  --name NAME        NAME of build/run/NAME (default from the params)
+  --no-page          do not write the run's HTML page
+  --from-env         take NB, PARAMS, NAME from PEDTHROW_NB, PEDTHROW_PARAMS, PEDTHROW_RUN_NAME
+""",
+    ("execute",): """\
+usage: python -m pedthrow.notebook.build execute [-h] [--out OUT] [--kernel KERNEL]
+                                                 [--timeout TIMEOUT]
+                                                 stems [stems ...]
+
+positional arguments:
+  stems
+
+options:
+  -h, --help         show this help message and exit
+  --out OUT          write the .ipynb here (default: beside)
+  --kernel KERNEL
+  --timeout TIMEOUT
+""",
+}
+
+
+@pytest.mark.parametrize("words", list(HELP), ids=lambda w: " ".join(w) or "top")
+def test_build_help_texts(monkeypatch, capsys, words):
+    from pedthrow.notebook.build import main
+
+    monkeypatch.setenv("COLUMNS", "100")
+    with pytest.raises(SystemExit) as exc:
+        main([*words, "--help"])
+    assert exc.value.code == 0
+    assert capsys.readouterr().out == HELP[words]
+
+
+def _checks(folder):
+    from pedthrow.paper.checks import SHEET_CONVENTION
+
+    folder.mkdir(parents=True)
+    head = "quantity,unit,printed,reproduced,status,why,expected\n"
+    (folder / "01_a.csv").write_text(
+        head + "Table 1: e,,1.00,1.00,reproduced,,reproduced\n"
+        "Table 1: f,,1.67,1.60,differs,rounded in the paper,differs\n"
+        f"Eq 5: v,,2.0,2.1 / 2.0,{SHEET_CONVENTION},the sheet adds m_c,x\n",
+        encoding="utf-8",
+    )
+    (folder / "02_b.csv").write_text(
+        head + "f falls,,stated,,no data,no MADYMO values,no data\n"
+        "e rises,,stated,,no data,no MADYMO values,no data\n"
+        "Table 2: e,,0.5,0.5,reproduced,,reproduced\n",
+        encoding="utf-8",
+    )
+    (folder / "notes.txt").write_text("not a checks table")
+    return folder
+
+
+STATUS_SUMMARY = """\
+| notebook | checks | reproduced | reproduced under the sheet's convention (inferred) \
+| differs (explained) | no data |
+|---|---:|---:|---:|---:|---:|
+| [01_a](notebooks/01_a.ipynb) | 3 | 1 | 1 | 1 | 0 |
+| [02_b](notebooks/02_b.ipynb) | 3 | 1 | 0 | 0 | 2 |
+| all | 6 | 2 | 1 | 1 | 2 |
+
+**2 of 6 checks reproduced; 1 more reproduced under the sheet's vehicle convention, which is \
+inferred from the numbers (not printed) and not momentum-consistent; 1 differ, each with its \
+reason; 2 wait for data.**"""
+
+
+def test_status_tables_from_a_folder_of_checks(tmp_path):
+    checks = _checks(tmp_path / "checks")
+    assert status_markdown(checks, detail=False) == STATUS_SUMMARY
+    assert status_markdown(checks) == STATUS_SUMMARY + (
+        "\n\nReproduced under the sheet's convention (inferred), and why (reproduced column: "
+        "momentum-consistent model, then the sheet's convention):\n\n"
+        "| notebook | quantity | printed | reproduced | why |\n|---|---|---|---|---|\n"
+        "| 01 | Eq 5: v | 2.0 | 2.1 / 2.0 | the sheet adds m_c |\n\n"
+        "What differs, and why:\n\n"
+        "| notebook | quantity | printed | reproduced | why |\n|---|---|---|---|---|\n"
+        "| 01 | Table 1: f | 1.67 | 1.60 | rounded in the paper |\n\n"
+        "What waits for data:\n\n"
+        "- 02: e rises (no MADYMO values)\n- 02: f falls (no MADYMO values)"
+    )
+
+
+def test_build_status_rewrites_the_readme_block_once(monkeypatch, tmp_path, capsys):
+    from pedthrow.notebook import build
+
+    checks = _checks(tmp_path / "figures" / "checks")
+    readme = tmp_path / "README.md"
+    readme.write_text(f"# Title\n{STATUS_BEGIN}\nold\n{STATUS_END}\ntail\n", encoding="utf-8")
+    monkeypatch.setattr(build, "ROOT", tmp_path)
+    monkeypatch.setattr(build, "FIGURES", checks.parent)
+    assert build.main(["status"]) == 0
+    assert capsys.readouterr().out == "README status updated\n"
+    assert readme.read_text(encoding="utf-8") == (
+        f"# Title\n{STATUS_BEGIN}\n{STATUS_SUMMARY}\n{STATUS_END}\ntail\n"
+    )
+    assert build.main(["status"]) == 0
+    assert capsys.readouterr().out == "README status unchanged\n"
+
+
+def test_the_input_notebook_names_its_kernel_and_pairing_with_stable_ids():
+    from pedthrow.notebook.build import _to_ipynb
+
+    nb = _to_ipynb(NOTEBOOKS / "01_single_suv_case.py", "mykernel")
+    assert nb.metadata["kernelspec"] == {
+        "name": "mykernel",
+        "display_name": "pedthrow (Python 3.11)",
+        "language": "python",
+    }
+    assert nb.metadata["jupytext"]["formats"] == "ipynb,py:percent"
+    assert [c["id"] for c in nb.cells] == [f"cell-{i:03d}" for i in range(len(nb.cells))]
+
+
+class _TTY:
+    def __init__(self):
+        self.text = []
+
+    def write(self, s):
+        self.text.append(s)
+
+    def flush(self):
+        pass
+
+    def isatty(self):
+        return True
+
+
+def _fake_papermill(monkeypatch, calls, fail=None):
+    import papermill
+    from papermill.exceptions import PapermillExecutionError
+
+    def execute_notebook(src, dst, parameters, kernel_name, execution_timeout, progress_bar, **kw):
+        src_nb = nbformat.read(src, as_version=4)
+        calls.append(
+            dict(
+                kernel=src_nb.metadata["kernelspec"]["name"],
+                parameters=parameters,
+                kernel_name=kernel_name,
+                timeout=execution_timeout,
+                bar=progress_bar,
+            )
+        )
+        if fail:
+            raise PapermillExecutionError(3, 3, "x", "ValueError", fail, [])
+        figures = Path(parameters["figures_dir"])
+        (figures / "fig_b.png").write_bytes(b"png")
+        (figures / "fig_a.png").write_bytes(b"png")
+        (figures / "checks").mkdir()
+        (figures / "checks" / "01_single_suv_case.csv").write_text("quantity\n")
+        src_nb.cells[0].outputs = [
+            nbformat.v4.new_output("display_data", data={"text/markdown": "Fitted: **e = 0.9**."})
+        ]
+        src_nb.cells[0].cell_type = "code"
+        nbformat.write(src_nb, dst)
+
+    monkeypatch.setattr(papermill, "execute_notebook", execute_notebook)
+
+
+def test_a_run_executes_its_input_and_prints_its_summary(monkeypatch, tmp_path):
+    import io
+
+    from pedthrow.notebook.build import _RUN_MARK as RUN_MARK
+    from pedthrow.notebook.build import run
+
+    calls = []
+    _fake_papermill(monkeypatch, calls)
+    out, err = io.StringIO(), io.StringIO()
+    folder = tmp_path / "r"
+    args = ["-p", "speed_kmh", "30"]
+    assert run("01", "kern", 77, args, folder, page=False, out=out, err=err) == 0
+    assert calls == [
+        dict(
+            kernel="kern",
+            parameters={"figures_dir": str(folder / "figures"), "speed_kmh": 30},
+            kernel_name="kern",
+            timeout=77,
+            bar=False,
+        )
+    ]
+    assert err.getvalue() == ""
+    assert out.getvalue().splitlines() == [
+        f"running 01_single_suv_case into {folder}/",
+        "01_single_suv_case: speed_kmh = 30 (the paper's 40)",
+        "results:",
+        "  Fitted: e = 0.9.",
+        "figures:",
+        f"  {folder / 'figures' / 'fig_a.png'}",
+        f"  {folder / 'figures' / 'fig_b.png'}",
+        f"checks: {folder / 'figures' / 'checks' / '01_single_suv_case.csv'}",
+        f"notebook: {folder / '01_single_suv_case.ipynb'}",
+    ]
+    assert sorted(p.name for p in folder.iterdir()) == [
+        RUN_MARK,
+        "01_single_suv_case.ipynb",
+        "figures",
+        "kernel.log",
+    ]
+
+
+def test_a_run_on_a_terminal_shows_a_progress_bar_and_a_stop_exits_1(monkeypatch, tmp_path):
+    import io
+
+    from pedthrow.notebook.build import run
+
+    calls = []
+    _fake_papermill(monkeypatch, calls, fail="speed too high")
+    out, err = io.StringIO(), _TTY()
+    assert run("01", "pedthrow", 600, [], tmp_path / "r", page=False, out=out, err=err) == 1
+    assert calls[0]["bar"] == {"file": err, "desc": "01", "unit": "cell"}
+    assert "".join(err.text) == "01_single_suv_case stopped: ValueError: speed too high\n"
+    assert not (tmp_path / "r" / "01_single_suv_case.input.ipynb").exists()
+
+
+def test_a_run_of_the_papers_case_without_figures_says_so(monkeypatch, tmp_path):
+    import io
+
+    import papermill
+
+    from pedthrow.notebook.build import run
+
+    def execute_notebook(src, dst, **kw):
+        nbformat.write(nbformat.read(src, as_version=4), dst)
+
+    monkeypatch.setattr(papermill, "execute_notebook", execute_notebook)
+    out = io.StringIO()
+    folder = tmp_path / "r"
+    assert run("01", "pedthrow", 600, [], folder, page=False, out=out, err=io.StringIO()) == 0
+    assert out.getvalue().splitlines()[1:] == [
+        "01_single_suv_case: the paper's case (no parameter changed)",
+        "figures: none",
+        f"notebook: {folder / '01_single_suv_case.ipynb'}",
+    ]
