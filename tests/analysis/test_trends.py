@@ -88,3 +88,41 @@ def test_a_contact_time_sets_the_contact_distance_v_times_t():
     by_distance = restitution_for(s, v, "contact_distance", v * t0, **kw)
     assert np.isfinite(by_time) and by_time == by_distance
     assert by_time != restitution_for(s, v, "contact_distance", t0, **kw)
+
+
+def _onebox_at(v):
+    kw = dict(ONEBOX, impact_angle=np.radians(10.0))
+    kw.pop("ground_drag")
+    return float(toor_araszewski_distance(v)), kw
+
+
+def test_the_matched_restitution_extrapolates_below_zero_to_minus_half_then_is_nan():
+    """restitution_for's solver searches e in [-0.5, 1] by default: a low drag needs e < 0."""
+    v = 30 / 3.6
+    s, kw = _onebox_at(v)
+    assert restitution_for(s, v, "ground_drag", 0.2, **kw) == pytest.approx(-0.32195, abs=1e-4)
+    assert np.isnan(restitution_for(s, v, "ground_drag", 0.05, **kw))
+    assert np.isnan(restitution_for(s, v, "ground_drag", 0.2, lower=0.0, **kw))
+    base = restitution_for(s, v, ground_drag=0.6, **kw)
+    assert base == pytest.approx(0.08115, abs=1e-4)
+
+
+def test_a_bracket_with_no_match_at_one_end_is_nan():
+    v = 30 / 3.6
+    s, kw = _onebox_at(v)
+    assert np.isnan(parameter_for_restitution("ground_drag", 0.2, s, v, (0.05, 2.0), **kw))
+    assert np.isnan(parameter_for_restitution("ground_drag", 0.2, s, v, (2.0, 0.05), **kw))
+    got = parameter_for_restitution("ground_drag", 0.2, s, v, (0.6, 2.0), **kw)
+    assert restitution_for(s, v, "ground_drag", got, **kw) == pytest.approx(0.2, abs=1e-9)
+
+
+def test_exponent_step_default_and_its_range():
+    v = np.array([10.0])
+    kw = dict(ONEBOX, restitution=0.1, impact_angle=0.0)
+    assert local_speed_exponent(v, **kw) == pytest.approx(
+        local_speed_exponent(v, step=1e-3, **kw), abs=1e-6
+    )
+    with pytest.raises(ValueError, match="step"):
+        local_speed_exponent(v, step=0.2, **kw)
+    with pytest.raises(ValueError, match="vehicle_speed"):
+        local_speed_exponent(np.array([0.0]), **kw)
