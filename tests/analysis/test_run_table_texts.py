@@ -137,4 +137,4 @@ def test_a_table_is_written_as_csv_in_chunks_without_signed_zeros():
     runs.write_table_csv(df, buf, digits=3, chunk=2)
     assert buf.getvalue() == "x,n,t\n1.23,1,a\n0,2,\n,3,'-1\n,4,\"b,c\"\n2e-07,5,'@x\n"
     assert runs.table_csv(df) == ("x,n,t\n1.23456789,1,a\n0,2,\n,3,'-1\n,4,\"b,c\"\n2e-07,5,'@x\n")
-    assert runs.table_csv(pd.DataFrame({"=a": [np.nan]})) == "'=a\n\"\"\n"
+    assert runs.table_csv(pd.DataFrame({"=a": [np.nan]})) == '\'=a\n""\n'
