@@ -1,0 +1,135 @@
+"""What the restitution solver, the series, the round trip and a fit's row return: every
+field and column, pinned to the precision a reader sees (not to the last bit)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from pedthrow.analysis.fit import (
+    FitResult,
+    fit_throw,
+    restitution_series,
+    round_trip,
+    solve_restitution,
+)
+from pedthrow.model.throw import throw
+
+FIXED = dict(
+    vehicle_mass=1500.0,
+    pedestrian_mass=75.0,
+    impact_angle=0.2,
+    launch_height=0.9,
+    vehicle_decel=0.8,
+)
+CASE = dict(FIXED, impulse_ratio=0.1, ground_drag=0.6)
+
+
+def test_a_reachable_target_gives_e_and_the_run_that_throws_it():
+    s = solve_restitution(15.0, vehicle_speed=12.0, **CASE)
+    assert s.restitution == pytest.approx(0.098551, abs=1e-6)
+    assert (s.target, s.physical, s.reachable) == (15.0, True, True)
+    assert s.lowest_distance == pytest.approx(12.52196, abs=1e-5)
+    assert s.highest_distance == pytest.approx(48.46783, abs=1e-5)
+    assert float(s.result.throw_distance) == pytest.approx(15.0, abs=1e-9)
+
+
+def test_an_unreachable_target_is_nan_with_the_reachable_span():
+    s = solve_restitution(100.0, vehicle_speed=12.0, **CASE)
+    assert math.isnan(s.restitution) and not s.physical and not s.reachable
+    assert s.lowest_distance == pytest.approx(12.52196, abs=1e-5)
+    assert s.highest_distance == pytest.approx(48.46783, abs=1e-5)
+    assert s.result is None
+
+
+def test_below_zero_the_solution_is_an_extrapolation_not_physical():
+    s = solve_restitution(6.0, vehicle_speed=12.0, lower=-0.5, **CASE)
+    assert s.restitution == pytest.approx(-0.324955, abs=1e-6)
+    assert not s.physical and s.reachable and s.result is not None
+    assert s.lowest_distance == pytest.approx(3.53549, abs=1e-5)
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        ({"impulse_ratio": -0.1}, "impulse_ratio=-0.1 is outside the allowed range [0, inf)"),
+        ({"ground_drag": 0.0}, "ground_drag=0.0 is outside the allowed range (0, inf)"),
+    ],
+)
+def test_solver_refuses_a_bad_input_naming_it(change, message):
+    with pytest.raises(ValueError) as exc:
+        solve_restitution(15.0, vehicle_speed=12.0, **{**CASE, **change})
+    assert str(exc.value) == message
+
+
+def test_restitution_series_columns_and_values():
+    df = restitution_series([10.0, 12.0], [10.0, 100.0], **CASE)
+    assert list(df.columns) == [
+        "speed_kmh",
+        "target_distance",
+        "restitution",
+        "physical",
+        "contact_distance",
+        "ke_loss_percent",
+        "throw_distance",
+        "launch_angle_deg",
+    ]
+    assert df.speed_kmh.tolist() == pytest.approx([36.0, 43.2])
+    assert df.target_distance.tolist() == [10.0, 100.0]
+    assert df.restitution[0] == pytest.approx(0.066259, abs=1e-6) and np.isnan(df.restitution[1])
+    assert df.physical.tolist() == [True, False] and df.contact_distance.tolist() == [0.0, 0.0]
+    assert df.ke_loss_percent[0] == pytest.approx(4.6996, abs=1e-4)
+    assert df.throw_distance[0] == pytest.approx(10.0, abs=1e-9)
+    assert df.launch_angle_deg[0] == pytest.approx(5.7486, abs=1e-4)
+    assert df.iloc[1, 5:].isna().all()
+    timed = restitution_series([10.0], [10.0], contact_time=0.05, **CASE)
+    assert timed.contact_distance.tolist() == pytest.approx([0.5])
+
+
+def test_round_trip_recovers_the_parameters_in_its_columns():
+    rt = round_trip([10.0], restitution=0.3, impulse_ratio=0.2, ground_drag=0.6, **FIXED)
+    assert list(rt.columns) == [
+        "speed_kmh",
+        "launch_speed",
+        "launch_angle_deg",
+        "throw_distance",
+        "restitution_fitted",
+        "impulse_ratio_fitted",
+        "ground_drag_fitted",
+        "max_abs_error",
+        "residual_ssq",
+    ]
+    row = rt.iloc[0]
+    assert row.speed_kmh == pytest.approx(36.0)
+    assert row.launch_speed == pytest.approx(12.37446, abs=1e-5)
+    assert row.launch_angle_deg == pytest.approx(0.14922, abs=1e-5)
+    assert row.throw_distance == pytest.approx(13.58835, abs=1e-5)
+    assert (row.restitution_fitted, row.impulse_ratio_fitted, row.ground_drag_fitted) == (
+        pytest.approx(0.3, abs=1e-9),
+        pytest.approx(0.2, abs=1e-9),
+        pytest.approx(0.6, abs=1e-9),
+    )
+    assert row.max_abs_error < 1e-9 and row.residual_ssq < 1e-12
+
+
+def test_a_fits_row_has_every_column_and_says_exact():
+    r = throw(12.0, 1500.0, 75.0, 0.2, 0.3, 0.2, 0.6, 0.9, 0.8)
+    fit = fit_throw(
+        float(r.launch_speed),
+        float(r.launch_angle_deg),
+        float(r.throw_distance),
+        vehicle_speed=12.0,
+        **FIXED,
+    )
+    row = fit.row()
+    assert list(row) == list(FitResult.ROW_COLUMNS)
+    assert row["exact"] is True and row["active_bounds"] == ""
+    assert row["ground_drag_determined"] is True and row["below_critical"] is False
+    assert row["restitution"] == pytest.approx(0.3, abs=1e-9)
+    assert row["impulse_ratio"] == pytest.approx(0.2, abs=1e-9)
+    assert row["ground_drag"] == pytest.approx(0.6, abs=1e-9)
+    assert row["critical_impulse_ratio"] == pytest.approx(0.155931, abs=1e-6)
+    assert row["ke_loss"] == pytest.approx(4682.06, abs=0.01)
+    assert row["ke_loss_percent"] == pytest.approx(4.3352, abs=1e-4)
+    assert row["residual_ssq"] < 1e-12
+    assert (row["launch_height"], row["contact_distance"]) == (0.9, 0.0)
