@@ -197,3 +197,131 @@ def test_a_parameters_cell_is_read_with_types_defaults_and_help(tmp_path):
     none = tmp_path / "09_y.py"
     none.write_text("# %%\nx = 1\n", encoding="utf-8")
     assert params.parameters(none) == {} and params.try_it_prompts(none) == []
+
+
+@pytest.mark.parametrize(
+    ("name", "value", "message"),
+    [
+        ("speed_kmh", 0.0, "speed_kmh=0.0 is outside the allowed range (0, 300] km/h"),
+        ("speeds_kmh", [300.5], "speeds_kmh=300.5 is outside the allowed range (0, 300] km/h"),
+        ("speeds_kmh", [], "speeds_kmh=[] is empty; give at least one value"),
+        (
+            "grille_angles_deg",
+            [90.0],
+            "grille_angles_deg=90.0 is outside the allowed range [0, 90) deg",
+        ),
+        (
+            "bonnet_angle_deg",
+            -1.0,
+            "bonnet_angle_deg=-1.0 is outside the allowed range [0, 90) deg",
+        ),
+        ("road_grade_deg", 30.5, "road_grade_deg=30.5 is outside the allowed range [-30, 30] deg"),
+        (
+            "assumed_vehicle_decel_g",
+            0.0,
+            "assumed_vehicle_decel_g=0.0 is outside the allowed range (0, inf) g",
+        ),
+        (
+            "assumed_contact_distance_m",
+            -0.1,
+            "assumed_contact_distance_m=-0.1 is outside the allowed range [0, inf) m",
+        ),
+        (
+            "selfcheck_restitution",
+            1.1,
+            "selfcheck_restitution=1.1 is outside the allowed range [0, 1]",
+        ),
+        (
+            "selfcheck_impulse_ratio",
+            -0.1,
+            "selfcheck_impulse_ratio=-0.1 is outside the allowed range [0, inf)",
+        ),
+        (
+            "selfcheck_ground_drag",
+            0.0,
+            "selfcheck_ground_drag=0.0 is outside the allowed range (0, inf)",
+        ),
+        (
+            "reconstruction_contact_time_s",
+            -1.0,
+            "reconstruction_contact_time_s=-1.0 is outside the allowed range [0, inf) s",
+        ),
+        ("tolerance", 1.0, "tolerance=1.0 is outside the allowed range (0, 1)"),
+        (
+            "scan_contact_times_s",
+            [0.1, 0.2],
+            "scan_contact_times_s=[0.1, 0.2] needs three numbers: start, stop, step",
+        ),
+        (
+            "scan_contact_times_s",
+            [0.0, 100.0, 0.0001],
+            "scan_contact_times_s=[0.0, 100.0, 0.0001]: more than 100000 steps; use a larger step",
+        ),
+        (
+            "scan_contact_times_s",
+            [0.0, 0.1, 0.0],
+            "scan_contact_times_s=0.0 is outside the allowed range (0, inf) s",
+        ),
+        (
+            "pedestrians",
+            ["male50", "x"],
+            "pedestrians: unknown pedestrian 'x'; presets with values: male50, male50-text, "
+            "child6 (male95, female5: named in the paper, no values printed)",
+        ),
+    ],
+)
+def test_each_value_check_refuses_with_its_range_and_unit(name, value, message):
+    with pytest.raises(ValueError) as exc:
+        params.VALUE_CHECKS[name](name, value)
+    assert str(exc.value) == message
+
+
+@pytest.mark.parametrize(
+    ("name", "value", "message"),
+    [
+        ("restitution", "normal:1.5:0.1", "restitution=1.5 is outside the allowed range [0, 1]"),
+        ("restitution", "tri:0:0.5:1.2", "restitution=1.2 is outside the allowed range [0, 1]"),
+        ("restitution", "tri:-0.1:0.5:0.9", "restitution=-0.1 is outside the allowed range [0, 1]"),
+        (
+            "restitution",
+            "abc",
+            "restitution='abc': 'abc': could not convert string to float: 'abc'; use V, LOW:HIGH, "
+            "tri:LOW:MODE:HIGH or normal:MEAN:SD",
+        ),
+        ("launch_height_m", "-1", "launch_height_m=-1.0 is outside the allowed range [0, inf) m"),
+        (
+            "grille_angle_deg",
+            "0:90",
+            "grille_angle_deg=90.0 is outside the allowed range [0, 90) deg",
+        ),
+        ("throw_distance_m", "0", "throw_distance_m=0.0 is outside the allowed range (0, inf) m"),
+    ],
+)
+def test_a_distribution_parameter_is_checked_at_its_ends(name, value, message):
+    """05's inputs are distributions: a normal's mean, else both ends, must lie in range."""
+    assert _refusal("05_speed_from_throw", {name: value}) == message
+    params.check("05_speed_from_throw", {"restitution": "normal:0.5:3"})  # the sd is not a bound
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["-y", "a: [1"], "-y 'a: [1' is not valid YAML (while parsing a flow sequence)"),
+        (["-y", "[1, 2]"], "-y '[1, 2]' must be a YAML mapping, e.g. 'speed_kmh: 30'"),
+        (["-y"], "-y needs a value"),
+        (["-r", "x"], "-r needs a NAME and a VALUE"),
+        (["x"], "unexpected 'x': give parameters as -p NAME VALUE or -y 'NAME: [1, 2]'"),
+    ],
+)
+def test_papermill_args_refused_in_one_line(args, message):
+    with pytest.raises(ValueError) as exc:
+        params.parse_papermill_args(args)
+    assert str(exc.value) == message
+
+
+def test_papermill_numbers_and_a_parameters_file(tmp_path):
+    f = tmp_path / "p.yaml"
+    f.write_text("speeds_kmh: [20, 30]\nvehicle: SUV\n", encoding="utf-8")
+    got = params.parse_papermill_args(["-p", "x", "30.0", "-p", "y", "1e3", "-f", str(f)])
+    assert got == {"x": 30.0, "y": 1000.0, "speeds_kmh": [20, 30], "vehicle": "SUV"}
+    assert isinstance(got["x"], float)
