@@ -466,10 +466,8 @@ def _fake_papermill(monkeypatch, calls, fail=None):
         (figures / "fig_a.png").write_bytes(b"png")
         (figures / "checks").mkdir()
         (figures / "checks" / "01_single_suv_case.csv").write_text("quantity\n")
-        src_nb.cells[0].outputs = [
-            nbformat.v4.new_output("display_data", data={"text/markdown": "Fitted: **e = 0.9**."})
-        ]
-        src_nb.cells[0].cell_type = "code"
+        out = nbformat.v4.new_output("display_data", data={"text/markdown": "Fitted: **e = 0.9**."})
+        src_nb.cells.append(nbformat.v4.new_code_cell("print()", outputs=[out]))
         nbformat.write(src_nb, dst)
 
     monkeypatch.setattr(papermill, "execute_notebook", execute_notebook)
@@ -549,3 +547,132 @@ def test_a_run_of_the_papers_case_without_figures_says_so(monkeypatch, tmp_path)
         "figures: none",
         f"notebook: {folder / '01_single_suv_case.ipynb'}",
     ]
+
+
+def test_run_folder_names_in_full():
+    from pedthrow.notebook.build import run_name
+
+    assert run_name("01_single_suv_case", {}) == "01"
+    assert run_name("02_average_vehicle", {"vehicle": "../../etc", "speeds_kmh": [20.0, 40.0]}) == (
+        "02_vehicle=.._.._etc_speeds_kmh=_20,_40"
+    )
+    assert run_name("05_x", {"restitution": "0:0.3", "flag": True}) == (
+        "05_restitution=0_0.3_flag=True"
+    )
+    long = run_name("02_average_vehicle", {"pedestrians": ["male50"] * 40})
+    assert long == "02_pedestrians=_male50,_male50,_male50,_male50,_mal-f520bf30"
+
+
+def test_a_notebook_is_found_by_number_or_name_and_refused_listing_them():
+    from pedthrow.notebook.build import resolve_notebook
+
+    assert resolve_notebook("notebooks/05_speed_from_throw.ipynb").name == "05_speed_from_throw.py"
+    assert resolve_notebook(" 8 ").name == "08_real_world.py"
+    assert resolve_notebook("0").name == "00_impact_mechanics.py"
+    with pytest.raises(ValueError) as exc:
+        resolve_notebook("99")
+    assert str(exc.value) == (
+        "no notebook '99'; give NB as a number or a name: "
+        + ", ".join(p.stem for p in sorted(NOTEBOOKS.glob("[0-9][0-9]_*.py")))
+    )
+
+
+def test_a_run_refuses_a_file_or_a_link_as_its_folder(tmp_path, capsys):
+    from pedthrow.notebook.build import run
+
+    a_file = tmp_path / "f"
+    a_file.write_text("x")
+    link = tmp_path / "l"
+    link.symlink_to(tmp_path)
+    for target in (a_file, link):
+        assert run("01", "pedthrow", 60, [], target, page=False) == 2
+        assert capsys.readouterr().err == (
+            f"error: {target} exists and is not a folder a run wrote; choose another\n"
+        )
+
+
+def test_a_run_without_a_folder_goes_to_build_run_name(monkeypatch, tmp_path):
+    import io
+
+    from pedthrow.notebook import build
+
+    calls = []
+    _fake_papermill(monkeypatch, calls)
+    monkeypatch.setattr(build, "BUILD", tmp_path / "build")
+    out = io.StringIO()
+    assert build.run("1", "k", 5, ["-p", "speed_kmh", "30"], out=out, err=io.StringIO()) == 0
+    folder = tmp_path / "build" / "run" / "01_speed_kmh=30"
+    assert out.getvalue().splitlines()[0] == f"running 01_single_suv_case into {folder}/"
+    assert (folder / "01_single_suv_case.ipynb").is_file()
+    out = io.StringIO()
+    assert build.run("1", "k", 5, [], name="mine", out=out, err=io.StringIO()) == 0
+    assert (tmp_path / "build" / "run" / "mine" / "01_single_suv_case.ipynb").is_file()
+
+
+def test_build_run_passes_its_options_on(monkeypatch, capsys):
+    from pedthrow.notebook import build
+
+    calls = []
+    monkeypatch.setattr(build, "run", lambda *a, **kw: calls.append((a, kw)) or 0)
+    assert build.main(["run", "01", "--", "-p", "speed_kmh", "30"]) == 0
+    assert build.main(["run", "--kernel", "k", "--timeout", "9", "--out", "o", "2"]) == 0
+    assert build.main(["run", "--name", "n", "--no-page", "3", "-p", "x", "1"]) == 0
+    assert calls == [
+        (("01", "pedthrow", 600, ["-p", "speed_kmh", "30"], None), {"name": None, "page": True}),
+        (("2", "k", 9, [], Path("o")), {"name": None, "page": True}),
+        (("3", "pedthrow", 600, ["-p", "x", "1"], None), {"name": "n", "page": False}),
+    ]
+    assert build.main(["run"]) == 2
+    assert capsys.readouterr().err == (
+        "error: name the notebook: make run NB=01 PARAMS='-p speed_kmh 30'\n"
+    )
+
+
+def test_build_run_from_the_environment_passes_nb_params_and_name(monkeypatch):
+    from pedthrow.notebook import build
+
+    calls = []
+    monkeypatch.setattr(build, "run", lambda *a, **kw: calls.append((a, kw)) or 0)
+    _run_env(monkeypatch, "04", "-p ground_drag 0.5")
+    monkeypatch.setenv("PEDTHROW_RUN_NAME", "fp")
+    assert build.main(["run", "--from-env"]) == 0
+    assert calls == [
+        (("04", "pedthrow", 600, ["-p", "ground_drag", "0.5"], None), {"name": "fp", "page": True})
+    ]
+
+
+def test_build_execute_writes_the_cleaned_notebook_and_says_so(monkeypatch, tmp_path, capsys):
+    import papermill
+
+    from pedthrow.notebook import build
+
+    seen = []
+
+    def execute_notebook(src, dst, **kw):
+        nb = nbformat.read(src, as_version=4)
+        seen.append({k: v for k, v in kw.items() if k not in ("config", "kernel_manager_class")})
+        nb.metadata["papermill"] = {"duration": 1.0}
+        nb.cells[0].metadata["execution"] = {"t": 1}
+        nbformat.write(nb, dst)
+
+    monkeypatch.setattr(papermill, "execute_notebook", execute_notebook)
+    stem = NOTEBOOKS / "01_single_suv_case"
+    assert build.main(["execute", str(stem) + ".py", "--out", str(tmp_path), "--timeout", "7"]) == 0
+    assert seen == [
+        dict(
+            kernel_name="pedthrow",
+            execution_timeout=7,
+            progress_bar=False,
+            request_save_on_cell_execute=False,
+        )
+    ]
+    written = nbformat.read(tmp_path / "01_single_suv_case.ipynb", as_version=4)
+    assert "papermill" not in written.metadata and "execution" not in written.cells[0].metadata
+    assert written.metadata["kernelspec"]["name"] == "pedthrow"
+    out = capsys.readouterr().out.splitlines()
+    n_code = sum(c.cell_type == "code" for c in written.cells)
+    assert out[0] == (
+        f"executing notebooks/01_single_suv_case.py ({n_code} code cells, kernel pedthrow)"
+    )
+    assert out[1].startswith(f"executed {tmp_path / '01_single_suv_case.ipynb'} in ")
+    assert out[1].endswith(" s") and len(out) == 2
