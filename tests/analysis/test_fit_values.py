@@ -133,3 +133,26 @@ def test_a_fits_row_has_every_column_and_says_exact():
     assert row["ke_loss_percent"] == pytest.approx(4.3352, abs=1e-4)
     assert row["residual_ssq"] < 1e-12
     assert (row["launch_height"], row["contact_distance"]) == (0.9, 0.0)
+
+
+def test_a_fit_table_names_what_each_unfittable_row_lacks(tmp_path):
+    from pedthrow.analysis import runs
+    from pedthrow.analysis.fit import TABLE_COLUMNS, fit_table
+
+    path = tmp_path / "t.csv"
+    path.write_text(
+        "run_id,source_tool,vehicle,pedestrian,speed_kmh,launch_speed_m_per_s,launch_angle_deg,"
+        "throw_distance_m\nr2,MADYMO,SUV,male50,30,,45,10\nr3,MADYMO,compact,male50,30,8,45,10\n",
+        encoding="utf-8",
+    )
+    t = fit_table(runs.read_runs(path, allow_missing=True))
+    assert list(t.columns) == list(TABLE_COLUMNS)
+    assert t.status.tolist() == [
+        "missing: MADYMO launch_speed_m_per_s",
+        "missing: vehicle 'compact' vehicle_mass_kg, vehicle 'compact' bonnet_angle_deg",
+    ]
+    assert t.projection.tolist() == ["wrap", "unknown"]
+    assert t.assumed.tolist() == ["", "vehicle_decel_g=0.8; contact_distance_m=0"]
+    assert t.exact.tolist() == [False, False] and t["flags"].tolist() == ["", ""]
+    assert t.speed_kmh.tolist() == [30.0, 30.0]
+    assert t[["restitution", "impulse_ratio", "ground_drag"]].isna().all().all()
