@@ -229,3 +229,38 @@ def test_sliding_rule_choice_overrides_the_projection():
     assert sliding_rule_applies(wrap) is False
     assert sliding_rule_applies(forward) is True and sliding_rule_applies(unknown) is True
     assert sliding_rule_applies(None) is True
+
+
+def test_the_rules_every_command_states_in_full():
+    from pedthrow.analysis.plausibility import NOT_COVERED
+
+    assert RULES == (
+        (
+            "height rule: cg height h <= bonnet leading-edge height b can be a forward "
+            "projection (launch horizontal); h > b is a wrap",
+            "Brach (2016), text after Figure 2",
+        ),
+        (
+            "surface rule: a launch surface at γ >= 45° from the vertical is a bonnet; a "
+            "pedestrian launched off it is wrapped, whatever h and b say; h <= b with γ >= 45° "
+            "is flagged as inconsistent and treated as a wrap",
+            "pedthrow (this project's rule, not the paper's)",
+        ),
+        (
+            "admissibility μ <= μ_c (tangential sliding does not reverse during contact): "
+            "applied by default to a forward projection (and an unknown one), where μ is a "
+            "friction; not applied by default to a wrap, where μ is an effective value "
+            "(--require-no-sliding-reversal applies it, --allow-sliding-reversal lifts it)",
+            "pedthrow (this project's rule); the paper's fits lie in μ <= μ_c (Brach 2016, "
+            "Table 1 and text)",
+        ),
+    )
+    assert NOT_COVERED == (
+        "The model covers wrap and forward projection only (Brach 2016, Introduction); it does "
+        "not cover fender vault, roof vault, somersault or carry."
+    )
+
+
+def test_the_surface_rule_starts_at_45_degrees():
+    assert classify_projection(0.6, 0.8, math.radians(45.0)).kind == "wrap"
+    assert classify_projection(0.6, 0.8, math.radians(44.9)).kind == "forward"
