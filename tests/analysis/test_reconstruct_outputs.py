@@ -47,3 +47,85 @@ def test_launch_angle_percentiles_in_degrees():
     )
     assert r.launch_angle_percentiles_deg((50,)) == {50: got[50]}
     assert r.launch_angle_percentiles_deg() == got  # cached, the same values
+
+
+def test_the_json_summary_of_a_fixed_case_in_full():
+    from pedthrow.analysis.plausibility import NOT_COVERED, classify_projection
+    from pedthrow.analysis.reconstruct import INTERVAL_MEANING, PERCENTILE_METHOD
+
+    d = reconstruct(20.0, **FIXED, samples=3).as_dict()
+    v = pytest.approx(43.6233, abs=1e-3)
+    formulas = d.pop("formulas")
+    assert d == {
+        "speed_kmh_p05": v,
+        "speed_kmh_p50": v,
+        "speed_kmh_p95": v,
+        "speed_kmh_p05_se": 0.0,
+        "speed_kmh_p50_se": 0.0,
+        "speed_kmh_p95_se": 0.0,
+        "interval_meaning": INTERVAL_MEANING,
+        "interval_conditioning": "3 of 3 samples accepted (100.0 %): no sample rejected, the "
+        "inputs are distributed as stated",
+        "samples_accepted": 3,
+        "percentile_method": PERCENTILE_METHOD,
+        "percentile_se_method": "order statistics: half the spread between the order "
+        "statistics one binomial sd of the rank either side of the percentile",
+        "percentiles_at_search_limit": [],
+        "search_limit_kmh": 1000.0,
+        "samples_above_search_limit": 0,
+        "samples": 3,
+        "samples_without_solution": 0,
+        "reasons_without_solution": {},
+        "sliding_rule_applied": True,
+        "sliding_rule_not_applied": None,
+        "seed": 0,
+        "inputs": {
+            "contact_distance": "0 m",
+            "ground_drag": "0.5",
+            "impact_angle": "0 rad",
+            "impulse_ratio": "0",
+            "launch_height": "0.9 m",
+            "pedestrian_mass": "75 kg",
+            "restitution": "0.2",
+            "road_grade": "0 rad",
+            "throw_distance": "20 m",
+            "uniform_distance": "0 m",
+            "vehicle_decel": "0.8 g",
+            "vehicle_mass": "1500 kg",
+        },
+        "projection": "unknown",
+        "projection_detail": classify_projection(0.9, None).as_dict(),
+        "launch_angle_deg_accepted": {"min": 0.0, "p05": 0.0, "p50": 0.0, "p95": 0.0, "max": 0.0},
+        "warnings": [
+            "projection unknown: no bonnet leading-edge height b; give --bonnet-edge-height"
+        ],
+        "not_covered": NOT_COVERED,
+    }
+    assert formulas == {
+        "throw_distance": 20.0,
+        "toor_araszewski_kmh": pytest.approx(51.9854, abs=1e-3),
+        "toor_araszewski_applies": "forward projection only; projection unknown (no "
+        "leading-edge height b)",
+        "searle_min_kmh": pytest.approx(44.5918, abs=1e-3),
+        "searle_max_kmh": pytest.approx(49.8552, abs=1e-3),
+        "searle_is": "bounds on the pedestrian's projection (launch) speed over all launch "
+        "angles, not the vehicle's impact speed",
+        "searle_impact_kmh": None,
+        "searle_impact_note": "forward projection only",
+        "searle_distance_m": 20.0,
+        "searle_friction": [0.5, 0.5],
+        "searle_launch_height_m": [0.9, 0.9],
+    }
+
+
+def test_rejected_samples_are_counted_by_reason_and_the_conditioning_said():
+    r = reconstruct(18.76, **APPENDIX_B_RANGES, samples=200, seed=1)
+    assert r.acceptance() == (
+        "140 of 200 samples accepted (70.0 %): the percentiles are conditional on "
+        "admissibility and the scene constraints; the accepted inputs are neither independent "
+        "nor distributed as stated"
+    )
+    assert r.reasons == {
+        "μ above the critical impulse ratio μ_c (tangential sliding reverses; "
+        "--allow-sliding-reversal keeps these)": 60
+    }
