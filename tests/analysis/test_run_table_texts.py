@@ -138,3 +138,28 @@ def test_a_table_is_written_as_csv_in_chunks_without_signed_zeros():
     assert buf.getvalue() == "x,n,t\n1.23,1,a\n0,2,\n,3,'-1\n,4,\"b,c\"\n2e-07,5,'@x\n"
     assert runs.table_csv(df) == ("x,n,t\n1.23456789,1,a\n0,2,\n,3,'-1\n,4,\"b,c\"\n2e-07,5,'@x\n")
     assert runs.table_csv(pd.DataFrame({"=a": [np.nan]})) == '\'=a\n""\n'
+
+
+def test_the_schema_block_of_a_readme_is_rewritten_once(tmp_path):
+    readme = tmp_path / "README.md"
+    readme.write_text(f"# Data\n{runs.SCHEMA_BEGIN}\nold\n{runs.SCHEMA_END}\nafter\n", "utf-8")
+    assert runs.update_readme(readme) is True
+    assert readme.read_text(encoding="utf-8") == (
+        f"# Data\n{runs.SCHEMA_BEGIN}\n{runs.schema_markdown()}{runs.SCHEMA_END}\nafter\n"
+    )
+    assert runs.update_readme(readme) is False
+    assert runs.schema_markdown().splitlines()[:3] == [
+        "| column | unit | required | allowed | meaning |",
+        "|---|---|---|---|---|",
+        "| `run_id` | - | yes | text | identifier of the run, unique in the table |",
+    ]
+
+
+def test_a_columns_range_is_open_or_closed_at_each_end():
+    closed = runs.Column("x", "m", "float", "no", "d", 0.0, 1.0)
+    opened = runs.Column("x", "m", "float", "no", "d", 0.0, 1.0, False, False)
+    assert [closed.contains(v) for v in (0.0, 1.0, -1e-12, 1 + 1e-12)] == [True, True, False, False]
+    assert [opened.contains(v) for v in (0.0, 1.0, 0.5)] == [False, False, True]
+    assert (closed.allowed(), opened.allowed()) == ("[0, 1]", "(0, 1)")
+    assert runs.Column("x", "m", "float", "no", "d").allowed() == "(-inf, inf)"
+    assert runs.Column("k", "-", "str", "no", "d", choices=("a", "b")).allowed() == '"a" or "b"'
