@@ -156,3 +156,55 @@ def test_a_fit_table_names_what_each_unfittable_row_lacks(tmp_path):
     assert t.exact.tolist() == [False, False] and t["flags"].tolist() == ["", ""]
     assert t.speed_kmh.tolist() == [30.0, 30.0]
     assert t[["restitution", "impulse_ratio", "ground_drag"]].isna().all().all()
+
+
+def test_a_fits_json_summary_with_its_closed_form_and_sensitivity():
+    from pedthrow.analysis.fit import closed_form
+
+    r = throw(12.0, 1500.0, 75.0, 0.2, 0.3, 0.2, 0.6, 0.9, 0.8)
+    targets = (float(r.launch_speed), float(r.launch_angle_deg), float(r.throw_distance))
+    d = fit_throw(*targets, vehicle_speed=12.0, **FIXED).as_dict()
+    assert sorted(d) == [
+        "active_bounds",
+        "below_critical",
+        "closed_form",
+        "critical_impulse_ratio",
+        "exact",
+        "ground_drag",
+        "ground_drag_determined",
+        "impulse_ratio",
+        "launch_angle_deg",
+        "launch_speed",
+        "residual_ssq",
+        "residuals",
+        "restitution",
+        "sd",
+        "sensitivity",
+        "targets",
+        "throw_distance",
+    ]
+    assert d["targets"] == {
+        "launch_speed": pytest.approx(14.84935, abs=1e-5),
+        "launch_angle_deg": pytest.approx(0.149223, abs=1e-6),
+        "throw_distance": pytest.approx(19.32963, abs=1e-5),
+    }
+    assert (d["exact"], d["active_bounds"], d["sd"]) == (True, [], [1.0, 1.0, 1.0])
+    assert d["residuals"] == pytest.approx([0.0, 0.0, 0.0], abs=1e-9)
+    cf = {"restitution": 0.3, "impulse_ratio": 0.2, "ground_drag": 0.6}
+    assert d["closed_form"] == {
+        **{k: pytest.approx(v, abs=1e-12) for k, v in cf.items()},
+        "inside": True,
+        "reasons": [],
+    }
+    assert closed_form(*targets, vehicle_speed=12.0, **FIXED).as_dict() == d["closed_form"]
+    sens = {
+        "restitution": (0.087546, 0.004538, 0.0),
+        "impulse_ratio": (0.0, -0.018151, 0.0),
+        "ground_drag": (0.083471, 0.012903, -0.032983),
+    }
+    for p, (per_v, per_th, per_s) in sens.items():
+        assert d["sensitivity"][p] == {
+            "per_launch_speed": pytest.approx(per_v, abs=1e-6),
+            "per_launch_angle_deg": pytest.approx(per_th, abs=1e-6),
+            "per_throw_distance": pytest.approx(per_s, abs=1e-6),
+        }, p
