@@ -600,12 +600,15 @@ def test_a_run_without_a_folder_goes_to_build_run_name(monkeypatch, tmp_path):
     _fake_papermill(monkeypatch, calls)
     monkeypatch.setattr(build, "BUILD", tmp_path / "build")
     out = io.StringIO()
-    assert build.run("1", "k", 5, ["-p", "speed_kmh", "30"], out=out, err=io.StringIO()) == 0
+    assert (
+        build.run("1", "k", 5, ["-p", "speed_kmh", "30"], page=False, out=out, err=io.StringIO())
+        == 0
+    )
     folder = tmp_path / "build" / "run" / "01_speed_kmh=30"
     assert out.getvalue().splitlines()[0] == f"running 01_single_suv_case into {folder}/"
     assert (folder / "01_single_suv_case.ipynb").is_file()
     out = io.StringIO()
-    assert build.run("1", "k", 5, [], name="mine", out=out, err=io.StringIO()) == 0
+    assert build.run("1", "k", 5, [], name="mine", page=False, out=out, err=io.StringIO()) == 0
     assert (tmp_path / "build" / "run" / "mine" / "01_single_suv_case.ipynb").is_file()
 
 
