@@ -325,3 +325,20 @@ def test_papermill_numbers_and_a_parameters_file(tmp_path):
     got = params.parse_papermill_args(["-p", "x", "30.0", "-p", "y", "1e3", "-f", str(f)])
     assert got == {"x": 30.0, "y": 1000.0, "speeds_kmh": [20, 30], "vehicle": "SUV"}
     assert isinstance(got["x"], float)
+
+
+def test_a_notebook_source_is_read_as_utf8_whatever_the_locale(monkeypatch):
+    """The sources hold μ, γ and °: they are read as UTF-8, never in the locale's encoding."""
+    from pathlib import Path
+
+    encodings = []
+    read_text = Path.read_text
+
+    def spy(self, *args, **kw):
+        encodings.append(kw.get("encoding", args[0] if args else None))
+        return read_text(self, *args, **kw)
+
+    monkeypatch.setattr(Path, "read_text", spy)
+    assert params.try_it_prompts("01_single_suv_case")
+    assert params.parameters("01_single_suv_case")
+    assert encodings and set(encodings) == {"utf-8"}
