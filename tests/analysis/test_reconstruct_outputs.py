@@ -129,3 +129,30 @@ def test_rejected_samples_are_counted_by_reason_and_the_conditioning_said():
         "μ above the critical impulse ratio μ_c (tangential sliding reverses; "
         "--allow-sliding-reversal keeps these)": 60
     }
+
+
+@pytest.mark.parametrize(
+    ("scene", "message"),
+    [
+        (
+            dict(vehicle_travel=30.0, vehicle_travel_tolerance=0.0),
+            "vehicle_travel_tolerance=0.0 is outside the allowed range (0, inf) m",
+        ),
+        (
+            dict(rest_gap=5.0, rest_gap_tolerance=-1.0),
+            "rest_gap_tolerance=-1.0 is outside the allowed range (0, inf) m",
+        ),
+    ],
+)
+def test_a_scene_tolerance_must_be_positive(scene, message):
+    with pytest.raises(ValueError) as exc:
+        reconstruct(20.0, **FIXED, **scene, samples=3)
+    assert str(exc.value) == message
+
+
+def test_a_scene_measure_rejects_samples_beyond_its_tolerance_naming_it():
+    r = reconstruct(20.0, **FIXED, vehicle_travel=30.0, samples=3)
+    assert r.accepted == 0
+    assert r.reasons == {"the vehicle's travel is more than 0.5 m from the measured 30 m": 3}
+    r = reconstruct(20.0, **FIXED, rest_gap=5.0, rest_gap_tolerance=0.3, samples=3)
+    assert r.reasons == {"the rest gap d is more than 0.3 m from the measured 5 m": 3}
