@@ -208,3 +208,41 @@ def test_a_fits_json_summary_with_its_closed_form_and_sensitivity():
             "per_launch_angle_deg": pytest.approx(per_th, abs=1e-6),
             "per_throw_distance": pytest.approx(per_s, abs=1e-6),
         }, p
+
+
+def test_a_fit_table_says_which_targets_a_fit_misses_and_why(tmp_path):
+    """The status and flags a reader sees for fits that cannot reach their targets: the
+    bounds hit, what is unreachable and what it would need, f_p outside its usual band."""
+    from pedthrow.analysis import runs
+    from pedthrow.analysis.fit import fit_table
+
+    path = tmp_path / "t.csv"
+    path.write_text(
+        "run_id,source_tool,vehicle,pedestrian,speed_kmh,launch_speed_m_per_s,launch_angle_deg,"
+        "throw_distance_m\nr1,MADYMO,SUV,male50,40,10.9,49.5,17.4\n"
+        "r4,MADYMO,OneBox,child6,30,7.0,2.0,12.0\n",
+        encoding="utf-8",
+    )
+    t = fit_table(runs.read_runs(path))
+    drag = "outside its usual band 0.3 to 1 (the pedestrian-ground drag, Brach's fits average 0.42)"
+    assert t.status.tolist() == [
+        "not reached: the best fit misses launch speed by -5.544 m/s (sd 1 m/s), each by more "
+        "than its sd",
+        "not reached: the best fit misses launch speed by +1.253 m/s (sd 1 m/s), launch angle by "
+        "-2 deg (sd 1 deg), each by more than its sd",
+    ]
+    assert t["flags"].tolist() == [
+        "on a bound: restitution=1 (upper); unreachable: launch speed 10.9 m/s above the model's "
+        f"5.343 m/s at e = 1 (μ = 0.5117): it needs e = 3.007; f_p = 0.0422 {drag}",
+        "on a bound: restitution=0 (lower); on a bound: impulse_ratio=0 (lower); unreachable: "
+        "launch angle 2 deg above γ = 0 deg: θ = γ − atan μ ≤ γ for μ ≥ 0; unreachable: launch "
+        "speed 7 m/s below the model's 8.253 m/s at e = 0 (μ = 0): it needs e = -0.1518; "
+        f"f_p = 0.294 {drag}",
+    ]
+    assert t.active_bounds.tolist() == [
+        "restitution=1 (upper)",
+        "restitution=0 (lower); impulse_ratio=0 (lower)",
+    ]
+    assert t.projection.tolist() == ["wrap", "forward"] and not t.exact.any()
+    assert t.restitution.tolist() == [1.0, 0.0] and t.impulse_ratio[1] == 0.0
+    assert t.ground_drag.tolist() == pytest.approx([0.04222, 0.29407], abs=1e-5)
