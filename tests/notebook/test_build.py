@@ -679,3 +679,10 @@ def test_build_execute_writes_the_cleaned_notebook_and_says_so(monkeypatch, tmp_
     )
     assert out[1].startswith(f"executed {tmp_path / '01_single_suv_case.ipynb'} in ")
     assert out[1].endswith(" s") and len(out) == 2
+
+
+def test_a_stated_result_is_cut_at_220_characters_by_default():
+    from pedthrow.notebook.build import _headlines
+
+    assert _headlines(_notebook_with_markdown("**" + "y" * 220 + "**")) == ["y" * 220]
+    assert _headlines(_notebook_with_markdown("**" + "y" * 221 + "**")) == ["y" * 219 + "…"]
