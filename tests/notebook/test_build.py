@@ -686,3 +686,18 @@ def test_a_stated_result_is_cut_at_220_characters_by_default():
 
     assert _headlines(_notebook_with_markdown("**" + "y" * 220 + "**")) == ["y" * 220]
     assert _headlines(_notebook_with_markdown("**" + "y" * 221 + "**")) == ["y" * 219 + "…"]
+
+
+def test_a_source_without_a_header_is_paired_with_its_ipynb(tmp_path):
+    from pedthrow.notebook.build import _to_ipynb
+
+    src = tmp_path / "09_x.py"
+    src.write_text("# %%\n1 + 1\n", encoding="utf-8")
+    nb = _to_ipynb(src, "k")
+    assert nb.metadata["jupytext"]["formats"] == "ipynb,py:percent"
+    assert "FORMATS" not in nb.metadata["jupytext"]
+    committed = _to_ipynb(NOTEBOOKS / "01_single_suv_case.py", "k").metadata["jupytext"]
+    assert committed == {
+        "formats": "ipynb,py:percent",
+        "text_representation": {"extension": ".py", "format_name": "percent"},
+    }
