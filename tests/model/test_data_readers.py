@@ -1,0 +1,114 @@
+"""pedthrow.data: the readers of data/ and the printed-number helpers, as a caller sees them.
+
+(The contents of the data files are checked in tests/paper/test_data.py.)
+"""
+
+import locale
+
+import pytest
+
+from pedthrow import data
+from pedthrow.data import (
+    PresetError,
+    decimals_of,
+    pedestrian,
+    read_csv,
+    round_printed,
+    truncate_printed,
+    vehicle,
+)
+
+
+def test_read_csv_skips_provenance_lines_and_reads_utf8_whatever_the_locale(tmp_path):
+    path = tmp_path / "table.csv"
+    path.write_bytes('# source: Brach 2016, μ and θ\nname,μ\nSUV,"0,5"\n'.encode())
+    old = locale.setlocale(locale.LC_CTYPE)
+    locale.setlocale(locale.LC_CTYPE, "C")  # an ASCII locale: the file is still UTF-8
+    try:
+        rows = read_csv(path)
+    finally:
+        locale.setlocale(locale.LC_CTYPE, old)
+    assert rows == [{"name": "SUV", "μ": "0,5"}]
+
+
+def test_an_empty_cell_is_none_and_a_number_is_a_float():
+    assert data._number("  ") is None and data._number("") is None
+    assert data._number(" 75.70 ") == 75.7 and isinstance(data._number("1"), float)
+    assert pedestrian("male95").get("mass_kg") is None
+    assert pedestrian("male50").get("mass_kg") == 75.7
+
+
+def test_the_presets_are_read_from_their_own_files():
+    assert list(data.vehicles()) == [row["name"] for row in read_csv(data.DATA / "vehicles.csv")]
+    assert list(data.pedestrians()) == [
+        row["name"] for row in read_csv(data.DATA / "pedestrians.csv")
+    ]
+
+
+def test_an_unknown_vehicle_lists_the_usable_presets_and_the_named_ones():
+    with pytest.raises(PresetError) as exc:
+        vehicle("bus")
+    assert str(exc.value) == (
+        "unknown vehicle 'bus'; presets with values: SUV, SUV-text, OneBox, average "
+        "(compact, sedan, van, sports-car: named in the paper, no values printed)"
+    )
+
+
+def test_an_unknown_pedestrian_lists_the_usable_presets_and_the_named_ones():
+    with pytest.raises(PresetError) as exc:
+        pedestrian("giant")
+    assert str(exc.value) == (
+        "unknown pedestrian 'giant'; presets with values: male50, male50-text, child6 "
+        "(male95, female5: named in the paper, no values printed)"
+    )
+
+
+def test_a_lookup_without_named_only_presets_says_nothing_of_them():
+    table = {"A": data.Preset("A", "", {"m": 1.0}, "s")}
+    with pytest.raises(PresetError) as exc:
+        data._lookup("thing", table, 7)
+    assert str(exc.value) == "unknown thing 7; presets with values: A"
+
+
+def test_a_preset_is_found_whatever_the_case():
+    assert vehicle("onebox") is vehicle("OneBox") and pedestrian("CHILD6").name == "child6"
+
+
+@pytest.mark.parametrize(
+    ("printed", "decimals"), [("12.40", 2), (" 3.5 ", 1), ("7", 0), ("-0.125", 3), ("", 0)]
+)
+def test_decimals_of_counts_the_printed_decimals(printed, decimals):
+    assert decimals_of(printed) == decimals
+
+
+@pytest.mark.parametrize(
+    ("value", "decimals", "text"),
+    [
+        (2.345, 2, "2.35"),  # half away from zero from the shortest repr, not half-even
+        (2.5, 0, "3"),
+        (-2.5, 0, "-3"),
+        (0.125, 2, "0.13"),
+        (-0.001, 2, "0.00"),  # negative zero prints without its sign
+        (-0.0, 1, "0.0"),
+        (12.4, 2, "12.40"),
+        (1234.5678, -2, "1.2E+3"),
+        (1e300, 1, "1" + "0" * 300 + ".0"),
+    ],
+)
+def test_round_printed_rounds_half_away_from_zero(value, decimals, text):
+    assert round_printed(value, decimals) == text
+
+
+@pytest.mark.parametrize(
+    ("value", "decimals", "text"),
+    [
+        (0.1759, 3, "0.175"),
+        (-0.1759, 3, "-0.175"),
+        (2.999, 0, "2"),
+        (-0.0004, 3, "0.000"),  # negative zero prints without its sign
+        (-0.0, 2, "0.00"),
+        (7.0, 2, "7.00"),
+    ],
+)
+def test_truncate_printed_cuts_toward_zero(value, decimals, text):
+    assert truncate_printed(value, decimals) == text
