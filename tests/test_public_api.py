@@ -47,3 +47,49 @@ def test_import_pedthrow_loads_no_optimiser():
 def test_a_name_looked_up_again_is_the_same_object():
     first = pedthrow.fit_throw
     assert pedthrow.fit_throw is first is fit.fit_throw  # the second look-up, from globals()
+
+
+def test_a_name_not_yet_loaded_is_loaded_once_and_then_kept(monkeypatch):
+    """Each public name is looked up by __getattr__ on first use (here forced by removing the
+    cached attribute), then stored as a plain attribute that later look-ups return."""
+    for name in ("throw", "ImpactResult", "energy_account", "toor_araszewski_distance"):
+        monkeypatch.delattr(pedthrow, name, raising=False)
+        assert name not in vars(pedthrow)
+        first = getattr(pedthrow, name)
+        assert vars(pedthrow)[name] is first  # kept as a plain attribute
+        assert getattr(pedthrow, name) is first
+    assert pedthrow.throw is throw.throw and pedthrow.ImpactResult is impact.ImpactResult
+    assert pedthrow.energy_account is energy.energy_account
+    assert pedthrow.toor_araszewski_distance is formulas.toor_araszewski_distance
+
+
+def test_an_unknown_name_says_which_module_and_name():
+    with pytest.raises(AttributeError) as exc:
+        pedthrow.__getattr__("fit_everything")
+    assert str(exc.value) == "module 'pedthrow' has no attribute 'fit_everything'"
+
+
+def test_dir_lists_every_public_name_and_the_module_s_own_sorted():
+    names = pedthrow.__dir__()
+    assert names == sorted(names)
+    assert set(pedthrow.__all__) <= set(names)
+    assert {"__version__", "__all__", "__getattr__", "__dir__"} <= set(names)
+
+
+def test_the_public_names_and_the_version():
+    assert pedthrow.__version__ == "0.1.0"
+    assert sorted(pedthrow.__all__) == [
+        "FitResult",
+        "ImpactResult",
+        "ThrowResult",
+        "__version__",
+        "critical_impulse_ratio",
+        "energy_account",
+        "fit_table",
+        "fit_throw",
+        "impact",
+        "reconstruct",
+        "speed_bounds",
+        "throw",
+        "toor_araszewski_distance",
+    ]

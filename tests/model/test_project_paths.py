@@ -50,3 +50,34 @@ def test_an_output_folder_variable_moves_the_outputs(tmp_path, monkeypatch):
     assert paths._folder("PEDTHROW_TEST_FOLDER", default) == default
     monkeypatch.setenv("PEDTHROW_TEST_FOLDER", str(tmp_path / "x" / ".." / "moved"))
     assert paths._folder("PEDTHROW_TEST_FOLDER", default) == (tmp_path / "moved").resolve()
+
+
+def test_without_an_environment_given_the_process_s_is_read(tmp_path, monkeypatch):
+    monkeypatch.setenv("PEDTHROW_ROOT", str(tmp_path / "a" / ".." / "built"))
+    assert paths.find_checkout() == (tmp_path / "built").resolve()
+    monkeypatch.delenv("PEDTHROW_ROOT")
+    assert paths.find_checkout() == paths.find_checkout({})
+
+
+def test_pedthrow_root_is_expanded_from_home(tmp_path, monkeypatch):
+    monkeypatch.setenv("HOME", str(tmp_path))
+    assert paths.find_checkout({"PEDTHROW_ROOT": "~/co"}) == (tmp_path / "co").resolve()
+    monkeypatch.setenv("PEDTHROW_TEST_FOLDER", "~/out")
+    assert paths._folder("PEDTHROW_TEST_FOLDER", tmp_path) == (tmp_path / "out").resolve()
+
+
+@pytest.mark.parametrize("where", ["data/VEHICLES.CSV", "DATA/vehicles.csv", "pyproject.TOML"])
+def test_the_marks_of_a_checkout_are_the_exact_names(tmp_path, where):
+    root = make_checkout(tmp_path / "co", pyproject=False, vehicles=False)
+    (root / where).parent.mkdir(parents=True, exist_ok=True)
+    (root / where).write_text("x\n")
+    if where != "pyproject.TOML":
+        (root / "pyproject.toml").write_text("[project]\n")
+    else:
+        (root / "data").mkdir(exist_ok=True)
+        (root / "data" / "vehicles.csv").write_text("name\n")
+    assert not paths.is_checkout(root)
+
+
+def test_is_checkout_takes_a_string(tmp_path):
+    assert paths.is_checkout(str(make_checkout(tmp_path / "co")))
