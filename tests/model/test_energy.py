@@ -352,3 +352,18 @@ def test_plot_energy_split_draws_the_account_and_names_missing_terms():
     assert "incomplete" in ax.get_xlabel()
     assert any(t.get_text().strip().startswith("not known") for t in ax.texts)
     plt.close(fig)
+
+
+def test_normal_energy_and_the_frictionless_loss_take_any_real_number():
+    """Inputs are converted to floats: a Decimal or a Fraction (as read from a table) gives
+    the float's answer, a float array."""
+    from decimal import Decimal
+    from fractions import Fraction
+
+    expected = normal_energy(11.1, 1700.0, 75.7, 0.3)
+    assert expected == pytest.approx(0.5 * (1700.0 * 75.7 / 1775.7) * (11.1 * np.cos(0.3)) ** 2)
+    for v in (Decimal("11.1"), Fraction(111, 10)):
+        got = normal_energy(v, 1700.0, 75.7, 0.3)
+        assert got.dtype == np.float64 and got == expected
+    pct = ke_loss_percent_frictionless(1700.0, 75.7, Decimal("0.3"), Fraction(1, 5))
+    assert pct.dtype == np.float64 and pct == ke_loss_percent_frictionless(1700.0, 75.7, 0.3, 0.2)

@@ -192,3 +192,15 @@ def test_vehicle_speed_from_momentum_matches_the_impact():
     r = impact(11.0, 1700.0, 75.7, 1.3, 0.7, 0.9, -1200.0)
     v = vehicle_speed_from_momentum(11.0, 1700.0, 75.7, r.launch_speed, r.launch_angle, -1200.0)
     assert float(v) == pytest.approx(float(r.vehicle_vx), rel=1e-12)
+
+
+def test_ke_loss_takes_any_real_number():
+    """Inputs are converted to floats: a Decimal or a Fraction restitution or speed gives the
+    float's answer, Eq 5 at these inputs."""
+    from decimal import Decimal
+    from fractions import Fraction
+
+    expected = ke_loss(11.1, 1700.0, 75.7, 0.3, 0.2, 0.1)
+    for v, e in ((Decimal("11.1"), Decimal("0.2")), (Fraction(111, 10), Fraction(1, 5))):
+        got = ke_loss(v, 1700.0, 75.7, 0.3, e, 0.1)
+        assert got.dtype == np.float64 and got == expected

@@ -136,3 +136,36 @@ def test_paths_on_a_grade_end_where_the_sheet_says(phi_deg):
     stop += v / (G * (kw["vehicle_decel"] * np.cos(phi) + np.sin(phi)))
     assert vp["t"][-1] == pytest.approx(stop, rel=1e-12)
     assert np.all(np.diff(vp["x"]) >= -1e-12)
+
+
+@pytest.mark.parametrize("name, coeff", [("ground_drag", 0.2), ("vehicle_decel", 0.1)])
+def test_a_downhill_grade_that_cannot_stop_the_motion_is_refused_in_full(name, coeff):
+    """φ must exceed -atan(coeff) for the slide and the vehicle's braking to end: at the
+    bound it is refused naming the coefficient; just above it the case computes."""
+    import math
+
+    from pedthrow.model._validate import ParameterError
+
+    kw = {**inputs_from_sheet(sheet("appendix_b")), name: coeff}
+    bound = -math.atan(coeff)
+    with pytest.raises(ParameterError) as exc:
+        throw(**kw, road_grade=bound)
+    assert str(exc.value) == (
+        f"road_grade={bound!r} is outside the allowed range (-atan({name}), π/6] rad "
+        f"(on this downhill grade {name} cannot bring the motion to rest)"
+    )
+    assert (exc.value.parameter, exc.value.value) == ("road_grade", bound)
+    assert np.isfinite(float(throw(**kw, road_grade=bound * (1 - 1e-6)).throw_distance))
+
+
+def test_a_vehicle_that_would_stop_during_contact_is_refused_in_full():
+    from pedthrow.model._validate import ParameterError
+
+    kw = {**inputs_from_sheet(sheet("appendix_b")), "contact_decel": 5.0, "contact_distance": 20.0}
+    with pytest.raises(ParameterError) as exc:
+        throw(**kw)
+    assert str(exc.value) == (
+        "contact_distance=20.0 is outside the allowed range [0, the distance the vehicle covers "
+        "before braking during contact stops it) (with this speed and contact_decel the vehicle "
+        "would stop during contact)"
+    )
