@@ -45,6 +45,9 @@ CASES = {
     "fixed-inputs-uphill": dict(varying=False, x_l=0.4, phi=0.05, f_c=0.6),
     "grade-varying": dict(varying=True, x_l=0.3, phi=np.linspace(-0.1, 0.2, N), f_c=0.8),
     "no-contact-decel": dict(varying=True, x_l=0.8, phi=0.0, f_c=0.0),
+    # every input one value and P_B = 0: the equation without the braking term
+    "fixed-inputs-no-contact": dict(varying=False, x_l=0.0, phi=0.0, f_c=0.7),
+    "fixed-inputs-no-contact-decel-downhill": dict(varying=False, x_l=0.5, phi=-0.05, f_c=0.0),
 }
 
 
