@@ -99,3 +99,15 @@ def test_relations_say_which_applies():
 def test_searle_sentence_distinguishes_wrap_from_forward():
     assert "conservative lower bound" in SEARLE_AS_IMPACT["wrap"]
     assert "not a lower bound" in SEARLE_AS_IMPACT["forward"]
+
+
+def test_a_speed_the_curve_does_not_reach_is_none_and_the_other_relation_still_given():
+    """At 0.5 m the wrap curve is below its S_o for every percentile: its speeds are None (not
+    a number, not an empty text); the forward-projection relation still gives its three."""
+    from pedthrow.model.formulas import wood_relations
+
+    out = wood_relations(0.5, "wrap")
+    assert [out["wrap"][k] for k in ("p0_1_kmh", "mean_kmh", "p99_9_kmh")] == [None] * 3
+    assert out["wrap"]["applies"] is True and out["forward_projection"]["applies"] is False
+    fwd = [out["forward_projection"][k] for k in ("p0_1_kmh", "mean_kmh", "p99_9_kmh")]
+    assert all(isinstance(x, float) for x in fwd) and fwd == sorted(fwd)
