@@ -169,3 +169,48 @@ def test_committed_convergence_table_converges_at_the_default_step():
     assert abs(at.head_impact_time_s_minus_finest) < 0.002
     assert abs(at.head_wad_m_minus_finest) < 0.005
     assert abs(at.throw_distance_m_minus_finest) < 0.3
+
+
+def test_convergence_table_has_the_committed_columns_and_names_case_and_flags(monkeypatch):
+    """The fresh table (stand-in runs, no simulation) has the committed table's columns in its
+    order, the case in words ("sedan" named by its front, "low-sedan"), each run's flags joined
+    by ";", and runs each step once as the case's own keyword, with the caller's workers."""
+    from types import SimpleNamespace
+
+    from pedthrow.multibody import convergence
+
+    seen = []
+
+    def fake_grid(case_list, **kw):
+        seen.append((list(case_list), kw))
+        return [
+            SimpleNamespace(
+                **{attr: 10 * i + j for j, (attr, _, _) in enumerate(MEASURES)},
+                flags=("no_rest", "secondary_contact") if i else (),
+            )
+            for i, _ in enumerate(case_list)
+        ]
+
+    monkeypatch.setattr(convergence, "run_grid", fake_grid)
+    tab = timestep_convergence(("sedan", "male50", 40), [1e-4, 4e-4], workers=3, side="right")
+    assert seen == [
+        (
+            [
+                ("low-sedan", "male50", 40.0, {"timestep": 4e-4, "side": "right"}),
+                ("low-sedan", "male50", 40.0, {"timestep": 1e-4, "side": "right"}),
+            ],
+            {"workers": 3},
+        )
+    ]
+    committed = pd.read_csv(DATA / "generated/open_multibody_convergence.csv", comment="#")
+    assert list(tab.columns) == list(committed.columns)
+    assert list(tab.case) == ["low-sedan/male50/40 km/h"] * 2
+    assert list(tab["flags"]) == ["", "no_rest;secondary_contact"]
+    for j, (_, col, _) in enumerate(MEASURES):
+        assert list(tab[col]) == [j, 10 + j]
+        assert list(tab[f"{col}_minus_finest"]) == [-10, 0]
+    # the committed table names its case the same way
+    assert committed.case.str.fullmatch(r"[\w-]+/\w+/\d+ km/h").all()
+    for steps in ([2e-4, 2e-4], [2e-4]):  # two different steps at least
+        with pytest.raises(ValueError, match="give at least two different steps"):
+            timestep_convergence(("OneBox", "child6", 20.0), steps)

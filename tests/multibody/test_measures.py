@@ -152,3 +152,65 @@ def test_hybrid_iii_sizes_are_the_cited_ones(name, stature_m, mass_kg, sex):
     fraction = {"male": 0.5002, "female": 0.4841}[sex]
     length = head.top[2] - head.bottom[2]
     assert (head.top[2] - head.com[2]) / length == pytest.approx(fraction)
+
+
+def _committed_lines(name, run_id):
+    """The header and ``run_id``'s line of a committed table, as written."""
+    lines = (GENERATED / name).read_text(encoding="utf-8").splitlines()
+    header = next(ln for ln in lines if not ln.startswith("#"))
+    return header, next(ln for ln in lines if ln.startswith(f"{run_id},"))
+
+
+def test_a_fresh_runs_tables_are_the_committed_rows_as_written(short_with_frames, tmp_path):
+    """run_table and details_table of the short case, written by write_csv, give the committed
+    header and row of open_multibody.csv and open_multibody_details.csv character for character
+    (every column, every value to its 6 printed digits); the file starts with the provenance
+    lines and reads back into the same columns."""
+    r = short_with_frames
+    rid = grid.run_id(r)
+    assert rid == "open-low-sedan-female5-20kmh"
+    for table, name in (
+        (grid.run_table([r]), "open_multibody.csv"),
+        (grid.details_table([r]), "open_multibody_details.csv"),
+    ):
+        path = tmp_path / name
+        grid.write_csv(table, path)
+        text = path.read_text(encoding="utf-8")
+        assert "\r" not in text
+        lines = text.splitlines()
+        assert lines[:3] == list(grid.PROVENANCE)
+        assert (lines[3], lines[4]) == _committed_lines(name, rid), name
+        assert len(lines) == 5
+        back = pd.read_csv(path, comment="#")
+        assert list(back.columns) == list(table.columns)  # no index column added
+        assert back.run_id[0] == rid
+    tab = grid.run_table([r])
+    assert tab.bonnet_angle_from[0] == "vertical"
+    assert tab.vehicle_mass_kg[0] == front(SHORT[0]).mass
+
+
+def test_write_csv_takes_its_own_header_lines(tmp_path):
+    path = tmp_path / "t.csv"
+    grid.write_csv(pd.DataFrame({"a": [1.0 / 3, 2.0], "b": ["x", "y"]}), path, header=["# one"])
+    assert path.read_text(encoding="utf-8") == "# one\na,b\n0.333333,x\n2,y\n"
+
+
+def test_a_frame_carries_each_capsules_two_ends(short_with_frames):
+    """At the release a standing limb's capsule is drawn from end to end: its two ends are the
+    segment's length less its two radii apart (pulled in by its radius at each end), a trunk
+    part's its length; the head, a sphere, has both ends at its centre. (The feet point along
+    y, where the 3-D body faces, so their (x, z) ends nearly meet; they are left out.)"""
+    tab = grid.frames_table(short_with_frames)
+    t0 = tab[tab.t == 0].set_index("geom")
+    for seg in pedestrian(SHORT[1]).segments:
+        if seg.name.startswith("foot"):
+            continue
+        row = t0.loc[seg.name]
+        gap = math.hypot(row.x1 - row.x0, row.z1 - row.z0)
+        length = math.dist(seg.top, seg.bottom)
+        if seg.name == "head":
+            assert gap == 0 and row.r == pytest.approx(seg.radius)
+        elif not seg.name.startswith(("foot", "lower_trunk", "middle_trunk", "upper_trunk")):
+            assert gap == pytest.approx(length - 2 * seg.radius, abs=2e-3), seg.name
+        else:
+            assert gap == pytest.approx(length, abs=2e-3), seg.name

@@ -9,6 +9,7 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+from typing import ClassVar
 
 import numpy as np
 import pandas as pd
@@ -434,3 +435,176 @@ def test_simulate_without_a_required_option_names_it(capsys, missing):
     assert main(["simulate", *[w for kv in given.items() for w in kv]]) == 2
     err = capsys.readouterr().err
     assert err == f"pedthrow: error: {missing} is required (or --grid CSV)\n"
+
+
+def test_cases_are_every_combination_in_nested_order():
+    assert grid.cases(["SUV", "OneBox"], ["male50"], [20, 30.5]) == [
+        ("SUV", "male50", 20.0),
+        ("SUV", "male50", 30.5),
+        ("OneBox", "male50", 20.0),
+        ("OneBox", "male50", 30.5),
+    ]
+
+
+class _FakePool:
+    """Stands in for ProcessPoolExecutor: records its size and maps in this process."""
+
+    made: ClassVar[list] = []
+
+    def __init__(self, max_workers):
+        self.made.append(max_workers)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        return False
+
+    def map(self, fn, *iterables):
+        return map(fn, *iterables)
+
+
+@pytest.mark.parametrize(
+    ("workers", "n_cases", "pool"),
+    [(None, 3, 3), (None, 5, 4), (2, 3, 2), (1, 3, None), (None, 1, None)],
+)
+def test_run_grid_uses_one_process_per_core_or_the_workers_given(
+    monkeypatch, workers, n_cases, pool
+):
+    """Local runs: ``workers`` processes (default one per core, never more than cases); one
+    worker or one case runs in this process. Each case gets the grid's timestep; results in
+    the order of the cases."""
+    _FakePool.made = []
+    monkeypatch.setattr(grid, "ProcessPoolExecutor", _FakePool)
+    monkeypatch.setattr(grid.os, "cpu_count", lambda: 4)
+    monkeypatch.setattr(grid, "_one", lambda case, timestep=None: (case, timestep))
+    case_list = [("SUV", "male50", float(v)) for v in range(20, 20 + n_cases)]
+    out = grid.run_grid(iter(case_list), workers=workers, timestep=1e-4)
+    assert out == [(c, 1e-4) for c in case_list]
+    assert _FakePool.made == ([] if pool is None else [pool])
+
+
+def test_a_grid_case_runs_with_its_own_keywords_over_the_grids_timestep(monkeypatch):
+    from pedthrow.multibody import run as run_module
+
+    seen = []
+    monkeypatch.setattr(grid, "simulate", lambda *a, **kw: seen.append((a, kw)) or len(seen))
+    assert grid._one(("SUV", "male50", 20.0), 2e-4) == 1
+    assert grid._one(("SUV", "male50", 20.0, {"timestep": 1e-4, "side": "right"}), 2e-4) == 2
+    assert seen == [
+        (("SUV", "male50", 20.0), {"timestep": 2e-4}),
+        (("SUV", "male50", 20.0), {"timestep": 1e-4, "side": "right"}),
+    ]
+    assert grid.simulate is not run_module.simulate  # the stand-in, not a simulation
+
+
+def test_the_planar_model_stands_on_three_root_joints():
+    """model="planar": the lower trunk slides in x and z and turns about y (no free joint),
+    every other body on one hinge about y; standing, its cg is the pedestrian's."""
+    from pedthrow.data import read_csv
+    from pedthrow.multibody.anthropometry import MB_DATA
+
+    p = pedestrian("male50")
+    m = mujoco.MjModel.from_xml_string(build_mjcf(front("SUV"), p, model="planar"))
+    root = m.body(PED_ROOT).id
+    joints = {m.joint(j).name: j for j in range(m.njnt) if m.jnt_bodyid[j] == root}
+    slide, hinge = mujoco.mjtJoint.mjJNT_SLIDE, mujoco.mjtJoint.mjJNT_HINGE
+    for name, kind, axis in (
+        ("root_x", slide, (1, 0, 0)),
+        ("root_z", slide, (0, 0, 1)),
+        ("root_rot", hinge, (0, 1, 0)),
+    ):
+        j = joints.pop(name)
+        assert m.jnt_type[j] == kind and tuple(m.jnt_axis[j]) == axis, name
+    assert not joints
+    assert not any(m.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE for j in range(m.njnt))
+    limbs = {m.body(seg.name).id for seg in p.segments[1:]}
+    others = [j for j in range(m.njnt) if m.jnt_bodyid[j] in limbs]
+    assert sorted(m.jnt_bodyid[others]) == sorted(limbs)  # one hinge per body but the root
+    for j in others:
+        assert m.jnt_type[j] == hinge and tuple(m.jnt_axis[j]) == (0, 1, 0), m.joint(j).name
+        seg = next(x for x in p.segments if m.body(x.name).id == m.jnt_bodyid[j])
+        assert m.joint(j).name == f"{seg.joint}_{seg.name}"
+        row = {r["joint"]: r for r in read_csv(MB_DATA / "joints.csv")}[seg.joint]
+        want = np.radians([float(row["lower_deg"]), float(row["upper_deg"])])
+        np.testing.assert_allclose(m.jnt_range[j], want, rtol=1e-8, err_msg=seg.name)
+        assert m.jnt_stiffness[j] == pytest.approx(
+            float(row["stiffness_nm_per_rad_per_kgm"]) * p.mass * p.stature, rel=1e-8
+        )
+    d = mujoco.MjData(m)
+    mujoco.mj_forward(m, d)
+    np.testing.assert_allclose(d.subtree_com[root], p.cg, atol=1e-9)
+
+
+@pytest.mark.parametrize("model", ["3d", "planar"])
+def test_pedestrian_geoms_collide_by_their_bits_and_trunk_capsules_span_their_segment(model):
+    """Each pedestrian geom carries the pedestrian's contact bits (mjcf.BITS); the head is a
+    sphere of its radius; a trunk part's capsule spans its whole segment, a limb's is pulled
+    in by its radius at each end (so that a standing limb does not touch the ground)."""
+    from pedthrow.multibody.mjcf import BITS
+
+    p = pedestrian("female5")
+    m = mujoco.MjModel.from_xml_string(build_mjcf(front("SUV"), p, model=model))
+    for seg in p.segments:
+        g = m.geom(seg.name).id
+        assert (m.geom_contype[g], m.geom_conaffinity[g]) == BITS["pedestrian"], seg.name
+        assert m.geom_size[g][0] == pytest.approx(seg.radius, rel=1e-8), seg.name
+        length = float(np.linalg.norm(np.subtract(seg.top, seg.bottom)))
+        if seg.name == "head":
+            assert m.geom_type[g] == mujoco.mjtGeom.mjGEOM_SPHERE
+        elif seg.name.startswith(("foot", "lower_trunk", "middle_trunk", "upper_trunk")):
+            assert 2 * m.geom_size[g][1] == pytest.approx(length, rel=1e-8), seg.name
+        else:
+            assert 2 * m.geom_size[g][1] == pytest.approx(length - 2 * seg.radius, rel=1e-8)
+
+
+@pytest.mark.parametrize("p", pedestrian_names())
+def test_limbs_stand_apart_by_their_fractions_of_stature_and_feet_on_the_ground(p):
+    """Hips at +-LEG_OFFSET_FRACTION and shoulders at +-ARM_OFFSET_FRACTION of the stature
+    (left +y); a foot's capsule has half the ankle's height as its radius and rests on the
+    ground (heel and toe at that height)."""
+    from pedthrow.multibody import anthropometry as anth
+
+    ped = pedestrian(p)
+    segs = {s.name: s for s in ped.segments}
+    for side, sy in (("left", 1), ("right", -1)):
+        for name in ("thigh", "shank"):
+            assert segs[f"{name}_{side}"].top[1] == pytest.approx(
+                sy * anth.LEG_OFFSET_FRACTION * ped.stature
+            )
+        for name in ("upper_arm", "forearm"):
+            assert segs[f"{name}_{side}"].top[1] == pytest.approx(
+                sy * anth.ARM_OFFSET_FRACTION * ped.stature
+            )
+        foot, shank = segs[f"foot_{side}"], segs[f"shank_{side}"]
+        ankle = shank.bottom[2]
+        assert foot.radius == pytest.approx(ankle / 2)
+        assert foot.top[2] == foot.bottom[2] == pytest.approx(foot.radius)
+    assert [s.joint for s in ped.segments[:4]] == [None, "lumbar", "thoracic", "neck"]
+    assert [s.parent for s in ped.segments[:4]] == [
+        None,
+        "lower_trunk",
+        "middle_trunk",
+        "upper_trunk",
+    ]
+
+
+def test_a_diverging_run_is_rerun_at_half_the_step_twice_at_most(monkeypatch):
+    """simulate: a run MuJoCo finds diverging is re-run at half the step, then a quarter, and
+    kept (flagged) if it still diverges; a step given by the caller is never shortened."""
+    from pedthrow.multibody import run as run_module
+
+    real, steps = run_module._run_once, []
+
+    def diverging(mujoco, fr, ped, s, dt, *rest):
+        steps.append(dt)
+        return {**real(mujoco, fr, ped, s, dt, *rest), "unstable": True}
+
+    monkeypatch.setattr(run_module, "_run_once", diverging)
+    r = run_module.simulate("SUV", "child6", 20.0, max_time=0.05)
+    dt = settings()["timestep_s"]
+    assert steps == [dt, float(f"{dt / 2:.3g}"), float(f"{dt / 4:.3g}")]
+    assert r.timestep == steps[-1]
+    steps.clear()
+    run_module.simulate("SUV", "child6", 20.0, max_time=0.05, timestep=dt)
+    assert steps == [dt]

@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 
 from pedthrow.multibody import analysis, validation
-from pedthrow.paths import DATA
+from pedthrow.paths import DATA, FIGURES
 
 GENERATED = DATA / "generated"
 
@@ -80,9 +80,14 @@ def test_each_fit_names_its_front_and_why_a_run_is_not_fitted(tables):
     )
 
 
-def test_flagged_runs_are_out_of_the_claims_and_listed(tables):
-    runs, details = tables
-    fits = analysis.fit_runs(runs, details)
+@pytest.fixture(scope="module")
+def all_fits(tables):
+    """The fits of every committed 3-D run at the primary separation (about 3 s)."""
+    return analysis.fit_runs(*tables)
+
+
+def test_flagged_runs_are_out_of_the_claims_and_listed(all_fits):
+    fits = all_fits
     flagged = fits["flags"].fillna("") != ""
     carry = fits["flags"].str.contains("carry", na=False)
     # the low sedan nearly stops under the 95th male at 20 km/h (3-D grid): a carry
@@ -384,3 +389,141 @@ def test_adopted_scale_is_the_one_inside_the_range_nearest_its_middle_or_nan():
     assert adopted_scale(scan, 0.11, 0.16) == 1.0
     assert adopted_scale(scan, 0.105, 0.125) == 2.0  # only 0.115 s inside
     assert np.isnan(adopted_scale(scan, 0.3, 0.4))  # none inside: nothing calibrated
+
+
+def _as_printed(fresh: pd.DataFrame) -> pd.DataFrame:
+    """A fresh table as a CSV writes it (6 significant digits) and reads it back."""
+    from io import StringIO
+
+    return pd.read_csv(StringIO(fresh.to_csv(index=False, float_format="%.6g")))
+
+
+def _same_table(fresh: pd.DataFrame, committed: pd.DataFrame) -> None:
+    pd.testing.assert_frame_equal(
+        _as_printed(fresh).reset_index(drop=True),
+        committed.reset_index(drop=True),
+        check_dtype=False,
+        rtol=5e-6,
+    )
+
+
+def test_fresh_fits_claims_and_exclusions_are_notebook_07s_tables(all_fits):
+    """fit_runs -> claims and excluded_runs of the committed runs give figures/ext_open_claims
+    (its primary-separation rows) and ext_open_excluded.csv, every column and value; the
+    columns are the documented ones."""
+    fits = all_fits
+    assert list(fits.columns) == list(analysis.FIT_COLUMNS)
+    table = analysis.claims(fits)
+    assert list(table.columns) == analysis.CLAIM_COLUMNS
+    assert (table.holds.dtype, table["of"].dtype) == ("Int64", "Int64")
+    committed = pd.read_csv(FIGURES / "ext_open_claims.csv")
+    _same_table(table, committed[committed.separation == "primary"])
+    out = analysis.excluded_runs(fits)
+    assert list(out.columns) == ["run_id", "front", "pedestrian", "speed_kmh", "flags", "reason"]
+    _same_table(out, pd.read_csv(FIGURES / "ext_open_excluded.csv"))
+
+
+def test_fresh_evidence_comparisons_are_notebook_07s_tables(tables):
+    runs, details = tables
+    wood = validation.read_reference(validation.WOOD_CSV)
+    throw = validation.throw_comparison(runs, wood)
+    assert list(throw.columns) == [
+        "run_id",
+        "front",
+        "pedestrian",
+        "speed_kmh",
+        "throw_distance_m",
+        "projection",
+        "v_low",
+        "v_mean",
+        "v_high",
+        "speed_m_per_s",
+        "inside",
+    ]
+    _same_table(throw, pd.read_csv(FIGURES / "ext_open_throw_wood.csv"))
+    head = validation.head_strike_comparison(
+        details, validation.read_reference(validation.PMHS_CSV)
+    )
+    _same_table(head, pd.read_csv(FIGURES / "ext_open_head_strike.csv"))
+
+
+def _fit_row(**given):
+    """One committed run's row (SUV, 50th male, 20 km/h) with ``given`` changed."""
+    runs = pd.read_csv(GENERATED / "open_multibody.csv", comment="#")
+    details = pd.read_csv(GENERATED / "open_multibody_details.csv", comment="#")
+    row = runs[runs.run_id == "open-SUV-male50-20kmh"].merge(
+        details[["run_id", "launch_height", "launch_position"]], on="run_id"
+    )
+    return row.assign(**given)
+
+
+def test_a_launch_at_the_surface_angle_is_fitted_and_one_above_it_is_named():
+    """The rejection "launched above γ" on both sides of γ (the SUV's bonnet angle here, no
+    preset angle): at γ the run is fitted, 0.01 deg above it is not representable; a run with
+    no launch speed is named too."""
+    gamma = 76.6
+    at, above, none = (
+        analysis.fit_runs(_fit_row(**kw))
+        for kw in (
+            {"launch_angle_deg": gamma},
+            {"launch_angle_deg": gamma + 0.01},
+            {"launch_speed_m_per_s": np.nan},
+        )
+    )
+    assert at.gamma_deg[0] == gamma and at.status[0] == "fitted"
+    assert above.status[0] == (
+        "not representable: launch_angle_deg=76.61 outside (-90, 76.6] "
+        "(the point-mass model launches at γ - atan μ <= γ)"
+    )
+    assert none.status[0] == "not representable: launch_speed=nan outside finite (no value)"
+    assert above.restitution.isna().all() and list(above.columns) == list(analysis.FIT_COLUMNS)
+
+
+def test_fit_runs_names_the_columns_it_cannot_find_and_bad_options():
+    row = _fit_row().drop(columns=["launch_height"])
+    with pytest.raises(KeyError, match="columns launch_height are neither in the runs"):
+        analysis.fit_runs(row)
+    with pytest.raises(ValueError, match="separation='x' is not one of primary, last_before"):
+        analysis.fit_runs(row, separation="x")
+    with pytest.raises(ValueError, match="launch_state='x' is not 'separation' or 'standing'"):
+        analysis.fit_runs(row, launch_state="x")
+
+
+def test_an_excluded_run_gives_the_reason_of_each_flag():
+    fits = pd.DataFrame(
+        dict(
+            run_id=["a", "b", "c"],
+            front=["F"] * 3,
+            pedestrian=["p"] * 3,
+            speed_kmh=[20.0, 30.0, 40.0],
+            flags=["carry;odd_flag", "", np.nan],
+        )
+    )
+    out = analysis.excluded_runs(fits)
+    assert out.to_dict("list") == {
+        "run_id": ["a"],
+        "front": ["F"],
+        "pedestrian": ["p"],
+        "speed_kmh": [20.0],
+        "flags": ["carry;odd_flag"],
+        "reason": [analysis.FLAG_MEANING["carry"] + "; odd_flag"],
+    }
+
+
+def test_adopted_scale_prefers_the_middle_over_a_time_nearer_the_upper_end():
+    from pedthrow.multibody.calibration import adopted_scale
+
+    scan = pd.DataFrame({"stiffness_scale": [1.0, 2.0], "head_impact_time_s": [0.155, 0.13]})
+    assert adopted_scale(scan, 0.11, 0.16) == 2.0  # 0.13 s is nearer the middle, 0.135 s
+    assert adopted_scale(scan, 0.13, 0.155) == 1.0  # a tie at the bounds: the first
+    assert adopted_scale(scan, 0.131, 0.154) != adopted_scale(scan, 0.131, 0.154)  # none: NaN
+
+
+@pytest.mark.parametrize(
+    ("value", "by"),
+    [(0.9, -0.1), (1.0, 0.0), (1.5, 0.0), (2.0, 0.0), (2.25, 0.25), (np.nan, np.nan)],
+)
+def test_outside_by_is_signed_and_zero_on_the_bounds(value, by):
+    got = validation.outside_by([value], 1.0, 2.0)[0]
+    assert got == pytest.approx(by, nan_ok=True)
+    assert np.isnan(validation.outside_by([1.5], None, 2.0)[0])  # a missing bound: NaN
