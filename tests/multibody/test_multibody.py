@@ -24,7 +24,7 @@ from pedthrow.multibody.anthropometry import pedestrian, pedestrian_names  # noq
 from pedthrow.multibody.fronts import _plate, front, front_names, settings  # noqa: E402
 from pedthrow.multibody.mjcf import PED_ROOT, build_mjcf  # noqa: E402
 from pedthrow.multibody.run import _ids, _place_vehicle, as_json, simulate  # noqa: E402
-from pedthrow.paths import DATA  # noqa: E402
+from pedthrow.paths import DATA, FIGURES  # noqa: E402
 
 GENERATED = DATA / "generated"
 SHORT = ("low-sedan", "female5", 20.0)  # a cheap full case with a head strike (3-D model)
@@ -393,7 +393,7 @@ def test_cli_bad_input_one_line_exit_2(args, needle):
 def test_nothing_of_the_open_model_in_the_checks_against_the_paper():
     """The open model's results stay out of figures/checks and the reproduction status."""
     from pedthrow.notebook.build import status_markdown
-    from pedthrow.paths import FIGURES, ROOT
+    from pedthrow.paths import ROOT
 
     checks_dir = FIGURES / "checks"
     assert not [p for p in checks_dir.glob("*") if "open" in p.name or p.name.startswith("07")]
@@ -608,3 +608,113 @@ def test_a_diverging_run_is_rerun_at_half_the_step_twice_at_most(monkeypatch):
     steps.clear()
     run_module.simulate("SUV", "child6", 20.0, max_time=0.05, timestep=dt)
     assert steps == [dt]
+
+
+def test_public_functions_keep_their_documented_defaults():
+    """The defaults a caller gets (the docstrings' and docs/open-multibody.md's): the 3-D model
+    struck on the left, the primary separation's launch state, the calibration case and
+    scales, one process per core, the provenance header."""
+    import inspect
+
+    from pedthrow.multibody import calibration, convergence, mjcf
+    from pedthrow.multibody import run as run_module
+
+    def defaults(fn):
+        return {
+            k: p.default
+            for k, p in inspect.signature(fn).parameters.items()
+            if p.default is not inspect.Parameter.empty
+        }
+
+    assert defaults(simulate) == {
+        "timestep": None,
+        "max_time": None,
+        "frames_every": None,
+        "stiffness_scale": 1.0,
+        "ground_friction": None,
+        "model": "3d",
+        "side": "left",
+    }
+    assert defaults(mjcf.build_mjcf) == {
+        "timestep": None,
+        "overrides": None,
+        "model": "3d",
+        "side": "left",
+    }
+    assert defaults(analysis.fit_runs) == {
+        "details": None,
+        "separation": "primary",
+        "launch_state": "separation",
+    }
+    assert defaults(calibration.stiffness_scan) == {
+        "case": ("low-sedan", "male50", 40.0),
+        "scales": (0.25, 0.5, 1.0, 2.0, 4.0),
+        "workers": None,
+    }
+    assert defaults(convergence.timestep_convergence) == {"workers": None}
+    assert defaults(grid.run_grid) == {"workers": None, "scheduler": None, "timestep": None}
+    assert defaults(grid.sensitivity_table) == {
+        "case": ("SUV", "male50", 40.0),
+        "variations": grid.SENSITIVITY,
+        "model": "3d",
+        "side": "left",
+    }
+    assert defaults(grid.write_csv) == {"header": grid.PROVENANCE}
+    assert defaults(run_module.step_for_speed) == {"s": None}
+    assert defaults(run_module.settings_digest) == {"timestep": None, "extra": None}
+
+
+def test_the_default_sensitivity_runs_are_the_committed_ones(monkeypatch, committed):
+    """sensitivity_table() with its defaults runs the SUV / 50th male / 40 km/h case, 3-D,
+    struck on the left, once per variation of SENSITIVITY, and names the rows as the
+    committed open_multibody_sensitivity.csv does (stand-in runs, no simulation)."""
+    seen = []
+
+    def fake_grid(case_list, **kw):
+        seen.append((list(case_list), kw))
+        return [
+            _stand_in_run(vehicle="SUV", pedestrian="male50", speed_kmh=40.0) for _ in case_list
+        ]
+
+    monkeypatch.setattr(grid, "run_grid", fake_grid)
+    t = grid.sensitivity_table()
+    assert seen == [
+        (
+            [
+                ("SUV", "male50", 40.0, {**v, "model": "3d", "side": "left"})
+                for v in grid.SENSITIVITY
+            ],
+            {},
+        )
+    ]
+    sens = pd.read_csv(GENERATED / "open_multibody_sensitivity.csv", comment="#")
+    assert list(t.run_id) == list(sens.run_id)
+    assert list(t.columns) == list(sens.columns)
+    assert list(t.stiffness_scale) == list(sens.stiffness_scale) == [0.5, 1, 2, 4, 1, 1]
+    assert list(t.ground_friction) == list(sens.ground_friction)
+
+
+def test_the_default_stiffness_scan_is_the_calibration_case(monkeypatch):
+    from pedthrow.multibody import calibration
+
+    seen = []
+
+    def fake_grid(case_list, **kw):
+        seen.append((list(case_list), kw))
+        return [_stand_in_run() for _ in case_list]
+
+    monkeypatch.setattr(calibration, "run_grid", fake_grid)
+    scan = calibration.stiffness_scan()
+    assert seen == [
+        (
+            [
+                ("low-sedan", "male50", 40.0, {"stiffness_scale": k, "max_time": 0.5})
+                for k in calibration.SCALES
+            ],
+            {"workers": None},
+        )
+    ]
+    committed = pd.read_csv(FIGURES / "ext_open_calibration.csv")
+    assert list(scan.case) == list(committed.case)
+    assert list(scan.stiffness_scale) == list(committed.stiffness_scale)
+    assert list(scan.columns) == list(committed.columns[: len(scan.columns)])
