@@ -718,3 +718,67 @@ def test_the_default_stiffness_scan_is_the_calibration_case(monkeypatch):
     assert list(scan.case) == list(committed.case)
     assert list(scan.stiffness_scale) == list(committed.stiffness_scale)
     assert list(scan.columns) == list(committed.columns[: len(scan.columns)])
+
+
+@pytest.mark.parametrize(
+    ("call", "error", "message"),
+    [
+        (
+            lambda: front("bus"),
+            KeyError,
+            "unknown open-model front 'bus'; choose one of SUV, average, OneBox, low-sedan "
+            "(data/multibody/fronts.csv)",
+        ),
+        (
+            lambda: simulate("SUV", "giant", 40.0),
+            KeyError,
+            "unknown open-model pedestrian 'giant'; choose one of male50, child6, female5, "
+            "male95 (data/multibody/pedestrians.csv)",
+        ),
+        (
+            lambda: build_mjcf(front("SUV"), pedestrian("male50"), model="2d"),
+            ValueError,
+            "model '2d' is not one of 3d, planar",
+        ),
+        (
+            lambda: build_mjcf(front("SUV"), pedestrian("male50"), side="front"),
+            ValueError,
+            "side 'front' is not one of left, right",
+        ),
+        (
+            lambda: simulate("SUV", "male50", 40.0, model="2d"),
+            ValueError,
+            "model='2d' is not one of 3d, planar",
+        ),
+        (
+            lambda: simulate("SUV", "male50", 40.0, side="up"),
+            ValueError,
+            "side='up' is not one of left, right",
+        ),
+        (
+            lambda: simulate("SUV", "male50", 4.9),
+            ParameterError,
+            "speed_kmh=4.9 is outside the allowed range [5, 80] km/h",
+        ),
+        (
+            lambda: simulate("SUV", "male50", 80.1),
+            ParameterError,
+            "speed_kmh=80.1 is outside the allowed range [5, 80] km/h",
+        ),
+        (
+            lambda: simulate("SUV", "male50", 40.0, stiffness_scale=20),
+            ParameterError,
+            "stiffness_scale=20.0 is outside the allowed range [0.1, 10]",
+        ),
+        (
+            lambda: simulate("SUV", "male50", 40.0, ground_friction=0.05),
+            ParameterError,
+            "ground_friction=0.05 is outside the allowed range [0.1, 1.5]",
+        ),
+    ],
+)
+def test_each_bad_input_is_named_in_full(call, error, message):
+    with pytest.raises(error) as info:
+        call()
+    text = info.value.args[0] if error is KeyError else str(info.value)
+    assert text == message
