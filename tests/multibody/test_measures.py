@@ -214,3 +214,51 @@ def test_a_frame_carries_each_capsules_two_ends(short_with_frames):
             assert gap == pytest.approx(length - 2 * seg.radius, abs=2e-3), seg.name
         else:
             assert gap == pytest.approx(length, abs=2e-3), seg.name
+
+
+@pytest.mark.parametrize("name", ["SUV", "average", "OneBox", "low-sedan"])
+def test_a_front_is_built_from_its_row_of_fronts_csv_and_its_preset(name):
+    """Each part of a front from its fronts.csv columns: the bumper face at bumper_lead_m from
+    bumper_bottom_m to bumper_top_m, a leading-edge plate up to the BLE only where the BLE is
+    above the bumper, the bonnet from the BLE along bonnet_angle_deg (from vertical), then the
+    windscreen; each with its k, c, crush. Mass, BLE height, bonnet angle and braking: the
+    row's own value ("assumed (fronts.csv)") else the preset's ("data/vehicles.csv PRESET")."""
+    from pedthrow.data import vehicle
+
+    fr, row = front(name), _row(name)
+    preset = vehicle(row["preset"])
+    assert (fr.name, fr.preset) == (name, row["preset"])
+    for attr, key in (
+        ("mass", "mass_kg"),
+        ("ble_height", "ble_height_m"),
+        ("decel_g", "decel_g"),
+    ):
+        own = row[key]
+        want = float(own) if own != "" else float(preset.get(key))
+        assert getattr(fr, attr) == pytest.approx(want), key
+        src = fr.sources[key]
+        if own == "":
+            assert src == f"data/vehicles.csv {row['preset']}", key
+        elif key != "decel_g":
+            assert src == "assumed (fronts.csv)", key
+    angle = row["bonnet_angle_deg"]
+    gamma = math.radians(float(angle) if angle != "" else float(preset.get("bonnet_angle_deg")))
+    assert fr.bonnet_angle == pytest.approx(gamma)
+    lead, bottom, top = (
+        float(row[k]) for k in ("bumper_lead_m", "bumper_bottom_m", "bumper_top_m")
+    )
+    b, length = fr.ble_height, float(row["bonnet_length_m"])
+    end = (-math.sin(gamma) * length, b + math.cos(gamma) * length)
+    w, ws = math.radians(float(row["windscreen_angle_deg"])), float(row["windscreen_length_m"])
+    plates = [("bumper", (lead, bottom), (lead, top))]
+    if b > top + 1e-9:
+        plates.append(("edge", (lead, top), (0.0, b)))
+    plates += [
+        ("bonnet", (0.0, b), end),
+        ("windscreen", end, (end[0] - math.sin(w) * ws, end[1] + math.cos(w) * ws)),
+    ]
+    assert [p.name for p in fr.parts] == [n for n, _, _ in plates]
+    for part, (pname, start, stop) in zip(fr.parts, plates, strict=True):
+        assert part.start == pytest.approx(start) and part.end == pytest.approx(stop), pname
+        kcc = tuple(float(row[f"{pname}_{x}"]) for x in ("k", "c", "crush_m"))
+        assert (part.k, part.c, part.crush) == kcc, pname
