@@ -236,11 +236,12 @@ def test_a_front_is_built_from_its_row_of_fronts_csv_and_its_preset(name):
         own = row[key]
         want = float(own) if own != "" else float(preset.get(key))
         assert getattr(fr, attr) == pytest.approx(want), key
-        src = fr.sources[key]
-        if own == "":
-            assert src == f"data/vehicles.csv {row['preset']}", key
-        elif key != "decel_g":
-            assert src == "assumed (fronts.csv)", key
+    for key in ("mass_kg", "ble_height_m", "bonnet_angle_deg", "decel_g"):
+        if row[key] == "":
+            want = f"data/vehicles.csv {row['preset']}"
+        else:
+            want = row["decel_source"] if key == "decel_g" else "assumed (fronts.csv)"
+        assert fr.sources[key] == want, key
     angle = row["bonnet_angle_deg"]
     gamma = math.radians(float(angle) if angle != "" else float(preset.get("bonnet_angle_deg")))
     assert fr.bonnet_angle == pytest.approx(gamma)
