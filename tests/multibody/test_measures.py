@@ -152,3 +152,114 @@ def test_hybrid_iii_sizes_are_the_cited_ones(name, stature_m, mass_kg, sex):
     fraction = {"male": 0.5002, "female": 0.4841}[sex]
     length = head.top[2] - head.bottom[2]
     assert (head.top[2] - head.com[2]) / length == pytest.approx(fraction)
+
+
+def _committed_lines(name, run_id):
+    """The header and ``run_id``'s line of a committed table, as written."""
+    lines = (GENERATED / name).read_text(encoding="utf-8").splitlines()
+    header = next(ln for ln in lines if not ln.startswith("#"))
+    return header, next(ln for ln in lines if ln.startswith(f"{run_id},"))
+
+
+def test_a_fresh_runs_tables_are_the_committed_rows_as_written(short_with_frames, tmp_path):
+    """run_table and details_table of the short case, written by write_csv, give the committed
+    header and row of open_multibody.csv and open_multibody_details.csv character for character
+    (every column, every value to its 6 printed digits); the file starts with the provenance
+    lines and reads back into the same columns."""
+    r = short_with_frames
+    rid = grid.run_id(r)
+    assert rid == "open-low-sedan-female5-20kmh"
+    for table, name in (
+        (grid.run_table([r]), "open_multibody.csv"),
+        (grid.details_table([r]), "open_multibody_details.csv"),
+    ):
+        path = tmp_path / name
+        grid.write_csv(table, path)
+        text = path.read_text(encoding="utf-8")
+        assert "\r" not in text
+        lines = text.splitlines()
+        assert lines[:3] == list(grid.PROVENANCE)
+        assert (lines[3], lines[4]) == _committed_lines(name, rid), name
+        assert len(lines) == 5
+        back = pd.read_csv(path, comment="#")
+        assert list(back.columns) == list(table.columns)  # no index column added
+        assert back.run_id[0] == rid
+    tab = grid.run_table([r])
+    assert tab.bonnet_angle_from[0] == "vertical"
+    assert tab.vehicle_mass_kg[0] == front(SHORT[0]).mass
+
+
+def test_write_csv_takes_its_own_header_lines(tmp_path):
+    path = tmp_path / "t.csv"
+    grid.write_csv(pd.DataFrame({"a": [1.0 / 3, 2.0], "b": ["x", "y"]}), path, header=["# one"])
+    assert path.read_text(encoding="utf-8") == "# one\na,b\n0.333333,x\n2,y\n"
+
+
+def test_a_frame_carries_each_capsules_two_ends(short_with_frames):
+    """At the release a standing limb's capsule is drawn from end to end: its two ends are the
+    segment's length less its two radii apart (pulled in by its radius at each end), a trunk
+    part's its length; the head, a sphere, has both ends at its centre. (The feet point along
+    y, where the 3-D body faces, so their (x, z) ends nearly meet; they are left out.)"""
+    tab = grid.frames_table(short_with_frames)
+    t0 = tab[tab.t == 0].set_index("geom")
+    for seg in pedestrian(SHORT[1]).segments:
+        if seg.name.startswith("foot"):
+            continue
+        row = t0.loc[seg.name]
+        gap = math.hypot(row.x1 - row.x0, row.z1 - row.z0)
+        length = math.dist(seg.top, seg.bottom)
+        if seg.name == "head":
+            assert gap == 0 and row.r == pytest.approx(seg.radius)
+        elif not seg.name.startswith(("foot", "lower_trunk", "middle_trunk", "upper_trunk")):
+            assert gap == pytest.approx(length - 2 * seg.radius, abs=2e-3), seg.name
+        else:
+            assert gap == pytest.approx(length, abs=2e-3), seg.name
+
+
+@pytest.mark.parametrize("name", ["SUV", "average", "OneBox", "low-sedan"])
+def test_a_front_is_built_from_its_row_of_fronts_csv_and_its_preset(name):
+    """Each part of a front from its fronts.csv columns: the bumper face at bumper_lead_m from
+    bumper_bottom_m to bumper_top_m, a leading-edge plate up to the BLE only where the BLE is
+    above the bumper, the bonnet from the BLE along bonnet_angle_deg (from vertical), then the
+    windscreen; each with its k, c, crush. Mass, BLE height, bonnet angle and braking: the
+    row's own value ("assumed (fronts.csv)") else the preset's ("data/vehicles.csv PRESET")."""
+    from pedthrow.data import vehicle
+
+    fr, row = front(name), _row(name)
+    preset = vehicle(row["preset"])
+    assert (fr.name, fr.preset) == (name, row["preset"])
+    for attr, key in (
+        ("mass", "mass_kg"),
+        ("ble_height", "ble_height_m"),
+        ("decel_g", "decel_g"),
+    ):
+        own = row[key]
+        want = float(own) if own != "" else float(preset.get(key))
+        assert getattr(fr, attr) == pytest.approx(want), key
+    for key in ("mass_kg", "ble_height_m", "bonnet_angle_deg", "decel_g"):
+        if row[key] == "":
+            want = f"data/vehicles.csv {row['preset']}"
+        else:
+            want = row["decel_source"] if key == "decel_g" else "assumed (fronts.csv)"
+        assert fr.sources[key] == want, key
+    angle = row["bonnet_angle_deg"]
+    gamma = math.radians(float(angle) if angle != "" else float(preset.get("bonnet_angle_deg")))
+    assert fr.bonnet_angle == pytest.approx(gamma)
+    lead, bottom, top = (
+        float(row[k]) for k in ("bumper_lead_m", "bumper_bottom_m", "bumper_top_m")
+    )
+    b, length = fr.ble_height, float(row["bonnet_length_m"])
+    end = (-math.sin(gamma) * length, b + math.cos(gamma) * length)
+    w, ws = math.radians(float(row["windscreen_angle_deg"])), float(row["windscreen_length_m"])
+    plates = [("bumper", (lead, bottom), (lead, top))]
+    if b > top + 1e-9:
+        plates.append(("edge", (lead, top), (0.0, b)))
+    plates += [
+        ("bonnet", (0.0, b), end),
+        ("windscreen", end, (end[0] - math.sin(w) * ws, end[1] + math.cos(w) * ws)),
+    ]
+    assert [p.name for p in fr.parts] == [n for n, _, _ in plates]
+    for part, (pname, start, stop) in zip(fr.parts, plates, strict=True):
+        assert part.start == pytest.approx(start) and part.end == pytest.approx(stop), pname
+        kcc = tuple(float(row[f"{pname}_{x}"]) for x in ("k", "c", "crush_m"))
+        assert (part.k, part.c, part.crush) == kcc, pname
