@@ -360,6 +360,51 @@ def command_line(argv) -> str:
     return "pedthrow " + " ".join(shlex.quote(a) for a in argv)
 
 
+def _print_type_one(result) -> None:
+    """The Type I formulas' lines for the same throw distance: Toor-Araszewski, Searle, Wood."""
+    f = result.formulas
+    toor = (
+        f"{_kmh(f['toor_araszewski_kmh'])} ({f['toor_araszewski_applies']})"
+        if f["toor_araszewski_kmh"] is not None
+        else f["toor_araszewski_applies"]
+    )
+    print(f"  Type I, same throw distance: Toor-Araszewski {toor}")
+    searle = (f["searle_min_kmh"], f["searle_max_kmh"])
+    print(
+        (
+            f"    Searle {_num(searle[0], 1)} to {_kmh(searle[1])}: "
+            if all(math.isfinite(x) for x in searle)
+            else "    Searle: not computable here: "
+        )
+        + f"{f['searle_is']} (friction, 5th to 95th percentile, {f['searle_friction'][0]:.2f} to "
+        f"{f['searle_friction'][1]:.2f}, launch height, 5th to 95th percentile, "
+        f"{f['searle_launch_height_m'][0]:.2f} to "
+        f"{f['searle_launch_height_m'][1]:.2f} m)"
+    )
+    extra = type_one_extra(result)
+    print(f"    {extra['searle_min_as_impact_speed']}")
+    for model, w in extra["wood_2005"].items():
+        label = {True: "applies", False: "not applicable here", None: "projection unknown"}
+        if w["mean_kmh"] is None:
+            print(f"    Wood et al. (2005) {model}: not defined at this throw distance")
+            continue
+        band = (
+            f"{_num(w['p0_1_kmh'], 1)} to {_num(w['p99_9_kmh'], 1)}"
+            if w["p0_1_kmh"] is not None
+            else f"below {_num(w['p99_9_kmh'], 1)}"
+        )
+        print(
+            f"    Wood et al. (2005) {model}: mean {_num(w['mean_kmh'], 1)} km/h, 0.1-99.9 "
+            "percentile "
+            f"{band} km/h ({label[w['applies']]}; {w['applicability']})"
+        )
+    if f["searle_impact_kmh"] is not None:
+        lo, hi = f["searle_impact_kmh"]
+        print(
+            f"    as impact speed: {_num(lo, 1)} to {_num(hi, 1)} km/h ({f['searle_impact_note']})"
+        )
+
+
 def run(args) -> int:
     from pedthrow.analysis.reconstruct import (
         INTERVAL_MEANING,
@@ -425,47 +470,7 @@ def run(args) -> int:
     if result.valid.any():
         th = result.launch_angle_percentiles_deg()
         print(f"  launch angle of the accepted samples: {th[5]:.1f} to {th[95]:.1f} deg (5th-95th)")
-    f = result.formulas
-    toor = (
-        f"{_kmh(f['toor_araszewski_kmh'])} ({f['toor_araszewski_applies']})"
-        if f["toor_araszewski_kmh"] is not None
-        else f["toor_araszewski_applies"]
-    )
-    print(f"  Type I, same throw distance: Toor-Araszewski {toor}")
-    searle = (f["searle_min_kmh"], f["searle_max_kmh"])
-    print(
-        (
-            f"    Searle {_num(searle[0], 1)} to {_kmh(searle[1])}: "
-            if all(math.isfinite(x) for x in searle)
-            else "    Searle: not computable here: "
-        )
-        + f"{f['searle_is']} (friction, 5th to 95th percentile, {f['searle_friction'][0]:.2f} to "
-        f"{f['searle_friction'][1]:.2f}, launch height, 5th to 95th percentile, "
-        f"{f['searle_launch_height_m'][0]:.2f} to "
-        f"{f['searle_launch_height_m'][1]:.2f} m)"
-    )
-    extra = type_one_extra(result)
-    print(f"    {extra['searle_min_as_impact_speed']}")
-    for model, w in extra["wood_2005"].items():
-        label = {True: "applies", False: "not applicable here", None: "projection unknown"}
-        if w["mean_kmh"] is None:
-            print(f"    Wood et al. (2005) {model}: not defined at this throw distance")
-            continue
-        band = (
-            f"{_num(w['p0_1_kmh'], 1)} to {_num(w['p99_9_kmh'], 1)}"
-            if w["p0_1_kmh"] is not None
-            else f"below {_num(w['p99_9_kmh'], 1)}"
-        )
-        print(
-            f"    Wood et al. (2005) {model}: mean {_num(w['mean_kmh'], 1)} km/h, 0.1-99.9 "
-            "percentile "
-            f"{band} km/h ({label[w['applies']]}; {w['applicability']})"
-        )
-    if f["searle_impact_kmh"] is not None:
-        lo, hi = f["searle_impact_kmh"]
-        print(
-            f"    as impact speed: {_num(lo, 1)} to {_num(hi, 1)} km/h ({f['searle_impact_note']})"
-        )
+    _print_type_one(result)
     if result.draws and result.valid.sum() > 2:
         print(
             "  sensitivity (speed with each input at its 5th / 95th percentile, others at median):"
