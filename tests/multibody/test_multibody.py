@@ -775,6 +775,21 @@ def test_the_default_stiffness_scan_is_the_calibration_case(monkeypatch):
             ParameterError,
             "ground_friction=0.05 is outside the allowed range [0.1, 1.5]",
         ),
+        (
+            lambda: simulate("SUV", "male50", 40.0, timestep=1e-2),
+            ParameterError,
+            "timestep=0.01 is outside the allowed range [5e-05, 0.002] s",
+        ),
+        (
+            lambda: simulate("SUV", "male50", 40.0, max_time=60),
+            ParameterError,
+            "max_time=60.0 is outside the allowed range [0.05, 30] s",
+        ),
+        (
+            lambda: simulate("SUV", "male50", 40.0, frames_every=-1),
+            ParameterError,
+            "frames_every=-1.0 is outside the allowed range (0, inf) s",
+        ),
     ],
 )
 def test_each_bad_input_is_named_in_full(call, error, message):

@@ -549,8 +549,12 @@ def simulate(
     if timestep is None:
         dt = step_for_speed(v0, ped, s) if model == "3d" else float(s["timestep_s"])
     else:
-        dt = float(check("timestep", timestep, 5e-5, 2e-3))
-    t_max = float(s["max_time_s"] if max_time is None else check("max_time", max_time, 0.05, 30))
+        dt = float(check("timestep", timestep, 5e-5, 2e-3, unit="s"))
+    t_max = float(
+        s["max_time_s"] if max_time is None else check("max_time", max_time, 0.05, 30, unit="s")
+    )
+    if frames_every is not None:
+        check("frames_every", frames_every, 0, lower_closed=False, unit="s")
     check("stiffness_scale", stiffness_scale, 0.1, 10)
     vehicle = resolve_front_name(vehicle)
     fr = _scaled_front(vehicle, stiffness_scale)
