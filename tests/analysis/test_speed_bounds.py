@@ -154,6 +154,9 @@ def test_a_fixed_box_gives_the_forward_solution_twice(headroom_m):
     assert b.speed_kmh_max == pytest.approx(v * KMH, abs=BOUND_TOL_KMH)
     assert abs(b.speed_kmh_min - r.speed_kmh[0]) <= ROOT_TOL_KMH
     assert b.at_min == b.at_max == b.box == {}
+    # nothing to optimise: converged, and said why (the maximum ran to SLSQP's iteration limit)
+    assert b.converged == (True, True) and b.at_limit == (False, False)
+    assert b.message == ("every input is fixed: the box is one point",) * 2
 
 
 def test_bounds_without_an_accepted_sample_raise():

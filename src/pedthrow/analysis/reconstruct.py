@@ -1627,6 +1627,21 @@ def speed_bounds(result: Reconstruction, starts: int = 4) -> Bounds:
     if not low and not result.samples_above_limit:
         raise ValueError("speed_bounds needs at least one accepted sample")
     problem = _BoundProblem(result)
+    if not problem.names and low and not result.samples_above_limit:
+        # every input fixed: the box is one point, and its speed is the samples' (nothing to
+        # optimise; SLSQP on the speed alone ran to its iteration limit for the maximum)
+        why = "every input is fixed: the box is one point"
+        return Bounds(
+            speed_kmh_min=float(low[0][0]),
+            speed_kmh_max=float(high[0][0]),
+            at_min={},
+            at_max={},
+            box={},
+            converged=(True, True),
+            message=(why, why),
+            at_limit=(False, False),
+            not_unique=((), ()),
+        )
     limit_kmh = SPEED_LIMIT * KMH
     found, limited = [], []
     for sign, picks in ((1.0, low[:starts]), (-1.0, high[:starts])):
