@@ -54,6 +54,7 @@ somersault or carry (:data:`pedthrow.analysis.plausibility.NOT_COVERED`).
 
 from __future__ import annotations
 
+import math
 import sys
 import time
 from dataclasses import dataclass, field
@@ -358,8 +359,10 @@ def percentile_standard_error(sorted_values: np.ndarray, q: float) -> float:
     if n < 2:
         return float("nan")
     lo, hi = _se_ranks(n, q)
-    se = float(0.5 * (sorted_values[hi] - sorted_values[lo]))
-    return se if np.isfinite(se) else float("nan")
+    a, b = float(sorted_values[lo]), float(sorted_values[hi])
+    if not (math.isfinite(a) and math.isfinite(b)):  # beyond the search limit (inf - inf)
+        return float("nan")
+    return 0.5 * (b - a)
 
 
 @dataclass(frozen=True)
