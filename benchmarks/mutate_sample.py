@@ -19,7 +19,10 @@ Steps (the Makefile runs them in order)::
 The kill rate is ``killed / (killed + survived)``; "no tests" (no test of the selection
 reaches the mutant) counts as survived here, since a mutant no test reaches is a behaviour
 change nothing guards; timeouts count as killed (the mutant changed behaviour enough to hang),
-and "not checked" (the run was stopped) is reported and left out.
+unless a re-run in a fresh interpreter shows the tests pass (``--alive``: a child of mutmut's
+fork server can deadlock on a lock held at the fork, and the wall-clock limit then stops it
+without the mutant being to blame), and "not checked" (the run was stopped) is reported and
+left out.
 """
 
 from __future__ import annotations
@@ -210,6 +213,12 @@ def main(argv=None) -> int:
         help="mutants mutmut left alive that a test kills when re-run in a fresh interpreter "
         "(lines - `NAME`: test, reason); counted as killed, the first run shown beside",
     )
+    s.add_argument(
+        "--alive",
+        help="mutants mutmut stopped as timeouts that pass every test of their selection when "
+        "re-run in a fresh interpreter (a child deadlocked after mutmut's fork, not slowed by "
+        "the mutant; lines - `NAME`: tests, reason); counted as survived, the first run beside",
+    )
     a = p.parse_args(argv)
     if a.command == "generate":
         print("\n".join(generate()))
@@ -227,6 +236,9 @@ def main(argv=None) -> int:
             if a.recheck:
                 before = dict(results) if before is None else before
                 results.update(dict.fromkeys(read_equivalent(a.recheck), "killed"))
+            if a.alive:
+                before = dict(results) if before is None else before
+                results.update(dict.fromkeys(read_equivalent(a.alive), "survived"))
             sys.stdout.write(summary(sample, results, read_equivalent(a.equivalent), before))
     return 0
 

@@ -100,3 +100,23 @@ def test_rechecked_mutants_count_as_killed_with_mutmut_s_verdict_beside(tmp_path
         ms.main(["summary", str(sample_file), str(out), "--recheck", str(listing)])
     row = rows_of(buf.getvalue())["`pedthrow.model.impact`"]
     assert row[:6] == ["10", "9", "1", "0", "0", "90 %"] and row[9] == "80 %"
+
+
+def test_timeouts_that_pass_in_a_fresh_interpreter_count_as_survived(tmp_path):
+    sample = NAMES[:10]
+    results = {n: "killed" for n in NAMES[:8]} | {NAMES[8]: "timeout", NAMES[9]: "timeout"}
+    listing = tmp_path / "alive.md"
+    listing.write_text(f"- `{NAMES[9]}`: tests/model/test_impact.py pass, a deadlocked child\n")
+    out = tmp_path / "results.txt"
+    out.write_text("".join(f"    {n}: {s}\n" for n, s in results.items()))
+    sample_file = tmp_path / "sample.txt"
+    sample_file.write_text("\n".join(sample))
+    import contextlib
+    import io
+
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf):
+        ms.main(["summary", str(sample_file), str(out), "--alive", str(listing)])
+    row = rows_of(buf.getvalue())["`pedthrow.model.impact`"]
+    # 9 killed (one of them a timeout), 1 survived; mutmut's own verdict beside: 10 of 10
+    assert row[:6] == ["10", "9", "1", "0", "0", "90 %"] and row[9] == "100 %"
