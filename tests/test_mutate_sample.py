@@ -120,3 +120,33 @@ def test_timeouts_that_pass_in_a_fresh_interpreter_count_as_survived(tmp_path):
     row = rows_of(buf.getvalue())["`pedthrow.model.impact`"]
     # 9 killed (one of them a timeout), 1 survived; mutmut's own verdict beside: 10 of 10
     assert row[:6] == ["10", "9", "1", "0", "0", "90 %"] and row[9] == "100 %"
+
+
+def test_the_documented_seed_2_estimate_is_computed_from_the_committed_verdicts(tmp_path):
+    """The table in docs/mutation-testing.md and README's figures are what the summary computes
+    from the committed sample, mutmut's verdicts and the rechecks (not typed in by hand)."""
+    import gzip
+
+    res = ROOT / "benchmarks/results"
+    verdicts = tmp_path / "results.txt"
+    verdicts.write_bytes(
+        gzip.decompress((res / "mutate_sample_results_ca5a941.txt.gz").read_bytes())
+    )
+    sample = (res / "mutate_sample_ca5a941.txt").read_text(encoding="utf-8").split()
+    results = ms.read_results(str(verdicts))
+    before = dict(results)
+    results.update(
+        dict.fromkeys(ms.read_equivalent(str(res / "mutation_recheck_ca5a941.md")), "killed")
+    )
+    results.update(
+        dict.fromkeys(ms.read_equivalent(str(res / "mutation_alive_ca5a941.md")), "survived")
+    )
+    equivalent = ms.read_equivalent(str(res / "mutation_equivalent_ca5a941.md"))
+    table = ms.summary(sample, results, equivalent, before)
+    assert (res / "mutate_sample_ca5a941_final.md").read_text(encoding="utf-8") == table
+    assert table in (ROOT / "docs/mutation-testing.md").read_text(encoding="utf-8")
+    total = rows_of(table)["**all**"]
+    assert total[:6] == ["440", "397", "30", "13", "0", "90.2 %"]
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    assert f"**{total[5]} killed (95 % interval {total[6]})**" in readme
+    assert f"{total[7]} with the {total[3]} equivalent mutants" in readme
