@@ -150,6 +150,32 @@ def test_the_mean_f_p_leaves_out_fits_that_do_not_determine_it():
     assert row.verdict == "no data" and row["of"] == 0
 
 
+def test_the_mean_f_p_takes_every_run_of_a_table_without_the_determined_column():
+    """A fits table without ``ground_drag_determined`` (written before that column): every
+    fitted run counts in the mean f_p."""
+    base = dict(front="F", separation="primary", status="fitted", flags="", pedestrian="p")
+    base |= dict(restitution=0.3, impulse_ratio=0.5, ke_loss_percent=50.0)
+    base |= dict(critical_impulse_ratio=1.0, residual_ssq=0.0)
+    rows = [{**base, "speed_kmh": v, "ground_drag": f} for v, f in ((20, 0.4), (30, 0.7))]
+    t = analysis.claims(pd.DataFrame(rows))
+    row = t[t.claim.str.startswith("mean fitted f_p")].iloc[0]
+    assert row.verdict == "0.55" and row["of"] == 2
+
+
+def test_an_exact_match_is_a_sum_of_squares_below_1e_10():
+    """The claim reads "sum of squares < 1e-10": a run at 1e-10 is not an exact match."""
+    base = dict(front="F", separation="primary", status="fitted", flags="", pedestrian="p")
+    base |= dict(restitution=0.3, impulse_ratio=0.5, ke_loss_percent=50.0)
+    base |= dict(critical_impulse_ratio=1.0, ground_drag=0.4)
+    rows = [{**base, "speed_kmh": v, "residual_ssq": r} for v, r in ((20, 0.0), (30, 1e-10))]
+    t = analysis.claims(pd.DataFrame(rows)).set_index("claim")
+    exact = t.loc["all matches exact (sum of squares < 1e-10)"]
+    assert (exact["holds"], exact["of"], exact["verdict"]) == (1, 2, "fails")
+    rows[1]["residual_ssq"] = 0.99e-10
+    t = analysis.claims(pd.DataFrame(rows)).set_index("claim")
+    assert t.loc["all matches exact (sum of squares < 1e-10)", "verdict"] == "holds"
+
+
 def test_wood_band_is_table_1():
     wood = validation.read_reference(validation.WOOD_CSV)
     band = validation.wood_speed_band([10.0], "wrap", wood)
