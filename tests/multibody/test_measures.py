@@ -7,6 +7,7 @@ Everything here is about the OPEN model; none of it is a check against the paper
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -57,6 +58,24 @@ def test_wad_is_measured_from_the_ground_along_the_profile():
     # along the profile the WAD only grows
     along = [wrap_around_distance(fr, *p) for p in pts]
     assert np.all(np.diff(along) > 0)
+
+
+def test_a_gap_between_the_bumper_and_the_bonnet_is_bridged_by_a_straight_line():
+    """A front without a leading-edge plate whose bumper face is ahead of the BLE: the
+    profile goes straight from the bumper's top to the BLE, and the WAD with it."""
+    fr = front("SUV")
+    assert [p.name for p in fr.parts][:2] == ["bumper", "edge"]
+    gapped = dataclasses.replace(fr, parts=(fr.parts[0], *fr.parts[2:]))
+    bumper, bonnet = gapped.parts[:2]
+    pts = profile(gapped)
+    assert [tuple(p) for p in pts[:4]] == [
+        (bumper.start[0], 0.0),
+        bumper.start,
+        bumper.end,
+        bonnet.start,
+    ]
+    ble_wad = bumper.end[1] + math.hypot(*np.subtract(bonnet.start, bumper.end))
+    assert wrap_around_distance(gapped, *bonnet.start) == pytest.approx(ble_wad, abs=1e-12)
 
 
 def test_head_strike_measures_match_the_trajectories(short_with_frames):
