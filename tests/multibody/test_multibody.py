@@ -211,6 +211,25 @@ def test_a_fresh_run_table_fills_every_row_and_names_planar_runs_apart():
     assert "struck side-on on the right" in right.notes[0]
 
 
+def test_frames_table_places_geoms_in_both_frames_and_refuses_frames_of_unequal_length():
+    """A hand-built run's frames: each geom row has its world x and its x in the vehicle
+    frame; times, geom ends and vehicle positions of different lengths are refused, not cut."""
+    frames = {
+        "segment_names": ["head"],
+        "part_names": ["bonnet"],
+        "t": [0.0, 0.1],
+        "segments": [[(1.0, 1.5, 1.0, 1.6, 0.1), (2.0, 0.8, 2.5, 0.9, 0.02)]] * 2,
+        "vehicle_x": [0.5, 1.5],
+        "points_t": [],
+        "points": [],
+    }
+    tab = grid.frames_table(_stand_in_run(frames=frames))
+    assert list(tab.geom) == ["head", "front_bonnet"] * 2
+    assert list(tab.x0_vehicle) == [0.5, 1.5, -0.5, 0.5]
+    with pytest.raises(ValueError):
+        grid.frames_table(_stand_in_run(frames={**frames, "vehicle_x": [0.5]}))
+
+
 def test_sensitivity_rows_name_their_variation(short_runs, monkeypatch, committed):
     """Each variation's row carries its stiffness scale and ground friction (the default
     where the variation leaves it), with the columns of the committed sensitivity table.
@@ -587,6 +606,39 @@ def test_limbs_stand_apart_by_their_fractions_of_stature_and_feet_on_the_ground(
         "middle_trunk",
         "upper_trunk",
     ]
+
+
+def test_mujocos_warnings_during_a_run_are_neither_printed_nor_logged(monkeypatch, tmp_path, capfd):
+    """A run that diverges after the first contact (here NaN forces, put in before a step)
+    makes MuJoCo warn of bad accelerations: the run is flagged unstable, and the warning does
+    not reach the terminal, nor a MUJOCO_LOG.TXT in the working folder."""
+    from pedthrow.multibody import run as run_module
+
+    real = run_module._step_until_rest
+
+    class Diverging:  # the mujoco module, but the step after the first contact diverges
+        def __init__(self, run):
+            self.run, self.done = run, False
+
+        def __getattr__(self, name):
+            return getattr(mujoco, name)
+
+        def mj_step2(self, m, d):
+            if not self.done and self.run.veh_contact.any():
+                d.qfrc_applied[:] = float("nan")
+                self.done = True
+            mujoco.mj_step2(m, d)
+
+    def step_until_rest(m, d, mj, b, run, *rest):
+        return real(m, d, Diverging(run), b, run, *rest)
+
+    monkeypatch.setattr(run_module, "_step_until_rest", step_until_rest)
+    monkeypatch.chdir(tmp_path)
+    capfd.readouterr()
+    r = simulate(*SHORT, timestep=2e-3, max_time=0.05)
+    assert "unstable" in r.flags
+    assert capfd.readouterr() == ("", "")
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_a_diverging_run_is_rerun_at_half_the_step_twice_at_most(monkeypatch):
