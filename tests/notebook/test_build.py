@@ -125,7 +125,10 @@ def test_make_run_refuses_an_unclosed_quote_and_a_figures_dir(monkeypatch, tmp_p
     assert "PARAMS" in capsys.readouterr().err
     _run_env(monkeypatch, "01", f"-r figures_dir {ROOT / 'figures'}")
     assert main(["run", "--from-env"]) == 2
-    assert "figures_dir is chosen by the run" in capsys.readouterr().err
+    assert capsys.readouterr().err == (
+        "error: figures_dir is chosen by the run (its folder's figures/); "
+        "name the run folder with NAME=... instead\n"
+    )
 
 
 def test_run_names_are_per_parameter_set_and_safe():
@@ -642,6 +645,29 @@ def test_build_run_from_the_environment_passes_nb_params_and_name(monkeypatch):
     assert calls == [
         (("04", "pedthrow", 600, ["-p", "ground_drag", "0.5"], None), {"name": "fp", "page": True})
     ]
+
+
+def test_build_execute_gives_papermill_notebook_files_it_reads_without_a_warning(
+    monkeypatch, tmp_path
+):
+    """papermill reads and writes its notebooks by name and warns of a file not ending in
+    .ipynb or .json: execute's temporary notebooks are named so that no run warns."""
+    import warnings
+
+    import papermill
+    from papermill.iorw import load_notebook_node, write_ipynb
+
+    from pedthrow.notebook import build
+
+    def execute_notebook(src, dst, **kw):  # as papermill's own: read, then write, by name
+        write_ipynb(load_notebook_node(src), dst)
+
+    monkeypatch.setattr(papermill, "execute_notebook", execute_notebook)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        build.execute(NOTEBOOKS / "01_single_suv_case", "pedthrow", 7, out_dir=tmp_path)
+    assert [str(w.message) for w in caught if issubclass(w.category, UserWarning)] == []
+    assert (tmp_path / "01_single_suv_case.ipynb").is_file()
 
 
 def test_build_execute_writes_the_cleaned_notebook_and_says_so(monkeypatch, tmp_path, capsys):
