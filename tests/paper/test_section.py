@@ -147,6 +147,32 @@ def test_a_user_table_of_one_vehicle_names_its_groups_by_pedestrian_alone(tmp_pa
     assert sec.results.status.tolist() == ["fitted", "fitted"]
 
 
+def test_the_vehicle_deceleration_and_contact_distance_given_are_used_and_named(tmp_path):
+    """A run of an explicit vehicle states neither a_2 nor x_L: analyse fits it with the values
+    it is given (not the defaults 0.8 g, 0 m), and names them in ``assumed``."""
+    from pedthrow.analysis.fit import fit_table
+    from pedthrow.analysis.runs import load
+
+    path = tmp_path / "runs.csv"
+    path.write_text(
+        "run_id,source_tool,vehicle,vehicle_mass_kg,bonnet_angle_deg,bonnet_angle_from,"
+        "pedestrian,cg_height_m,pedestrian_mass_kg,bonnet_edge_height_m,speed_kmh,"
+        "launch_speed_m_per_s,launch_angle_deg,throw_distance_m\n"
+        "explicit,X,,1200,20,horizontal,,0.9,60,0.7,35,5,30,6\n",
+        encoding="utf-8",
+    )
+    wanted = dict(vehicle="average", pedestrians=["x"], speeds_kmh=[1], what="the runs")
+    given = section.analyse(str(path), vehicle_decel_g=0.5, contact_distance_m=0.3, **wanted)
+    usual = section.analyse(str(path), vehicle_decel_g=0.8, contact_distance_m=0.0, **wanted)
+    assert given.results.assumed.tolist() == ["vehicle_decel_g=0.5; contact_distance_m=0.3"]
+    assert usual.results.assumed.tolist() == ["vehicle_decel_g=0.8; contact_distance_m=0"]
+    direct = fit_table(load(path), defaults={"vehicle_decel_g": 0.5, "contact_distance_m": 0.3})
+    columns = ["status", "restitution", "impulse_ratio", "ground_drag"]
+    assert given.results[columns].values.tolist() == direct[columns].values.tolist()
+    assert given.results.restitution[0] != pytest.approx(usual.results.restitution[0], abs=1e-3)
+    assert given.results.ground_drag[0] != pytest.approx(usual.results.ground_drag[0], abs=1e-3)
+
+
 def test_claims_select_by_the_start_of_their_quantity():
     sec = _section([20, 30, 40])
     sec.results["critical_impulse_ratio"] = 2.0
