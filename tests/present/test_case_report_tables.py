@@ -354,9 +354,13 @@ def test_further_relations_are_shown_in_their_own_section(suv):
         ["wood band", "km/h", "24.0 to 52.0"],
         ["wood applies", "", "wrap"],
     ]
+    assert wood["columns"] == ["quantity", "unit", "value"]
+    assert wood["widths"] == [45, 12, 43]  # column shares, %
     assert ctx["type1"]["rows"][0][0].startswith("Toor")
     html = casereport.render_html(ctx, [], medium="html")
     assert 'id="s-further"' in html and 'id="t-relation-wood"' in html
+    head = html.split('id="t-relation-wood"', 1)[1].split("</thead>", 1)[0]
+    assert re.findall(r'<th width="(\d+)%"', head) == ["45", "12", "43"]
     assert casereport.report_context(suv.analysis, title="t", command="c")["further"] == []
 
 
