@@ -277,6 +277,30 @@ def test_each_impulse_arrow_has_its_colour_width_and_style_the_reference_thin_gr
     )
 
 
+def test_the_impulse_labels_are_in_their_vector_s_colour_p_n_at_its_tip_atan_mu_inside():
+    """Appendix A (atan μ 59°, room inside the triangle of P_n, P_t and P): the name of P_n
+    at P_n's tip, "atan μ" at the triangle's centroid, both in their vector's colour."""
+    from matplotlib.colors import to_hex
+
+    run = throw(**SHEET_A)
+    _fig, ax = plt.subplots()
+    frame = diagrams.draw_impulses(ax, run.impact).set_index("vector")
+    k = 1.0 / frame.loc["P", "magnitude"]  # the resultant is drawn 1 unit long
+    p_n_tip = k * frame.loc["P_n", ["x", "y"]].to_numpy(float)
+    p_tip = k * frame.loc["P", ["x", "y"]].to_numpy(float)
+    labels = {
+        t.get_text(): (t.get_position(), to_hex(t.get_color()))
+        for t in ax.texts
+        if not isinstance(t, matplotlib.text.Annotation)
+    }
+    (where, colour) = labels["$P_n$ "]
+    assert where == pytest.approx(tuple(p_n_tip), abs=1e-9) and colour == "#1f77b4"
+    (where, colour) = labels["atan μ"]
+    assert where == pytest.approx(tuple((p_n_tip + p_tip) / 3.0), abs=1e-9)
+    assert colour == "#d62728"  # P's red, as its arc
+    assert labels["$P_t$ = μ$P_n$"][1] == "#2ca02c" and labels[" P"][1] == "#d62728"
+
+
 def test_angles_under_12_degrees_are_drawn_but_named_only_in_the_caption():
     run = throw(**ONEBOX_RUB)  # γ 0°, θ = −atan 0.05 ≈ −2.9°
     _fig, ax = plt.subplots()
