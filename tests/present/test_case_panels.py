@@ -120,3 +120,25 @@ def test_each_energy_term_is_a_dot_at_its_percentage_sources_above_a_grey_rule()
     assert ax.get_xlim() == pytest.approx((floor / 1.5, 100.0 * 12.0))
     assert table.attrs["relative_residual"] == pytest.approx(0.0, abs=1e-12)
     assert list(table.columns) == list(energy_account(run, m_c, m_p).table().columns)
+
+
+def test_the_case_figure_has_path_and_time_side_by_side_over_the_energy_account():
+    run = throw(**SHEET_A)
+    fig, (frame, split) = plotting.case_figure(
+        run, SHEET_A["vehicle_mass"], SHEET_A["pedestrian_mass"], title="case"
+    )
+    ax_path, ax_time, ax_energy = fig.axes
+    spans = [
+        (ax.get_subplotspec().rowspan, ax.get_subplotspec().colspan)
+        for ax in (ax_path, ax_time, ax_energy)
+    ]
+    assert spans == [
+        (range(0, 2), range(0, 1)),
+        (range(0, 2), range(1, 2)),
+        (range(2, 3), range(0, 2)),
+    ]
+    fig.canvas.draw()
+    path, time, energy = (ax.get_position() for ax in (ax_path, ax_time, ax_energy))
+    assert path.height == pytest.approx(time.height, rel=0.05)  # the same two rows
+    assert path.y1 == pytest.approx(time.y1, abs=0.02) and path.y0 > energy.y1
+    assert ax_path.get_xlabel() == "x, m (from first contact)" and len(frame) and len(split)
