@@ -136,3 +136,27 @@ def test_bars_differing_in_the_last_bits_are_drawn_the_same():
         plt.close(fig)
     assert len(drawn[0]) == 13
     assert drawn[0] == drawn[1]
+
+
+def _labelled(scale):
+    """Axes 0-10 by 0-3 with a label in data coordinates at (10/3, √2) times ``scale`` and one
+    in axes fractions."""
+    fig, ax = plt.subplots()
+    ax.plot([0.0, 10.0], [0.0, 3.0])
+    ax.set(xlim=(0.0, 10.0), ylim=(0.0, 3.0))
+    ax.text(10.0 / 3.0 * scale, np.sqrt(2.0) * scale, "in data")
+    ax.text(0.123456789 * scale, 0.5, "in axes", transform=ax.transAxes)
+    return fig, ax
+
+
+def test_a_label_in_data_coordinates_is_rounded_to_its_axes_one_in_axes_fractions_is_not():
+    positions = []
+    for scale in (1.0, 1.0 + 4e-12):
+        fig, ax = _labelled(scale)
+        plotting.round_figure(fig)
+        positions.append([tuple(map(float, t.get_position())) for t in ax.texts])
+        plt.close(fig)
+    (data_a, axes_a), (data_b, axes_b) = positions
+    # 5 digits of each axis' span: x to 1e-3 (span 10), y to 1e-4 (span 3)
+    assert data_a == data_b == pytest.approx((3.333, 1.4142), abs=1e-12)
+    assert axes_a == (0.123456789, 0.5) and axes_b == (0.123456789 * (1.0 + 4e-12), 0.5)
