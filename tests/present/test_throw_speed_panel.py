@@ -86,6 +86,8 @@ def test_each_layer_has_its_colour_style_and_band_shading():
     assert model_band.get_facecolor()[0] == pytest.approx(to_rgba("C0", 0.18))
     top = band.get_paths()[0].vertices
     assert set(np.round(top[:, 1], 9)) >= {5.0, 10.0, 15.0, 30.0}  # from low to high
+    model_edges = model_band.get_paths()[0].vertices[:, 1]
+    assert set(np.round(model_edges, 9)) == {20.0, 30.0, 46.0}  # from p05 to p95, not from 0
     lines = {ln.get_label(): ln for ln in ax.get_lines()}
     mean = lines["m"]
     assert (mean.get_color(), mean.get_linestyle(), mean.get_linewidth()) == ("k", "-", 2)
