@@ -198,3 +198,28 @@ def test_model_percentiles_in_kmh_and_nan_beyond_the_speed_grid():
 def test_residuals_are_weighted_relative_differences_from_wood():
     got = residuals((0.07,), FORWARD, [10.0, 20.0], samples=400, seed=1)
     assert got == pytest.approx([0.07614, 0.00695, -0.03579, 0.05185, -0.02063, -0.03563], abs=1e-4)
+
+
+def test_an_interrupted_write_of_the_priors_leaves_the_old_file_and_a_tmp_beside_it(
+    tmp_path, monkeypatch
+):
+    """Written whole: the text goes to NAME.tmp, renamed over NAME only when complete; a
+    failed rename leaves the old file as it was and the new text in NAME.tmp."""
+    from pathlib import Path
+
+    old = tmp_path / "p.csv"
+    old.write_text("old priors\n", encoding="utf-8")
+
+    def fail(self, target):
+        raise OSError("interrupted")
+
+    monkeypatch.setattr(Path, "replace", fail)
+    with pytest.raises(OSError, match="interrupted"):
+        write_priors([_result()], old, tmp_path / "f.csv")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["p.csv", "p.csv.tmp"]
+    assert old.read_text(encoding="utf-8") == "old priors\n"
+    assert (
+        (tmp_path / "p.csv.tmp")
+        .read_text(encoding="utf-8")
+        .startswith("# Calibrated priors of the Type II model's effective parameters")
+    )

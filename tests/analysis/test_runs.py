@@ -309,6 +309,16 @@ def test_hamacher_file_through_the_adapter():
     assert "MADYMO (Hamacher et al. 2012)" in runs.source_label(table)
 
 
+def test_from_hamacher_reads_the_paper_file_itself_as_read_runs_does():
+    """Called alone (no pre-read text), the public adapter gives the same 17 runs."""
+    path = DATA / "madymo_hamacher2012.csv"
+    alone, through = runs.from_hamacher(path), runs.read_runs(path, allow_missing=True)
+    assert len(alone) == 17 and alone.attrs["hamacher"]
+    assert alone.run_id.iloc[0] == "SUV/male50/40 km/h"
+    assert alone.attrs["comments"] == through.attrs["comments"]
+    pd.testing.assert_frame_equal(alone, through)
+
+
 def test_fit_csv_end_to_end(capsys):
     assert main(["fit", "--csv", str(EXAMPLE)]) == 0
     out = capsys.readouterr().out

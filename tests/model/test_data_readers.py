@@ -93,6 +93,8 @@ def test_decimals_of_counts_the_printed_decimals(printed, decimals):
         (12.4, 2, "12.40"),
         (1234.5678, -2, "1.2E+3"),
         (1e300, 1, "1" + "0" * 300 + ".0"),
+        (1e300, 15, "1" + "0" * 300 + "." + "0" * 15),  # every digit kept at many decimals
+        (1.7976931348623157e308, 11, "17976931348623157" + "0" * 292 + "." + "0" * 11),
     ],
 )
 def test_round_printed_rounds_half_away_from_zero(value, decimals, text):
