@@ -83,6 +83,21 @@ def test_a_throw_off_the_curve_is_refused_naming_throw_distance_and_its_range(
     assert err.value.parameter == "throw_distance"
 
 
+def test_a_forward_curve_with_b_not_negative_takes_any_positive_throw(monkeypatch):
+    """A table (DATA follows PEDTHROW_ROOT) whose forward row has B >= 0: the curve is positive
+    at every S > 0, so no throw distance above 0 is refused; 0 still is."""
+    import pedthrow.model.formulas as formulas
+
+    row = {"So_m": None, "C": None, "D": None, "A": 2.0, "B": 0.5, "n_real_cases": 21.0}
+    monkeypatch.setattr(
+        formulas, "wood_coefficients", lambda: {("forward_projection", "mean"): row}
+    )
+    assert wood_speed(0.01, "forward_projection", "mean") == pytest.approx(0.7)
+    with pytest.raises(ParameterError) as err:
+        wood_speed(0.0, "forward_projection", "mean")
+    assert str(err.value) == "throw_distance=0.0 is outside the allowed range (0, inf) m"
+
+
 def test_unknown_curve_is_refused_by_name():
     with pytest.raises(ValueError, match="percentile"):
         wood_speed(10.0, "wrap", "median")
