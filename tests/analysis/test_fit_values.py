@@ -246,3 +246,28 @@ def test_a_fit_table_says_which_targets_a_fit_misses_and_why(tmp_path):
     assert t.projection.tolist() == ["wrap", "forward"] and not t.exact.any()
     assert t.restitution.tolist() == [1.0, 0.0] and t.impulse_ratio[1] == 0.0
     assert t.ground_drag.tolist() == pytest.approx([0.04222, 0.29407], abs=1e-5)
+
+
+def test_a_fit_table_row_at_a_vertical_front_gives_its_model_targets_and_says_mu_c_is_zero(
+    tmp_path,
+):
+    """OneBox (γ = 0, μ_c = 0) with targets the model throws at e = 0.2, μ = 0.1, f_p = 0.6:
+    the model's launch speed, angle and throw in their own columns, μ/μ_c not defined, and
+    the flags that say why."""
+    from pedthrow.analysis import runs
+    from pedthrow.analysis.fit import fit_table
+
+    path = tmp_path / "t.csv"
+    path.write_text(
+        "run_id,source_tool,vehicle,pedestrian,speed_kmh,launch_speed_m_per_s,launch_angle_deg,"
+        "throw_distance_m\nr5,MADYMO,OneBox,child6,30,9.952468,-5.710593,7.760751\n",
+        encoding="utf-8",
+    )
+    [row] = fit_table(runs.read_runs(path)).to_dict("records")
+    assert (row["status"], row["exact"], row["projection"]) == ("fitted", True, "forward")
+    assert row["impulse_ratio"] == pytest.approx(0.1, abs=1e-6)
+    assert row["critical_impulse_ratio"] == 0.0 and math.isnan(row["mu_over_mu_c"])
+    model = [row[f"model_{c}"] for c in ("launch_speed_m_per_s", "launch_angle_deg")]
+    assert model == pytest.approx([9.952468, -5.710593], abs=1e-6)
+    assert row["model_throw_distance_m"] == pytest.approx(7.760751, abs=1e-6)
+    assert row["flags"] == "μ > μ_c (0.1 > 0); μ_c = 0 (a vertical front): μ/μ_c not defined"
