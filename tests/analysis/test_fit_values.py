@@ -271,3 +271,20 @@ def test_a_fit_table_row_at_a_vertical_front_gives_its_model_targets_and_says_mu
     assert model == pytest.approx([9.952468, -5.710593], abs=1e-6)
     assert row["model_throw_distance_m"] == pytest.approx(7.760751, abs=1e-6)
     assert row["flags"] == "μ > μ_c (0.1 > 0); μ_c = 0 (a vertical front): μ/μ_c not defined"
+
+
+def test_below_zero_the_runs_vehicle_follows_the_momentum_convention():
+    """The vehicle fields of the extrapolated run (below e = 0) are the momentum convention's,
+    as for every fit: m_c v_c + P_b = m_c v_c' + m_p V_px (braking during a 0.5 m contact),
+    then braking at a_2 to rest."""
+    s = solve_restitution(6.0, vehicle_speed=12.0, lower=-0.5, contact_distance=0.5, **CASE)
+    r = s.result
+    assert s.restitution == pytest.approx(-0.329356, abs=1e-6) and not s.physical
+    v_px = float(r.launch_speed) * math.cos(float(r.launch_angle))
+    m_c, m_p = FIXED["vehicle_mass"], FIXED["pedestrian_mass"]
+    assert float(r.braking_impulse) == pytest.approx(-0.8 * 9.81 * m_c * 0.5 / 12.0, rel=1e-12)
+    after = 12.0 + (float(r.braking_impulse) - m_p * v_px) / m_c
+    assert float(r.vehicle_speed_after) == pytest.approx(after, rel=1e-12)
+    assert float(r.vehicle_speed_after) == pytest.approx(11.31270, abs=1e-5)
+    assert float(r.vehicle_travel) == pytest.approx(8.65349, abs=1e-5)
+    assert float(r.rest_gap) == pytest.approx(2.65349, abs=1e-5)
