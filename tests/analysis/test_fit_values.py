@@ -246,3 +246,45 @@ def test_a_fit_table_says_which_targets_a_fit_misses_and_why(tmp_path):
     assert t.projection.tolist() == ["wrap", "forward"] and not t.exact.any()
     assert t.restitution.tolist() == [1.0, 0.0] and t.impulse_ratio[1] == 0.0
     assert t.ground_drag.tolist() == pytest.approx([0.04222, 0.29407], abs=1e-5)
+
+
+def test_a_fit_table_row_at_a_vertical_front_gives_its_model_targets_and_says_mu_c_is_zero(
+    tmp_path,
+):
+    """OneBox (γ = 0, μ_c = 0) with targets the model throws at e = 0.2, μ = 0.1, f_p = 0.6:
+    the model's launch speed, angle and throw in their own columns, μ/μ_c not defined, and
+    the flags that say why."""
+    from pedthrow.analysis import runs
+    from pedthrow.analysis.fit import fit_table
+
+    path = tmp_path / "t.csv"
+    path.write_text(
+        "run_id,source_tool,vehicle,pedestrian,speed_kmh,launch_speed_m_per_s,launch_angle_deg,"
+        "throw_distance_m\nr5,MADYMO,OneBox,child6,30,9.952468,-5.710593,7.760751\n",
+        encoding="utf-8",
+    )
+    [row] = fit_table(runs.read_runs(path)).to_dict("records")
+    assert (row["status"], row["exact"], row["projection"]) == ("fitted", True, "forward")
+    assert row["impulse_ratio"] == pytest.approx(0.1, abs=1e-6)
+    assert row["critical_impulse_ratio"] == 0.0 and math.isnan(row["mu_over_mu_c"])
+    model = [row[f"model_{c}"] for c in ("launch_speed_m_per_s", "launch_angle_deg")]
+    assert model == pytest.approx([9.952468, -5.710593], abs=1e-6)
+    assert row["model_throw_distance_m"] == pytest.approx(7.760751, abs=1e-6)
+    assert row["flags"] == "μ > μ_c (0.1 > 0); μ_c = 0 (a vertical front): μ/μ_c not defined"
+
+
+def test_below_zero_the_runs_vehicle_follows_the_momentum_convention():
+    """The vehicle fields of the extrapolated run (below e = 0) are the momentum convention's,
+    as for every fit: m_c v_c + P_b = m_c v_c' + m_p V_px (braking during a 0.5 m contact),
+    then braking at a_2 to rest."""
+    s = solve_restitution(6.0, vehicle_speed=12.0, lower=-0.5, contact_distance=0.5, **CASE)
+    r = s.result
+    assert s.restitution == pytest.approx(-0.329356, abs=1e-6) and not s.physical
+    v_px = float(r.launch_speed) * math.cos(float(r.launch_angle))
+    m_c, m_p = FIXED["vehicle_mass"], FIXED["pedestrian_mass"]
+    assert float(r.braking_impulse) == pytest.approx(-0.8 * 9.81 * m_c * 0.5 / 12.0, rel=1e-12)
+    after = 12.0 + (float(r.braking_impulse) - m_p * v_px) / m_c
+    assert float(r.vehicle_speed_after) == pytest.approx(after, rel=1e-12)
+    assert float(r.vehicle_speed_after) == pytest.approx(11.31270, abs=1e-5)
+    assert float(r.vehicle_travel) == pytest.approx(8.65349, abs=1e-5)
+    assert float(r.rest_gap) == pytest.approx(2.65349, abs=1e-5)
