@@ -40,3 +40,17 @@ APPENDIX_B_RANGES = dict(
     launch_height=uniform(0.6, 0.7),
     vehicle_decel=0.7,
 )
+
+
+# The columns of pedthrow.analysis.fit.round_trip's table, in order
+ROUND_TRIP_COLUMNS = [
+    "speed_kmh",
+    "launch_speed",
+    "launch_angle_deg",
+    "throw_distance",
+    "restitution_fitted",
+    "impulse_ratio_fitted",
+    "ground_drag_fitted",
+    "max_abs_error",
+    "residual_ssq",
+]

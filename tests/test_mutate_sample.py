@@ -83,41 +83,34 @@ def test_the_final_table_shows_the_first_run_beside_it():
     assert row[5] == "90 %" and row[9] == "60 %"
 
 
-def test_rechecked_mutants_count_as_killed_with_mutmut_s_verdict_beside(tmp_path):
-    sample = NAMES[:10]
-    results = {n: "killed" for n in NAMES[:8]} | {NAMES[8]: "survived", NAMES[9]: "survived"}
-    listing = tmp_path / "recheck.md"
-    listing.write_text(f"- `{NAMES[8]}`: tests/model/test_impact.py, a cached value\n")
-    out = tmp_path / "results.txt"
-    out.write_text("".join(f"    {n}: {s}\n" for n, s in results.items()))
-    sample_file = tmp_path / "sample.txt"
-    sample_file.write_text("\n".join(sample))
+def _impact_row(tmp_path, results, option, listing):
+    """The ``pedthrow.model.impact`` row of ``summary`` over NAMES[:10] with ``results`` and a
+    list file (``option``: --recheck or --alive) holding ``listing``."""
     import contextlib
     import io
 
+    files = {"listing.md": listing, "sample.txt": "\n".join(NAMES[:10])}
+    files["results.txt"] = "".join(f"    {n}: {s}\n" for n, s in results.items())
+    for name, text in files.items():
+        (tmp_path / name).write_text(text)
     buf = io.StringIO()
     with contextlib.redirect_stdout(buf):
-        ms.main(["summary", str(sample_file), str(out), "--recheck", str(listing)])
-    row = rows_of(buf.getvalue())["`pedthrow.model.impact`"]
+        argv = ["summary", str(tmp_path / "sample.txt"), str(tmp_path / "results.txt")]
+        ms.main([*argv, option, str(tmp_path / "listing.md")])
+    return rows_of(buf.getvalue())["`pedthrow.model.impact`"]
+
+
+def test_rechecked_mutants_count_as_killed_with_mutmut_s_verdict_beside(tmp_path):
+    results = {n: "killed" for n in NAMES[:8]} | {NAMES[8]: "survived", NAMES[9]: "survived"}
+    listing = f"- `{NAMES[8]}`: tests/model/test_impact.py, a cached value\n"
+    row = _impact_row(tmp_path, results, "--recheck", listing)
     assert row[:6] == ["10", "9", "1", "0", "0", "90 %"] and row[9] == "80 %"
 
 
 def test_timeouts_that_pass_in_a_fresh_interpreter_count_as_survived(tmp_path):
-    sample = NAMES[:10]
     results = {n: "killed" for n in NAMES[:8]} | {NAMES[8]: "timeout", NAMES[9]: "timeout"}
-    listing = tmp_path / "alive.md"
-    listing.write_text(f"- `{NAMES[9]}`: tests/model/test_impact.py pass, a deadlocked child\n")
-    out = tmp_path / "results.txt"
-    out.write_text("".join(f"    {n}: {s}\n" for n, s in results.items()))
-    sample_file = tmp_path / "sample.txt"
-    sample_file.write_text("\n".join(sample))
-    import contextlib
-    import io
-
-    buf = io.StringIO()
-    with contextlib.redirect_stdout(buf):
-        ms.main(["summary", str(sample_file), str(out), "--alive", str(listing)])
-    row = rows_of(buf.getvalue())["`pedthrow.model.impact`"]
+    listing = f"- `{NAMES[9]}`: tests/model/test_impact.py pass, a deadlocked child\n"
+    row = _impact_row(tmp_path, results, "--alive", listing)
     # 9 killed (one of them a timeout), 1 survived; mutmut's own verdict beside: 10 of 10
     assert row[:6] == ["10", "9", "1", "0", "0", "90 %"] and row[9] == "100 %"
 

@@ -21,6 +21,7 @@ from pedthrow.data import round_printed
 from pedthrow.model._validate import ParameterError
 from pedthrow.model.formulas import toor_araszewski_distance
 from pedthrow.model.throw import throw
+from tests.cases import ROUND_TRIP_COLUMNS
 
 # OneBox + child (the paper's OneBox-Toor section), with every optional input non-default so
 # that an input dropped on its way to the model changes the answer.
@@ -293,17 +294,7 @@ def test_round_trip_with_braking_during_contact_given():
 
 def test_round_trip_one_speed():
     df = round_trip(10.0, restitution=0.3, impulse_ratio=0.5, ground_drag=0.7, **TRIP)
-    assert list(df.columns) == [
-        "speed_kmh",
-        "launch_speed",
-        "launch_angle_deg",
-        "throw_distance",
-        "restitution_fitted",
-        "impulse_ratio_fitted",
-        "ground_drag_fitted",
-        "max_abs_error",
-        "residual_ssq",
-    ]
+    assert list(df.columns) == ROUND_TRIP_COLUMNS
     assert len(df) == 1 and df.speed_kmh[0] == pytest.approx(36.0)
     assert df.restitution_fitted[0] == pytest.approx(0.3, abs=1e-8)
 

@@ -14,6 +14,7 @@ from pedthrow.analysis.fit import (
     solve_restitution,
 )
 from pedthrow.model.throw import throw
+from tests.cases import ROUND_TRIP_COLUMNS
 
 FIXED = dict(
     vehicle_mass=1500.0,
@@ -88,17 +89,7 @@ def test_restitution_series_columns_and_values():
 
 def test_round_trip_recovers_the_parameters_in_its_columns():
     rt = round_trip([10.0], restitution=0.3, impulse_ratio=0.2, ground_drag=0.6, **FIXED)
-    assert list(rt.columns) == [
-        "speed_kmh",
-        "launch_speed",
-        "launch_angle_deg",
-        "throw_distance",
-        "restitution_fitted",
-        "impulse_ratio_fitted",
-        "ground_drag_fitted",
-        "max_abs_error",
-        "residual_ssq",
-    ]
+    assert list(rt.columns) == ROUND_TRIP_COLUMNS
     row = rt.iloc[0]
     assert row.speed_kmh == pytest.approx(36.0)
     assert row.launch_speed == pytest.approx(12.37446, abs=1e-5)

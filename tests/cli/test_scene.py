@@ -114,6 +114,25 @@ NOT_GIVEN = {
     "contact_decel": "default (equal to the vehicle deceleration a_2)",
 }
 
+# Each input's source for the OneBox / child6 case with the user's e, mu and f_p
+ONEBOX_CHILD_SOURCES = {
+    "speed_kmh": "user",
+    "vehicle_mass": "preset OneBox (Appendix B)",
+    "pedestrian_mass": "preset child6 (Appendix B)",
+    "bonnet_angle": "preset OneBox (Appendix B)",
+    "launch_height": "preset child6 (Appendix B)",
+    "restitution": "user",
+    "impulse_ratio": "user",
+    "ground_drag": "user",
+    "vehicle_decel": "preset OneBox (Appendix B)",
+    "contact_distance": "preset OneBox (Appendix B)",
+    "uniform_distance": "preset OneBox (Appendix B)",
+    "gravity": NOT_GIVEN["gravity"],
+    "bonnet_edge_height": "preset OneBox (Appendix B)",
+    "road_grade": NOT_GIVEN["road_grade"],
+    "contact_decel": NOT_GIVEN["contact_decel"],
+}
+
 
 @pytest.mark.parametrize(
     ("argv", "sources"),
@@ -136,40 +155,13 @@ NOT_GIVEN = {
         ),
         (
             ONEBOX_CHILD,
-            {
-                "speed_kmh": "user",
-                "vehicle_mass": "preset OneBox (Appendix B)",
-                "pedestrian_mass": "preset child6 (Appendix B)",
-                "bonnet_angle": "preset OneBox (Appendix B)",
-                "launch_height": "preset child6 (Appendix B)",
-                "restitution": "user",
-                "impulse_ratio": "user",
-                "ground_drag": "user",
-                "vehicle_decel": "preset OneBox (Appendix B)",
-                "contact_distance": "preset OneBox (Appendix B)",
-                "uniform_distance": "preset OneBox (Appendix B)",
-                "gravity": NOT_GIVEN["gravity"],
-                "bonnet_edge_height": "preset OneBox (Appendix B)",
-                "road_grade": NOT_GIVEN["road_grade"],
-                "contact_decel": NOT_GIVEN["contact_decel"],
-            },
+            ONEBOX_CHILD_SOURCES,
         ),
         (
             [*ONEBOX_CHILD, "--gravity", "9.8", "--contact-decel", "0.5", "--road-grade", "2"],
             {
-                "speed_kmh": "user",
-                "vehicle_mass": "preset OneBox (Appendix B)",
-                "pedestrian_mass": "preset child6 (Appendix B)",
-                "bonnet_angle": "preset OneBox (Appendix B)",
-                "launch_height": "preset child6 (Appendix B)",
-                "restitution": "user",
-                "impulse_ratio": "user",
-                "ground_drag": "user",
-                "vehicle_decel": "preset OneBox (Appendix B)",
-                "contact_distance": "preset OneBox (Appendix B)",
-                "uniform_distance": "preset OneBox (Appendix B)",
+                **ONEBOX_CHILD_SOURCES,
                 "gravity": "user",
-                "bonnet_edge_height": "preset OneBox (Appendix B)",
                 "road_grade": "user",
                 "contact_decel": "user",
             },

@@ -6,6 +6,7 @@ stand-in that records its keywords and stops the command."""
 import pytest
 
 from pedthrow.cli import main
+from tests.cli.conftest import ReconstructionStopped
 
 SUV_TEXT = [
     *("speed", "--vehicle", "SUV-text", "--pedestrian", "male50", "--throw-distance", "15"),
@@ -17,36 +18,22 @@ NEEDS_DECEL = (
 )
 
 
-class _Stop(Exception):
-    pass
-
-
-@pytest.fixture
-def asked(monkeypatch):
-    import pedthrow.analysis.reconstruct as rec
-
-    seen = []
-
-    def recorded(throw_distance, **kw):
-        seen.append(kw)
-        raise _Stop
-
-    monkeypatch.setattr(rec, "reconstruct", recorded)
-    return seen
-
-
-def test_a_fixed_contact_distance_with_the_vehicle_decel_reaches_the_reconstruction(asked):
-    with pytest.raises(_Stop):
+def test_a_fixed_contact_distance_with_the_vehicle_decel_reaches_the_reconstruction(
+    reconstruct_calls,
+):
+    with pytest.raises(ReconstructionStopped):
         main([*SUV_TEXT, "--contact-distance", "0.5", "--vehicle-decel", "0.7"])
-    [kw] = asked
+    [(_, kw)] = reconstruct_calls
     d = kw["contact_distance"]
     assert (d.kind, d.params) == ("fixed", (0.5,))
     assert kw["vehicle_decel"].params == (0.7,)
 
 
 @pytest.mark.parametrize("spec", ["0.5", "0:0.5", "tri:0:0:0.5"])
-def test_a_contact_distance_that_can_exceed_zero_asks_for_the_vehicle_decel(capsys, asked, spec):
+def test_a_contact_distance_that_can_exceed_zero_asks_for_the_vehicle_decel(
+    capsys, reconstruct_calls, spec
+):
     assert main([*SUV_TEXT, "--contact-distance", spec]) == 2
     out, err = capsys.readouterr()
     assert (out, err) == ("", NEEDS_DECEL)
-    assert asked == []
+    assert reconstruct_calls == []

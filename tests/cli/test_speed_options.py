@@ -7,29 +7,12 @@ import math
 import pytest
 
 from pedthrow.cli import main
+from tests.cli.conftest import ReconstructionStopped
 
 ONEBOX = [
     *("speed", "--vehicle", "OneBox", "--pedestrian", "child6", "--throw-distance", "18.76"),
     *("--restitution", "0.1", "--impulse-ratio", "0.05", "--ground-drag", "0.6"),
 ]
-
-
-class _Stop(Exception):
-    pass
-
-
-@pytest.fixture
-def asked(monkeypatch):
-    import pedthrow.analysis.reconstruct as rec
-
-    seen = []
-
-    def recorded(throw_distance, **kw):
-        seen.append((throw_distance, kw))
-        raise _Stop
-
-    monkeypatch.setattr(rec, "reconstruct", recorded)
-    return seen
 
 
 def _fixed(d):
@@ -40,15 +23,15 @@ def _fixed(d):
     return d.params[0]
 
 
-def _kw(asked, argv):
-    with pytest.raises(_Stop):
+def _kw(reconstruct_calls, argv):
+    with pytest.raises(ReconstructionStopped):
         main(argv)
-    [(distance, kw)] = asked
+    [(distance, kw)] = reconstruct_calls
     return distance, kw
 
 
-def test_speed_defaults_reach_the_reconstruction(asked):
-    distance, kw = _kw(asked, ONEBOX)
+def test_speed_defaults_reach_the_reconstruction(reconstruct_calls):
+    distance, kw = _kw(reconstruct_calls, ONEBOX)
     assert (distance.kind, distance.params) == ("fixed", (18.76,))
     assert {k: kw[k] for k in ("samples", "seed", "vehicle_convention")} == {
         "samples": 100_000,
@@ -66,7 +49,7 @@ def test_speed_defaults_reach_the_reconstruction(asked):
     assert [_fixed(kw[k]) for k in given] == [2350.0, 23.0, 0.1, 0.05, 0.6]
 
 
-def test_speed_options_reach_the_reconstruction(asked):
+def test_speed_options_reach_the_reconstruction(reconstruct_calls):
     argv = [
         *ONEBOX,
         *("--samples", "1234", "--seed", "9", "--vehicle-travel", "11", "--rest-gap", "-2"),
@@ -74,7 +57,7 @@ def test_speed_options_reach_the_reconstruction(asked):
         *("--vehicle-convention", "sheet", "--bonnet-edge-height", "0.7"),
         *("--road-grade", "2", "--contact-decel", "0.3", "--allow-sliding-reversal"),
     ]
-    _, kw = _kw(asked, argv)
+    _, kw = _kw(reconstruct_calls, argv)
     assert {
         k: kw[k]
         for k in (
@@ -97,15 +80,15 @@ def test_speed_options_reach_the_reconstruction(asked):
     assert _fixed(kw["road_grade"]) == pytest.approx(math.radians(2))
 
 
-def test_requiring_the_rule_passes_false(asked):
-    _, kw = _kw(asked, [*ONEBOX, "--require-no-sliding-reversal"])
+def test_requiring_the_rule_passes_false(reconstruct_calls):
+    _, kw = _kw(reconstruct_calls, [*ONEBOX, "--require-no-sliding-reversal"])
     assert kw["allow_sliding_reversal"] is False
 
 
 @pytest.mark.parametrize("option", ["--launch-angle", "--launch-angle-deg"])
-def test_a_launch_angle_in_degrees_reaches_the_reconstruction_in_radians(asked, option):
+def test_a_launch_angle_in_degrees_reaches_the_reconstruction_in_radians(reconstruct_calls, option):
     argv = [a for a in ONEBOX if a not in ("--impulse-ratio", "0.05")]
-    _, kw = _kw(asked, [*argv, option, "5:10"])
+    _, kw = _kw(reconstruct_calls, [*argv, option, "5:10"])
     angle = kw["launch_angle"]
     assert (angle.kind, angle.params) == (
         "uniform",

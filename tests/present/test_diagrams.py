@@ -137,9 +137,8 @@ def test_the_horizontal_and_the_vertical_through_the_contact_are_drawn_alike():
     assert vertical.get_linewidth() == horizontal.get_linewidth() < surface.get_linewidth()
 
 
-def test_the_explorer_draws_the_reference_in_both_panels_with_its_vehicle_at_rest():
-    """The reference case: named in the path panel's legend and the timing panel's, and its
-    vehicle's rest position marked on the road at its own travel."""
+def _explorer_a_over_b(**kw):
+    """Appendix A's run in the explorer figure with Appendix B's as the reference."""
     run, ref = throw(**SHEET_A), throw(**SHEET_B)
     fig, _ = diagrams.explorer_figure(
         run,
@@ -147,8 +146,15 @@ def test_the_explorer_draws_the_reference_in_both_panels_with_its_vehicle_at_res
         SHEET_A["vehicle_mass"],
         SHEET_A["pedestrian_mass"],
         reference=ref,
-        reference_label="reference: Appendix B",
+        **kw,
     )
+    return run, ref, fig
+
+
+def test_the_explorer_draws_the_reference_in_both_panels_with_its_vehicle_at_rest():
+    """The reference case: named in the path panel's legend and the timing panel's, and its
+    vehicle's rest position marked on the road at its own travel."""
+    run, ref, fig = _explorer_a_over_b(reference_label="reference: Appendix B")
     ax_path, ax_time = fig.axes[:2]
     for ax in (ax_path, ax_time):
         assert "reference: Appendix B" in [t.get_text() for t in ax.get_legend().texts]
@@ -390,15 +396,7 @@ def test_the_energy_against_mu_legend_and_markers():
 def test_the_explorer_figure_grid_and_the_reference_vehicle_against_time():
     from pedthrow.model.throw import vehicle_path
 
-    run, ref = throw(**SHEET_A), throw(**SHEET_B)
-    fig, _ = diagrams.explorer_figure(
-        run,
-        SHEET_A["vehicle_speed"],
-        SHEET_A["vehicle_mass"],
-        SHEET_A["pedestrian_mass"],
-        reference=ref,
-        title="explorer",
-    )
+    _, ref, fig = _explorer_a_over_b(title="explorer")
     grid = fig.axes[0].get_subplotspec().get_gridspec()
     assert list(grid.get_width_ratios()) == [1.0, 1.0, 1.4]
     assert list(grid.get_height_ratios()) == [3, 3, 2.6]
