@@ -60,12 +60,15 @@ venv: $(STAMP) ## create .venv from the pinned lock (done automatically by the o
 NB_OUT ?=
 all: $(STAMP) ## rebuild every notebook (executed by papermill, outputs written back) and every figure
 	@echo "make all: executing $(words $(NOTEBOOKS)) notebooks, $(JOBS) at a time"
-	@$(MAKE) --no-print-directory --output-sync=none -j$(JOBS) $(addprefix nb-,$(NB_ORDER))
+	@$(if $(NB_OUT),PEDTHROW_FIGURES=$(abspath $(NB_OUT))/figures) $(BIN)/python -m pedthrow.notebook.build \
+	  execute $(addprefix notebooks/,$(NB_ORDER)) --jobs $(JOBS) --kernel $(KERNEL) --timeout $(NB_TIMEOUT) \
+	  $(if $(NB_OUT),--out $(abspath $(NB_OUT)))
 	@$(if $(NB_OUT),echo "outputs in $(NB_OUT)",$(BIN)/python -m pedthrow.notebook.build status)
 
-# One rule per notebook, so that `make all` runs independent notebooks side by side
-# (JOBS at a time; each writes only its own .ipynb, figures and checks, so the output does not
-# depend on the order).
+# make nb-01_single_suv_case: one notebook alone. make all executes every notebook from one
+# process, JOBS at a time (python -m pedthrow.notebook.build execute --jobs: papermill is
+# imported once, not once per notebook); each writes only its own .ipynb, figures and checks,
+# so the output does not depend on the order.
 nb-%: $(STAMP)
 	@$(if $(NB_OUT),PEDTHROW_FIGURES=$(abspath $(NB_OUT))/figures) $(BIN)/python -m pedthrow.notebook.build \
 	  execute notebooks/$* --kernel $(KERNEL) --timeout $(NB_TIMEOUT) $(if $(NB_OUT),--out $(abspath $(NB_OUT)))

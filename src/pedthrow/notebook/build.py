@@ -3,7 +3,8 @@
 ``python -m pedthrow.notebook.build execute notebooks/01_single_suv_case``
     Convert the jupytext ``.py`` to a notebook, execute it headless with papermill
     (explicit kernel and timeout), strip volatile metadata (timestamps, durations)
-    and write it back as the committed ``.ipynb`` (or into ``--out``).
+    and write it back as the committed ``.ipynb`` (or into ``--out``). Several notebooks
+    with ``--jobs N`` (``make all``): N at a time, in the order given, from one process.
 ``python -m pedthrow.notebook.build run 01 -- -p speed_kmh 30``
     Execute a notebook with other parameters into its own folder ``build/run/NAME/``
     (notebook, figures, checks, an HTML page) and print a summary; committed files are not
@@ -34,6 +35,7 @@ __all__ = [
     "check_sync",
     "clean",
     "execute",
+    "execute_all",
     "pair_differences",
     "papermill_options",
     "resolve_notebook",
@@ -168,6 +170,61 @@ def execute(stem: Path, kernel: str, timeout: int, out_dir: Path | None = None) 
     nbformat.write(done, out)
     print(f"executed {_shown_path(out)} in {time.perf_counter() - start:.0f} s", flush=True)
     return out
+
+
+def _execute_or_say(stem: Path, kernel: str, timeout: int, out_dir: Path | None) -> str | None:
+    """:func:`execute`, returning what went wrong as one text instead of raising it (an
+    exception raised in a worker process may not survive the way back to its parent)."""
+    try:
+        execute(stem, kernel, timeout, out_dir)
+    except Exception as exc:  # reported by name; then make all exits 1
+        return f"{type(exc).__name__}: {exc}"
+    return None
+
+
+def execute_all(
+    stems: list[Path], kernel: str, timeout: int, out_dir: Path | None = None, jobs: int = 1
+) -> int:
+    """:func:`execute` every notebook of ``stems``, ``jobs`` at a time, started in the order
+    given; returns 0, or 1 when any failed (each named on stderr with what went wrong). Like
+    ``make``, after a failure no more notebooks are started, and those running are finished.
+
+    One process drives every notebook: papermill and nbformat are imported here once, and on
+    Linux the worker processes are forked from it, so they start with both imported (a
+    papermill process of its own per notebook spends about a second importing them, mostly
+    in jsonschema's format checkers). Each notebook still runs in a kernel of its own.
+    """
+    if jobs < 1:
+        raise ValueError(f"jobs={jobs} is outside the allowed range [1, inf)")
+    if jobs == 1 or len(stems) < 2:
+        results = []
+        for s in stems:
+            results.append((s, _execute_or_say(s, kernel, timeout, out_dir)))
+            if results[-1][1] is not None:  # like make: stop at the first failure
+                break
+    else:
+        import multiprocessing
+        from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+
+        import nbformat  # noqa: F401 - imported before the workers are forked
+        import papermill  # noqa: F401
+
+        context = multiprocessing.get_context("fork" if sys.platform == "linux" else None)
+        waiting, running, results = list(stems), {}, []
+        with ProcessPoolExecutor(max_workers=jobs, mp_context=context) as pool:
+            while waiting or running:
+                # like make: after a failure no more are started; those running are finished
+                while waiting and len(running) < jobs and all(w is None for _, w in results):
+                    stem = waiting.pop(0)
+                    running[pool.submit(_execute_or_say, stem, kernel, timeout, out_dir)] = stem
+                if not running:
+                    break
+                done, _ = wait(running, return_when=FIRST_COMPLETED)
+                results += [(running.pop(f), f.result()) for f in done]
+    failed = [(s, why) for s, why in results if why is not None]
+    for s, why in failed:
+        print(f"error: {_shown_path(s.with_suffix('.py'))} failed: {why}", file=sys.stderr)
+    return 1 if failed else 0
 
 
 def pair_differences(stem: Path) -> list[str]:
@@ -536,6 +593,9 @@ def main(argv: list[str] | None = None) -> int:
     e = sub.add_parser("execute")
     e.add_argument("stems", nargs="+", type=Path)
     e.add_argument("--out", type=Path, default=None, help="write the .ipynb here (default: beside)")
+    e.add_argument(
+        "--jobs", type=int, default=1, help="notebooks executed at once, in the order given"
+    )
     r = sub.add_parser("run")
     r.add_argument("number", nargs="?", default=None)
     for q in (e, r):
@@ -559,9 +619,12 @@ def main(argv: list[str] | None = None) -> int:
         print("README status " + ("updated" if changed else "unchanged"))
         return 0
     if a.cmd == "execute":
-        for s in a.stems:
-            execute(s.with_suffix(""), a.kernel, a.timeout, a.out)
-        return 0
+        stems = [s.with_suffix("") for s in a.stems]
+        try:
+            return execute_all(stems, a.kernel, a.timeout, a.out, a.jobs)
+        except ValueError as exc:
+            print(f"error: {exc}", file=sys.stderr)
+            return 2
     if a.cmd == "run":
         params = a.params[1:] if a.params[:1] == ["--"] else a.params
         number, name = a.number, a.name
