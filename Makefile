@@ -133,7 +133,7 @@ report: docs ## the same as make docs (the book replaces the old HTML report)
 bench: $(STAMP) ## benchmarks (10^6-sample reconstruction, forward model vs a loop, make all vs its floor): prints, writes build/bench.md
 	$(BIN)/python benchmarks/bench.py --out build/bench.md
 
-bench-readme: $(STAMP) ## run the benchmarks and write their table into README.md (the only target that edits it)
+bench-readme: $(STAMP) ## run the benchmarks and write their table into README.md and docs/benchmarks.md (the only target that edits them)
 	$(BIN)/python benchmarks/bench.py --out build/bench.md --readme
 
 simulate: $(STAMP) ## re-run the open multibody model (MuJoCo; 3-D grid, planar comparison grid, timestep convergence: about 10 minutes on 2 cores) into data/generated/open_multibody*.csv

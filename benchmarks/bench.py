@@ -18,8 +18,9 @@
 
 Targets on the project's 2-core machine: the reconstruction in under 2 s; the vectorised
 forward model at least 100 times faster than the loop. The script prints a table, writes it
-to ``--out`` (``make bench``: ``build/bench.md``), rewrites the README's benchmark block only
-with ``--readme`` (``make bench-readme``), and exits 1 if a target is missed.
+to ``--out`` (``make bench``: ``build/bench.md``), rewrites the benchmark block of the README
+and of docs/benchmarks.md only with ``--readme`` (``make bench-readme``), and exits 1 if a
+target is missed.
 
 Usage: ``python benchmarks/bench.py [--skip-build] [--out FILE] [--readme]``
 """
@@ -45,6 +46,8 @@ from pedthrow.paths import NOTEBOOKS, ROOT
 
 BEGIN = "<!-- bench:begin (written by make bench-readme: python benchmarks/bench.py --readme) -->"
 END = "<!-- bench:end -->"
+# The pages that show the last measurement (make bench-readme rewrites the block in each).
+BLOCK_PAGES = (ROOT / "README.md", ROOT / "docs" / "benchmarks.md")
 CASE = dict(
     vehicle_mass=2350.0,
     pedestrian_mass=23.0,
@@ -415,11 +418,13 @@ def main(argv=None) -> int:
     if a.out:
         a.out.parent.mkdir(parents=True, exist_ok=True)
         a.out.write_text(text + "\n", encoding="utf-8")
-    readme = ROOT / "README.md"
-    body = readme.read_text(encoding="utf-8")
-    if a.readme and BEGIN in body and build is not None:
-        head, rest = body.split(BEGIN, 1)
-        readme.write_text(f"{head}{BEGIN}\n{text}\n{END}{rest.split(END, 1)[1]}", encoding="utf-8")
+    if a.readme and build is not None:
+        for page in BLOCK_PAGES:  # the README and the book's page show the same block
+            body = page.read_text(encoding="utf-8")
+            if BEGIN in body:
+                head, rest = body.split(BEGIN, 1)
+                new = f"{head}{BEGIN}\n{text}\n{END}{rest.split(END, 1)[1]}"
+                page.write_text(new, encoding="utf-8")
     ok_build = build is None or build["make_all_s"] <= 1.5 * build["empty_s"]
     ok = ok_rec and ok_fwd and ok_tab and ok_big and ok_cmd and ok_chunked and ok_build
     return 0 if ok else 1
