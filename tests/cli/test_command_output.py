@@ -258,3 +258,31 @@ def test_case_json_gives_the_inputs_in_si_with_kmh_and_degrees(capsys):
         "speed_kmh": pytest.approx(40.0, rel=1e-15),
         "impact_angle_deg": pytest.approx(76.6, rel=1e-15),
     }
+
+
+def test_fit_text_says_when_the_sensitivity_is_not_defined_and_still_succeeds(
+    capsys, monkeypatch
+):
+    """A fit whose Jacobian cannot be solved (sensitivity NaN): one line saying so in place
+    of the table, and status 0 (the fit itself is printed)."""
+    import dataclasses
+
+    import numpy as np
+
+    import pedthrow.analysis.fit as fitting
+
+    real = fitting.fit_throw
+
+    def singular(*args, **kw):
+        return dataclasses.replace(real(*args, **kw), sensitivity=np.full((3, 3), np.nan))
+
+    monkeypatch.setattr(fitting, "fit_throw", singular)
+    lines = answer(capsys, *TABLE_1).splitlines()
+    assert lines[0] == (
+        "Least-squares fit (unweighted) of the enhanced Han-Brach model to a multibody result"
+    )
+    assert lines[-1] == (
+        "  sensitivity d(parameter)/d(target): not defined (the targets do not determine "
+        "every parameter at this fit, e.g. no slide leaves f_p free)"
+    )
+    assert len(lines) == 11
