@@ -260,9 +260,7 @@ def test_case_json_gives_the_inputs_in_si_with_kmh_and_degrees(capsys):
     }
 
 
-def test_fit_text_says_when_the_sensitivity_is_not_defined_and_still_succeeds(
-    capsys, monkeypatch
-):
+def test_fit_text_says_when_the_sensitivity_is_not_defined_and_still_succeeds(capsys, monkeypatch):
     """A fit whose Jacobian cannot be solved (sensitivity NaN): one line saying so in place
     of the table, and status 0 (the fit itself is printed)."""
     import dataclasses
