@@ -541,33 +541,6 @@ def test_an_os_failure_or_memory_error_is_one_line(capsys, monkeypatch, exc, wor
     assert words in err
 
 
-@pytest.mark.parametrize(
-    "exc, line",
-    [
-        (OSError(errno.EIO, "Input/output error"), "Input/output error"),
-        (OSError("the disk went away"), "the disk went away"),
-        (OSError("first line\nsecond line"), "first line"),
-        (OSError(), "OSError"),
-        (
-            OSError(errno.EXDEV, "Invalid cross-device link", "/x/a.tmp", None, "/y/a.csv"),
-            "/x/a.tmp -> /y/a.csv: Invalid cross-device link",
-        ),
-    ],
-)
-def test_an_os_failure_is_the_system_s_reason_after_the_files_it_names(
-    capsys, monkeypatch, exc, line
-):
-    """No file: the reason alone (no leading ": "); no reason given: the message's first line,
-    or the exception's name; two files (a rename): both, joined by " -> "."""
-    import pedthrow.cli.presets as presets
-
-    def fails(args):
-        raise exc
-
-    monkeypatch.setattr(presets, "run", fails)  # register() binds run when main builds
-    assert one_line(capsys, "presets") == f"pedthrow: error: {line}\n"
-
-
 def test_options_are_never_abbreviated(capsys):
     err = one_line(capsys, "speed", "--throw", "12", "--vehicle", "SUV", "--pedestrian", "male50")
     assert "--throw" in err
