@@ -284,3 +284,41 @@ def test_a_malformed_range_is_refused_with_the_parser_s_reason(capsys, value, re
 def test_toor_refuses_a_value_that_is_not_a_number(capsys, option):
     err = refused(capsys, "toor", option, "abc")
     assert err == f"pedthrow toor: error: argument {option}: invalid float value: 'abc'\n"
+
+
+NO_DECEL = (
+    "pedthrow: error: missing --vehicle-decel (braking during contact, f_c = a_2, since "
+    "--contact-distance > 0); vehicle preset 'SUV-text' has no --vehicle-decel (pedthrow "
+    "presets lists what each preset provides)"
+)
+
+
+@pytest.mark.parametrize(
+    "contact_distance, needed",
+    [
+        ("0.5", True),
+        ("0:1.1", True),  # uniform from 0: may be positive
+        ("tri:0:0:1", True),  # mode 0, upper end positive
+        ("normal:0.5:0.1", True),
+        ("0", False),
+        ("0:0", False),
+    ],
+)
+def test_vehicle_decel_is_missing_when_the_contact_distance_may_be_positive(
+    contact_distance, needed
+):
+    """--vehicle-decel is asked for only where x_L can exceed 0: a fixed value > 0, or a
+    distribution whose upper end is > 0 (a normal always); otherwise the case resolves
+    without a_2."""
+    from pedthrow.cli import build_parser
+    from pedthrow.cli.common import UsageError, resolve
+
+    argv = ["speed", "--vehicle", "SUV-text", "--pedestrian", "male50", "--throw-distance", "12"]
+    args = build_parser().parse_args([*argv, "--contact-distance", contact_distance])
+    fitted = ("restitution", "impulse_ratio", "ground_drag")
+    if needed:
+        with pytest.raises(UsageError) as refusal:
+            resolve(args, not_needed=fitted)
+        assert str(refusal.value) == NO_DECEL
+    else:
+        assert not resolve(args, not_needed=fitted).has_vehicle_decel
