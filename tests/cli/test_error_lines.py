@@ -322,3 +322,31 @@ def test_vehicle_decel_is_missing_when_the_contact_distance_may_be_positive(
         assert str(refusal.value) == NO_DECEL
     else:
         assert not resolve(args, not_needed=fitted).has_vehicle_decel
+
+
+@pytest.mark.parametrize(
+    "mass, refusal",
+    [
+        ("normal:1700:1e308", None),  # checked at its mean, 1700 kg
+        (
+            "1700:1e308",
+            "pedthrow: error: --vehicle-mass=1e+308 kg is too large to compute (the model "
+            "overflows); with the other inputs as given it computes up to about 2.94e+305 kg",
+        ),
+    ],
+)
+def test_speed_inputs_are_checked_for_overflow_at_each_end_and_a_normal_at_its_mean(mass, refusal):
+    from pedthrow.analysis.reconstruct import parse_distribution
+    from pedthrow.cli.common import UsageError, check_speed_inputs
+    from pedthrow.data import sheet
+    from pedthrow.paper.sheet import inputs_from_sheet
+
+    kw = inputs_from_sheet(sheet("appendix_a"))
+    del kw["vehicle_speed"]  # what pedthrow speed solves for
+    kw["vehicle_mass"] = parse_distribution(mass)
+    if refusal is None:
+        check_speed_inputs(kw, (0.5, 35.0))
+    else:
+        with pytest.raises(UsageError) as exc:
+            check_speed_inputs(kw, (0.5, 35.0))
+        assert str(exc.value) == refusal
