@@ -350,3 +350,20 @@ def test_speed_inputs_are_checked_for_overflow_at_each_end_and_a_normal_at_its_m
         with pytest.raises(UsageError) as exc:
             check_speed_inputs(kw, (0.5, 35.0))
         assert str(exc.value) == refusal
+
+
+def test_fit_whose_best_fit_creates_energy_is_refused_naming_the_parameter_and_its_range(capsys):
+    """Behind a 30° front a 25 m/s launch at -10° needs μ near tan 40°, above the
+    μ_max = tan 30° = 0.5774 that creates no energy at e = 1 (tests/analysis/test_fit_throw.py):
+    the fitted value, not an option given, is what lies outside."""
+    err = refused(
+        capsys,
+        *("fit", "--vehicle", "SUV", "--pedestrian", "male50", "--speed-kmh", "40"),
+        *("--bonnet-angle", "30", "--launch-speed", "25", "--launch-angle", "-10"),
+        *("--throw-distance", "8"),
+    )
+    assert err == (
+        "pedthrow: error: the targets are outside the model: the best fit needs impulse_ratio "
+        "= 0.8559, outside [0, 0.5774] (the best fit needs a contact that creates energy: these "
+        "targets are outside the model)\n"
+    )
