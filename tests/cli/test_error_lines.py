@@ -284,3 +284,86 @@ def test_a_malformed_range_is_refused_with_the_parser_s_reason(capsys, value, re
 def test_toor_refuses_a_value_that_is_not_a_number(capsys, option):
     err = refused(capsys, "toor", option, "abc")
     assert err == f"pedthrow toor: error: argument {option}: invalid float value: 'abc'\n"
+
+
+NO_DECEL = (
+    "pedthrow: error: missing --vehicle-decel (braking during contact, f_c = a_2, since "
+    "--contact-distance > 0); vehicle preset 'SUV-text' has no --vehicle-decel (pedthrow "
+    "presets lists what each preset provides)"
+)
+
+
+@pytest.mark.parametrize(
+    "contact_distance, needed",
+    [
+        ("0.5", True),
+        ("0:1.1", True),  # uniform from 0: may be positive
+        ("tri:0:0:1", True),  # mode 0, upper end positive
+        ("normal:0.5:0.1", True),
+        ("0", False),
+        ("0:0", False),
+    ],
+)
+def test_vehicle_decel_is_missing_when_the_contact_distance_may_be_positive(
+    contact_distance, needed
+):
+    """--vehicle-decel is asked for only where x_L can exceed 0: a fixed value > 0, or a
+    distribution whose upper end is > 0 (a normal always); otherwise the case resolves
+    without a_2."""
+    from pedthrow.cli import build_parser
+    from pedthrow.cli.common import UsageError, resolve
+
+    argv = ["speed", "--vehicle", "SUV-text", "--pedestrian", "male50", "--throw-distance", "12"]
+    args = build_parser().parse_args([*argv, "--contact-distance", contact_distance])
+    fitted = ("restitution", "impulse_ratio", "ground_drag")
+    if needed:
+        with pytest.raises(UsageError) as refusal:
+            resolve(args, not_needed=fitted)
+        assert str(refusal.value) == NO_DECEL
+    else:
+        assert not resolve(args, not_needed=fitted).has_vehicle_decel
+
+
+@pytest.mark.parametrize(
+    "mass, refusal",
+    [
+        ("normal:1700:1e308", None),  # checked at its mean, 1700 kg
+        (
+            "1700:1e308",
+            "pedthrow: error: --vehicle-mass=1e+308 kg is too large to compute (the model "
+            "overflows); with the other inputs as given it computes up to about 2.94e+305 kg",
+        ),
+    ],
+)
+def test_speed_inputs_are_checked_for_overflow_at_each_end_and_a_normal_at_its_mean(mass, refusal):
+    from pedthrow.analysis.reconstruct import parse_distribution
+    from pedthrow.cli.common import UsageError, check_speed_inputs
+    from pedthrow.data import sheet
+    from pedthrow.paper.sheet import inputs_from_sheet
+
+    kw = inputs_from_sheet(sheet("appendix_a"))
+    del kw["vehicle_speed"]  # what pedthrow speed solves for
+    kw["vehicle_mass"] = parse_distribution(mass)
+    if refusal is None:
+        check_speed_inputs(kw, (0.5, 35.0))
+    else:
+        with pytest.raises(UsageError) as exc:
+            check_speed_inputs(kw, (0.5, 35.0))
+        assert str(exc.value) == refusal
+
+
+def test_fit_whose_best_fit_creates_energy_is_refused_naming_the_parameter_and_its_range(capsys):
+    """Behind a 30° front a 25 m/s launch at -10° needs μ near tan 40°, above the
+    μ_max = tan 30° = 0.5774 that creates no energy at e = 1 (tests/analysis/test_fit_throw.py):
+    the fitted value, not an option given, is what lies outside."""
+    err = refused(
+        capsys,
+        *("fit", "--vehicle", "SUV", "--pedestrian", "male50", "--speed-kmh", "40"),
+        *("--bonnet-angle", "30", "--launch-speed", "25", "--launch-angle", "-10"),
+        *("--throw-distance", "8"),
+    )
+    assert err == (
+        "pedthrow: error: the targets are outside the model: the best fit needs impulse_ratio "
+        "= 0.8559, outside [0, 0.5774] (the best fit needs a contact that creates energy: these "
+        "targets are outside the model)\n"
+    )
