@@ -265,6 +265,23 @@ def test_a_grid_without_details_or_sensitivity_writes_one_file(capsys, grid, tmp
             ["--vehicle", "SUV", "--pedestrian", "kid", "--speed-kmh", "40"],
             "--pedestrian='kid' is not one of male50, child6, female5, male95",
         ),
+        # one case takes one name, not an empty one nor a grid's list
+        (
+            ["--vehicle", "", "--pedestrian", "male50", "--speed-kmh", "40"],
+            "--vehicle='' is not one of SUV, average, OneBox, low-sedan\n",
+        ),
+        (
+            ["--vehicle", "SUV,OneBox", "--pedestrian", "male50", "--speed-kmh", "40"],
+            "--vehicle='SUV,OneBox' is not one of SUV, average, OneBox, low-sedan\n",
+        ),
+        (
+            ["--vehicle", "SUV", "--pedestrian", "", "--speed-kmh", "40"],
+            "--pedestrian='' is not one of male50, child6, female5, male95\n",
+        ),
+        (
+            ["--vehicle", "SUV", "--pedestrian", "male50,child6", "--speed-kmh", "40"],
+            "--pedestrian='male50,child6' is not one of male50, child6, female5, male95\n",
+        ),
         (
             ["--vehicle", "SUV", "--pedestrian", "male50", "--speed-kmh", "80.5"],
             "--speed-kmh=80.5 is outside the allowed range [5, 80] km/h",
@@ -329,6 +346,10 @@ class _Client:
         _Client.made.append((address, kw, logging.getLogger("distributed").level))
         if _Client.error is not None:
             raise _Client.error
+        self.closed = False
+
+    def close(self):
+        self.closed = True
 
 
 @pytest.fixture
@@ -373,3 +394,20 @@ def test_connect_refuses_in_one_line_with_the_first_line_of_the_reason(client, e
         f"5 s ({why})"
     )
     assert logging.getLogger("distributed").level == logging.WARNING
+
+
+def test_a_grid_on_a_scheduler_runs_there_and_closes_the_client(capsys, grid, client, tmp_path):
+    """--scheduler: the grid and the sensitivity runs go to the one client, closed after."""
+    files = {name: tmp_path / f"{name}.csv" for name in ("grid", "sensitivity")}
+    argv = [
+        *("simulate", "--grid", str(files["grid"]), "--sensitivity", str(files["sensitivity"])),
+        *("--fronts", "SUV", "--pedestrians", "male50", "--speeds-kmh", "40"),
+        *("--scheduler", "tcp://10.0.0.1:8786"),
+    ]
+    assert main(argv) == 0
+    assert [address for address, _, _ in client.made] == ["tcp://10.0.0.1:8786"]
+    used = grid["kw"]["scheduler"]
+    assert isinstance(used, _Client) and used.closed
+    assert grid["kw"] == {"workers": None, "scheduler": used, "timestep": None}
+    assert grid["sensitivity"]["scheduler"] is used
+    assert capsys.readouterr().out == f"1 open-model runs written to {files['grid']}\n"

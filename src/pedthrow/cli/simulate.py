@@ -261,8 +261,12 @@ def _run_case(args, model) -> int:
     ):
         if value is None:
             raise UsageError(f"pedthrow: error: {opt} is required (or --grid CSV)")
-    _names(resolve_front_name(args.vehicle), (), front_names(), "--vehicle")
-    _names(args.pedestrian, (), pedestrian_names(), "--pedestrian")
+    for opt, name, known in (  # one name each, not a list: "" and "SUV,OneBox" are refused
+        ("--vehicle", resolve_front_name(args.vehicle), front_names()),
+        ("--pedestrian", args.pedestrian, pedestrian_names()),
+    ):
+        if name not in known:
+            raise UsageError(f"pedthrow: error: {opt}={name!r} is not one of {', '.join(known)}")
     _check_speed(args.speed_kmh, "--speed-kmh")
     from pedthrow.multibody.run import as_json, simulate
 
