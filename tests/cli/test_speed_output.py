@@ -291,3 +291,30 @@ def test_command_line_quotes_each_argument_for_a_shell():
     assert command_line(["speed", "--throw-distance", "12:14", "--vehicle", "my car"]) == (
         "pedthrow speed --throw-distance 12:14 --vehicle 'my car'"
     )
+
+
+@pytest.mark.parametrize(
+    ("extra", "flag"),
+    [
+        (
+            ["--bonnet-angle", "13.4"],
+            "bonnet angle 13.4° from the vertical with h > b: a near-vertical front on a wrap "
+            "is usually an angle measured from the horizontal (use "
+            "--bonnet-angle-from-horizontal)",
+        ),
+        (["--bonnet-angle", "76.6"], None),
+        (["--bonnet-angle-from-horizontal", "60"], None),  # γ = 30°, typed from the horizontal
+    ],
+    ids=["single value under 45", "single value a bonnet", "from the horizontal"],
+)
+def test_a_single_bonnet_angle_on_a_wrap_is_flagged_when_it_looks_typed_from_the_horizontal(
+    capsys, extra, flag
+):
+    """h 0.959 m > b 0.804 m (average / male50): a wrap; one value, not a range."""
+    assert main([*WRAP, "--samples", "20", "--json", *extra]) == 0
+    out, err = capsys.readouterr()
+    d = json.loads(out)
+    assert d["projection"] == "wrap"
+    said = [w for w in d["warnings"] if w.startswith("bonnet angle ")]
+    assert said == ([] if flag is None else [flag])
+    assert ("pedthrow: warning: bonnet angle " in err) == (flag is not None)
