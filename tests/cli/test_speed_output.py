@@ -318,3 +318,36 @@ def test_a_single_bonnet_angle_on_a_wrap_is_flagged_when_it_looks_typed_from_the
     said = [w for w in d["warnings"] if w.startswith("bonnet angle ")]
     assert said == ([] if flag is None else [flag])
     assert ("pedthrow: warning: bonnet angle " in err) == (flag is not None)
+
+
+def _type_one_lines(capsys, throw_distance):
+    assert (
+        main(["speed", "--sheet", "B", "--throw-distance", throw_distance, "--samples", "3"]) == 0
+    )
+    text = capsys.readouterr().out.splitlines()
+    return text[next(i for i, ln in enumerate(text) if ln.startswith("  Type I, ")) :]
+
+
+def test_wood_s_band_without_its_lower_curve_is_given_as_below_its_upper_end(capsys):
+    """At 1.8 m Wood's wrap curve has a mean and a 99.9th percentile but no 0.1th."""
+    wood = [ln for ln in _type_one_lines(capsys, "1.8") if ln.startswith("    Wood")]
+    assert wood[0] == (
+        "    Wood et al. (2005) wrap: mean 6.8 km/h, 0.1-99.9 percentile below 15.1 km/h (not "
+        "applicable here; wrap projection; fitted to models validated on 185 real wrap accidents "
+        "(Wood, Simms & Walsh 2005, Table 1); not split by vehicle class)"
+    )
+    assert wood[1].startswith(
+        "    Wood et al. (2005) forward_projection: mean 12.5 km/h, 0.1-99.9 percentile 7.8 to "
+        "18.6 km/h (applies; forward projection; "
+    )
+
+
+def test_searle_s_bounds_that_cannot_be_computed_are_said_so_with_no_impact_speed(capsys):
+    """At 1e308 m Searle's bounds overflow: the line says so, and keeps what they would mean."""
+    lines = _type_one_lines(capsys, "1e308")
+    assert lines[1] == (
+        "    Searle: not computable here: bounds on the pedestrian's projection (launch) speed "
+        "over all launch angles, not the vehicle's impact speed (friction, 5th to 95th "
+        "percentile, 0.60 to 0.60, launch height, 5th to 95th percentile, 0.67 to 0.67 m)"
+    )
+    assert not any(ln.startswith("    as impact speed") for ln in lines)
