@@ -355,3 +355,30 @@ def test_a_published_case_s_contact_distance_and_deceleration_are_flagged_by_pre
         *("--contact-distance", "1", "--vehicle-decel", "0.7"),
     )
     assert not any(" comes from " in w for w in given["warnings"])
+
+
+NO_B = [
+    *("case", "--speed-kmh", "40", "--vehicle-mass", "1500", "--pedestrian-mass", "70"),
+    *("--bonnet-angle", "70", "--launch-height", "0.9", "--restitution", "0.3"),
+    *("--impulse-ratio", "0.5", "--ground-drag", "0.6", "--vehicle-decel", "0.7"),
+    *("--contact-distance", "0", "--uniform-distance", "0"),
+]
+
+
+@pytest.mark.parametrize(
+    ("argv", "b", "source"),
+    [
+        (NO_B, None, "missing"),
+        ([*NO_B, "--vehicle", "compact"], None, "missing"),  # a preset that prints no b
+        (["case", "--sheet", "B", "--vehicle", "compact"], 1.021, "sheet B"),  # then the sheet's
+    ],
+    ids=["nothing", "preset without b", "preset without b, sheet B"],
+)
+def test_the_bonnet_edge_height_falls_back_from_the_preset_to_the_sheet_else_is_missing(
+    capsys, argv, b, source
+):
+    code, out, _ = _json(capsys, *argv)
+    assert code == 0
+    assert out["input_sources"]["bonnet_edge_height"] == source
+    assert out["projection_detail"]["bonnet_edge_height_m"] == b
+    assert out["projection"] == ("unknown" if b is None else "forward")
