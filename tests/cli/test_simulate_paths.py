@@ -411,3 +411,54 @@ def test_a_grid_on_a_scheduler_runs_there_and_closes_the_client(capsys, grid, cl
     assert grid["kw"] == {"workers": None, "scheduler": used, "timestep": None}
     assert grid["sensitivity"]["scheduler"] is used
     assert capsys.readouterr().out == f"1 open-model runs written to {files['grid']}\n"
+
+
+def _comments(path):
+    return [ln for ln in path.read_text(encoding="utf-8").splitlines() if ln.startswith("#")]
+
+
+def test_each_file_of_one_case_starts_with_its_two_lines_of_provenance(
+    capsys, monkeypatch, one_run, tmp_path
+):
+    """--frames, --convergence and --calibration: what each CSV says it is (the open model's,
+    not MADYMO's nor validated), the case and the units, in full."""
+    import pedthrow.multibody.calibration as calibration
+    import pedthrow.multibody.convergence as convergence
+    import pedthrow.multibody.grid as g
+    import pedthrow.multibody.run as open_model
+
+    def stored_run(*args, **kw):
+        one_run.append((args, kw))
+        return _run(kw["model"], kw["side"], settings_digest="d0")
+
+    monkeypatch.setattr(open_model, "simulate", stored_run)
+    monkeypatch.setattr(g, "frames_table", lambda r: pd.DataFrame({"t": [0.05]}))
+    monkeypatch.setattr(
+        convergence, "timestep_convergence", lambda case, steps, **kw: pd.DataFrame({"t": steps})
+    )
+    monkeypatch.setattr(calibration, "stiffness_scan", lambda **kw: pd.DataFrame({"k": [1.0]}))
+    files = {o: tmp_path / f"{o}.csv" for o in ("frames", "convergence", "calibration")}
+    for option, path in files.items():
+        assert main([*CASE, f"--{option}", str(path), "--json"]) == 0
+    capsys.readouterr()
+    assert _comments(files["frames"]) == [
+        "# Body positions of one open-model run, not MADYMO's nor Brach (2016)'s (low-sedan / "
+        "male50 / 40 km/h; 3d model; MuJoCo 3.0.0; settings d0), every 0.05 s from the "
+        "vehicle's release.",
+        "# Written by `make simulate`; x0,z0 and x1,z1: the geom's two ends (m, world frame; "
+        "the 3-D model's side view, y not kept); r: radius or half-thickness (m). The open "
+        "model's, not validated.",
+    ]
+    assert _comments(files["convergence"]) == [
+        "# Timestep convergence of one open-model run (pedthrow.multibody.convergence), the "
+        "OPEN MODEL's own numerical check (3d model): not MADYMO, not validated.",
+        "# Written by `make simulate`; *_minus_finest: the measure less its value at the "
+        "finest step (SI units: m/s, deg, s, m).",
+    ]
+    assert _comments(files["calibration"]) == [
+        "# Calibration attempt of the open model (pedthrow.multibody.calibration): head strike "
+        "of low-sedan / male50 / 40 km/h against the factor on every front part's stiffness "
+        "and damping; the OPEN MODEL's, not MADYMO's.",
+        "# Written by `make simulate`; runs cut at 0.5 s (the head strikes before). Compared "
+        "with Forman et al. (2015, SECONDARY) in notebook 07.",
+    ]
