@@ -282,16 +282,13 @@ def _apply_priors(priors, kw, given, sources, b, derived_mu) -> None:
     name = priors
     if priors == "calibrated":
 
-        def middle(x, key):
-            if hasattr(x, "box"):
-                lo, hi = x.box(key)
-                return x.params[0] if x.kind == "normal" else 0.5 * (lo + hi)
-            return float(x)
+        def median(x, key):  # where reconstruct() classifies the projection it reports
+            return x.quantile(0.5, key) if hasattr(x, "quantile") else float(x)
 
         proj = classify_projection(
-            middle(kw["launch_height"], "launch_height"),
+            median(kw["launch_height"], "launch_height"),
             b,
-            middle(kw["impact_angle"], "impact_angle"),
+            median(kw["impact_angle"], "impact_angle"),
         )
         if proj.kind not in ("wrap", "forward"):
             raise UsageError(
