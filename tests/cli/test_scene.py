@@ -382,3 +382,31 @@ def test_the_bonnet_edge_height_falls_back_from_the_preset_to_the_sheet_else_is_
     assert out["input_sources"]["bonnet_edge_height"] == source
     assert out["projection_detail"]["bonnet_edge_height_m"] == b
     assert out["projection"] == ("unknown" if b is None else "forward")
+
+
+FP_BAND = "outside 0.3 to 1.0 (the usual pedestrian-ground drag; Brach's fits average 0.42)"
+
+
+@pytest.mark.parametrize(
+    ("extra", "flags"),
+    [
+        ([], []),
+        (
+            ["--restitution", "0", "--ground-drag", "0.2"],
+            ["e on a bound: 0 (perfectly plastic)", f"f_p 0.2 {FP_BAND}"],
+        ),
+        (
+            ["--restitution", "1", "--ground-drag", "1.1"],
+            ["e on a bound: 1 (perfectly elastic)", f"f_p 1.1 {FP_BAND}"],
+        ),
+    ],
+)
+def test_case_flags_e_on_a_bound_and_f_p_outside_the_usual_band_on_stderr_and_in_json(
+    capsys, extra, flags
+):
+    """--sheet B (a forward projection, e = 0.069, f_p = 0.6): no flag until e or f_p is
+    given outside; each flag in the JSON and as one stderr line, in that order."""
+    code, out, err = _json(capsys, "case", "--sheet", "B", *extra)
+    assert code == 0
+    assert out["warnings"] == flags
+    assert err == "".join(f"pedthrow: warning: {w}\n" for w in flags)
