@@ -109,3 +109,20 @@ def test_a_negative_value_after_a_long_option_is_joined_to_it():
     assert join(["-5", "--a=1", "-5", "--b", "-h", "--c", "-infx"]) == [
         "-5", "--a=1", "-5", "--b", "-h", "--c", "-infx",
     ]  # fmt: skip
+
+
+def test_speed_with_a_vehicle_travel_or_rest_gap_asks_for_the_vehicle_decel(capsys):
+    """average has no a_2: without --vehicle-travel or --rest-gap none is needed (x_L = 0);
+    with either the vehicle's travel is computed, and a_2 must be given."""
+    wrap = ["speed", "--vehicle", "average", "--pedestrian", "male50", "--throw-distance", "20"]
+    wrap += ["--samples", "5"]
+    for scene in (["--vehicle-travel", "11"], ["--rest-gap", "-2"]):
+        assert run(capsys, *wrap, *scene) == (
+            2,
+            "",
+            "pedthrow: error: missing --vehicle-decel (a measured vehicle travel needs a_2); "
+            "vehicle preset 'average' has no --vehicle-decel (pedthrow presets lists what each "
+            "preset provides)\n",
+        )
+        code, out, _ = run(capsys, *wrap, *scene, "--vehicle-decel", "0.7", "--json")
+        assert code == 0 and json.loads(out)["inputs"]["vehicle_decel"] == "0.7 g"
