@@ -351,3 +351,23 @@ def test_searle_s_bounds_that_cannot_be_computed_are_said_so_with_no_impact_spee
         "percentile, 0.60 to 0.60, launch height, 5th to 95th percentile, 0.67 to 0.67 m)"
     )
     assert not any(ln.startswith("    as impact speed") for ln in lines)
+
+
+def test_printed_speeds_switch_to_three_significant_digits_at_1e7():
+    """Below 10 000 000 (in size) fixed decimals; from it three significant digits; a speed
+    that overflowed reads "too large to compute"."""
+    from pedthrow.cli.speed import _kmh, _num
+
+    assert [_num(x, 1) for x in (9999999.94, 1e7, -9999999.94, -1e7, 2.5e7)] == [
+        "9999999.9",
+        "1e+07",
+        "-9999999.9",
+        "-1e+07",
+        "2.5e+07",
+    ]
+    assert _num(0.125, 2) == "0.12"
+    assert [_kmh(x) for x in (12.34, 3e9, float("inf"))] == [
+        "12.3 km/h",
+        "3e+09 km/h",
+        "too large to compute",
+    ]
