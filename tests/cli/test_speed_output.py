@@ -371,3 +371,19 @@ def test_printed_speeds_switch_to_three_significant_digits_at_1e7():
         "3e+09 km/h",
         "too large to compute",
     ]
+
+
+def test_bounds_are_left_out_when_no_sample_has_a_solution(capsys):
+    """--bounds at 0.5 m on Appendix A (below x_L: no solution): no bounds line nor launch
+    angle line in the text, no bounds keys in the JSON; at 12 m both are there."""
+    argv = ["speed", "--sheet", "A", "--samples", "30", "--bounds", "--throw-distance"]
+    none, d = _text_and_json(capsys, [*argv, "0.5"])
+    assert "  speed, km/h: none (no sample has an admissible solution; reasons above)" in none
+    assert not any(ln.startswith(("  bounds ", "  launch angle ")) for ln in none)
+    assert not any(k.startswith(("speed_kmh_m", "bounds_")) for k in d)
+    text, d = _text_and_json(capsys, [*argv, "12"])
+    assert "  bounds over the input box: min 39.3 km/h (converged), max 39.3 km/h (converged)" in (
+        text
+    )
+    assert "  launch angle of the accepted samples: 17.5 to 17.5 deg (5th-95th)" in text
+    assert (round(d["speed_kmh_min"], 1), round(d["speed_kmh_max"], 1)) == (39.3, 39.3)
