@@ -67,8 +67,14 @@ RULE = "  admissibility μ <= μ_c: "
             [*NO_PRESET, "--restitution", "0.2", "--ground-drag", "0.6", "--launch-angle", "10"],
             "applied (unknown projection)",
         ),
+        (
+            ["speed", "--vehicle", "SUV", "--pedestrian", "male50", "--throw-distance", "0.3"],
+            "not applied (wrap: μ is an effective value); it would reject 0 of 0 accepted "
+            "samples, needing θ >= θ_min(e) = 0.0° at e = 0, 10.0° at e = 0.82; "
+            "--require-no-sliding-reversal applies it",
+        ),
     ],
-    ids=["required", "allowed", "forward", "unknown"],
+    ids=["required", "allowed", "forward", "unknown", "wrap, none accepted"],
 )
 def test_the_admissibility_line_says_how_the_rule_was_chosen(capsys, argv, line):
     assert _line(capsys, [*argv, "--samples", "50"], RULE) == RULE + line
