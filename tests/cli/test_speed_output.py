@@ -67,8 +67,14 @@ RULE = "  admissibility μ <= μ_c: "
             [*NO_PRESET, "--restitution", "0.2", "--ground-drag", "0.6", "--launch-angle", "10"],
             "applied (unknown projection)",
         ),
+        (
+            ["speed", "--vehicle", "SUV", "--pedestrian", "male50", "--throw-distance", "0.3"],
+            "not applied (wrap: μ is an effective value); it would reject 0 of 0 accepted "
+            "samples, needing θ >= θ_min(e) = 0.0° at e = 0, 10.0° at e = 0.82; "
+            "--require-no-sliding-reversal applies it",
+        ),
     ],
-    ids=["required", "allowed", "forward", "unknown"],
+    ids=["required", "allowed", "forward", "unknown", "wrap, none accepted"],
 )
 def test_the_admissibility_line_says_how_the_rule_was_chosen(capsys, argv, line):
     assert _line(capsys, [*argv, "--samples", "50"], RULE) == RULE + line
@@ -291,3 +297,99 @@ def test_command_line_quotes_each_argument_for_a_shell():
     assert command_line(["speed", "--throw-distance", "12:14", "--vehicle", "my car"]) == (
         "pedthrow speed --throw-distance 12:14 --vehicle 'my car'"
     )
+
+
+@pytest.mark.parametrize(
+    ("extra", "flag"),
+    [
+        (
+            ["--bonnet-angle", "13.4"],
+            "bonnet angle 13.4° from the vertical with h > b: a near-vertical front on a wrap "
+            "is usually an angle measured from the horizontal (use "
+            "--bonnet-angle-from-horizontal)",
+        ),
+        (["--bonnet-angle", "76.6"], None),
+        (["--bonnet-angle-from-horizontal", "60"], None),  # γ = 30°, typed from the horizontal
+    ],
+    ids=["single value under 45", "single value a bonnet", "from the horizontal"],
+)
+def test_a_single_bonnet_angle_on_a_wrap_is_flagged_when_it_looks_typed_from_the_horizontal(
+    capsys, extra, flag
+):
+    """h 0.959 m > b 0.804 m (average / male50): a wrap; one value, not a range."""
+    assert main([*WRAP, "--samples", "20", "--json", *extra]) == 0
+    out, err = capsys.readouterr()
+    d = json.loads(out)
+    assert d["projection"] == "wrap"
+    said = [w for w in d["warnings"] if w.startswith("bonnet angle ")]
+    assert said == ([] if flag is None else [flag])
+    assert ("pedthrow: warning: bonnet angle " in err) == (flag is not None)
+
+
+def _type_one_lines(capsys, throw_distance):
+    assert (
+        main(["speed", "--sheet", "B", "--throw-distance", throw_distance, "--samples", "3"]) == 0
+    )
+    text = capsys.readouterr().out.splitlines()
+    return text[next(i for i, ln in enumerate(text) if ln.startswith("  Type I, ")) :]
+
+
+def test_wood_s_band_without_its_lower_curve_is_given_as_below_its_upper_end(capsys):
+    """At 1.8 m Wood's wrap curve has a mean and a 99.9th percentile but no 0.1th."""
+    wood = [ln for ln in _type_one_lines(capsys, "1.8") if ln.startswith("    Wood")]
+    assert wood[0] == (
+        "    Wood et al. (2005) wrap: mean 6.8 km/h, 0.1-99.9 percentile below 15.1 km/h (not "
+        "applicable here; wrap projection; fitted to models validated on 185 real wrap accidents "
+        "(Wood, Simms & Walsh 2005, Table 1); not split by vehicle class)"
+    )
+    assert wood[1].startswith(
+        "    Wood et al. (2005) forward_projection: mean 12.5 km/h, 0.1-99.9 percentile 7.8 to "
+        "18.6 km/h (applies; forward projection; "
+    )
+
+
+def test_searle_s_bounds_that_cannot_be_computed_are_said_so_with_no_impact_speed(capsys):
+    """At 1e308 m Searle's bounds overflow: the line says so, and keeps what they would mean."""
+    lines = _type_one_lines(capsys, "1e308")
+    assert lines[1] == (
+        "    Searle: not computable here: bounds on the pedestrian's projection (launch) speed "
+        "over all launch angles, not the vehicle's impact speed (friction, 5th to 95th "
+        "percentile, 0.60 to 0.60, launch height, 5th to 95th percentile, 0.67 to 0.67 m)"
+    )
+    assert not any(ln.startswith("    as impact speed") for ln in lines)
+
+
+def test_printed_speeds_switch_to_three_significant_digits_at_1e7():
+    """Below 10 000 000 (in size) fixed decimals; from it three significant digits; a speed
+    that overflowed reads "too large to compute"."""
+    from pedthrow.cli.speed import _kmh, _num
+
+    assert [_num(x, 1) for x in (9999999.94, 1e7, -9999999.94, -1e7, 2.5e7)] == [
+        "9999999.9",
+        "1e+07",
+        "-9999999.9",
+        "-1e+07",
+        "2.5e+07",
+    ]
+    assert _num(0.125, 2) == "0.12"
+    assert [_kmh(x) for x in (12.34, 3e9, float("inf"))] == [
+        "12.3 km/h",
+        "3e+09 km/h",
+        "too large to compute",
+    ]
+
+
+def test_bounds_are_left_out_when_no_sample_has_a_solution(capsys):
+    """--bounds at 0.5 m on Appendix A (below x_L: no solution): no bounds line nor launch
+    angle line in the text, no bounds keys in the JSON; at 12 m both are there."""
+    argv = ["speed", "--sheet", "A", "--samples", "30", "--bounds", "--throw-distance"]
+    none, d = _text_and_json(capsys, [*argv, "0.5"])
+    assert "  speed, km/h: none (no sample has an admissible solution; reasons above)" in none
+    assert not any(ln.startswith(("  bounds ", "  launch angle ")) for ln in none)
+    assert not any(k.startswith(("speed_kmh_m", "bounds_")) for k in d)
+    text, d = _text_and_json(capsys, [*argv, "12"])
+    assert "  bounds over the input box: min 39.3 km/h (converged), max 39.3 km/h (converged)" in (
+        text
+    )
+    assert "  launch angle of the accepted samples: 17.5 to 17.5 deg (5th-95th)" in text
+    assert (round(d["speed_kmh_min"], 1), round(d["speed_kmh_max"], 1)) == (39.3, 39.3)
