@@ -7,6 +7,8 @@ tests/cli/test_files.py; here each refusal's whole message is pinned, in millise
 
 import errno
 import os
+import socket
+import stat
 import tempfile
 from pathlib import Path
 
@@ -197,3 +199,44 @@ def test_a_failed_rename_puts_back_every_replaced_file(tmp_path, monkeypatch):
     monkeypatch.undo()
     assert a.read_text(encoding="utf-8") == "old a\n" and b.read_text(encoding="utf-8") == "old b\n"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["a.csv", "b.csv"]
+
+
+@pytest.mark.parametrize(
+    ("mode", "what"),
+    [
+        (stat.S_IFDIR, "a folder"),
+        (stat.S_IFLNK, "a symbolic link"),
+        (stat.S_IFIFO, "a FIFO (named pipe)"),
+        (stat.S_IFCHR, "a device"),
+        (stat.S_IFBLK, "a device"),
+        (stat.S_IFSOCK, "a socket"),
+        (0, "not a regular file"),
+    ],
+)
+def test_each_kind_of_non_file_is_named_in_the_refusal(mode, what):
+    assert files._kind(mode | 0o644) == what
+
+
+def test_a_socket_is_refused_in_full(tmp_path):
+    p = tmp_path / "s"
+    with socket.socket(socket.AF_UNIX) as sock:
+        sock.bind(str(p))
+        assert refusal(p, option="--out") == (
+            f"--out {p}: is a socket; only a regular file is replaced"
+        )
+
+
+def test_the_folder_probe_is_a_pedthrow_tmp_file_that_is_removed(tmp_path, monkeypatch):
+    made = []
+    real = tempfile.mkstemp
+
+    def mkstemp(*args, **kw):
+        fd, name = real(*args, **kw)
+        made.append(Path(name))
+        return fd, name
+
+    monkeypatch.setattr(tempfile, "mkstemp", mkstemp)
+    assert files.check_output(tmp_path / "out.csv") == tmp_path / "out.csv"
+    assert len(made) == 1 and made[0].parent == tmp_path
+    assert made[0].name.startswith(".pedthrow-") and made[0].name.endswith(".tmp")
+    assert list(tmp_path.iterdir()) == []

@@ -114,3 +114,16 @@ def test_round_printed_rounds_half_away_from_zero(value, decimals, text):
 )
 def test_truncate_printed_cuts_toward_zero(value, decimals, text):
     assert truncate_printed(value, decimals) == text
+
+
+def test_read_csv_keeps_a_quoted_cell_s_line_break_as_written(tmp_path):
+    """The file is opened with newline="" (as the csv module asks): a line break inside a
+    quoted cell comes back exactly as written, CRLF included, and CRLF row ends are read."""
+    path = tmp_path / "table.csv"
+    path.write_bytes(b'# provenance\r\nname,note\r\nA,"two\r\nlines"\r\nB,x\r\n')
+    assert read_csv(path) == [{"name": "A", "note": "two\r\nlines"}, {"name": "B", "note": "x"}]
+
+
+def test_sheet_reads_the_published_spreadsheet_of_that_name():
+    rows = data.sheet("appendix_b")
+    assert rows == read_csv(data.PUBLISHED / "appendix_b.csv") and rows

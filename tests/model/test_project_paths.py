@@ -81,3 +81,15 @@ def test_the_marks_of_a_checkout_are_the_exact_names(tmp_path, where):
 
 def test_is_checkout_takes_a_string(tmp_path):
     assert paths.is_checkout(str(make_checkout(tmp_path / "co")))
+
+
+def test_without_pedthrow_root_the_checkout_the_package_sits_in_is_found(tmp_path, monkeypatch):
+    """The folder two levels above src/pedthrow, when it is a checkout; None when it is not."""
+    root = make_checkout(tmp_path / "co")
+    monkeypatch.setattr(paths, "__file__", str(root / "src" / "pedthrow" / "paths.py"))
+    assert paths.find_checkout({}) == root.resolve()
+    assert paths.find_checkout({"PEDTHROW_ROOT": ""}) == root.resolve()
+    bare = tmp_path / "installed"
+    bare.mkdir()
+    monkeypatch.setattr(paths, "__file__", str(bare / "src" / "pedthrow" / "paths.py"))
+    assert paths.find_checkout({}) is None

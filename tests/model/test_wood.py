@@ -126,3 +126,17 @@ def test_a_speed_the_curve_does_not_reach_is_none_and_the_other_relation_still_g
     assert out["wrap"]["applies"] is True and out["forward_projection"]["applies"] is False
     fwd = [out["forward_projection"][k] for k in ("p0_1_kmh", "mean_kmh", "p99_9_kmh")]
     assert all(isinstance(x, float) for x in fwd) and fwd == sorted(fwd)
+
+
+def test_a_forward_curve_with_b_not_negative_takes_every_positive_distance(monkeypatch):
+    """The lower bound (B/A)² is where A √S + B crosses zero, so only for B < 0; a table with
+    B >= 0 (DATA follows PEDTHROW_ROOT) accepts any S > 0."""
+    import pedthrow.model.formulas as formulas
+
+    row = {"So_m": None, "C": None, "D": None, "A": 10.0, "B": 2.0, "n_real_cases": 21.0}
+    table = {("forward_projection", "mean"): row}
+    monkeypatch.setattr(formulas, "wood_coefficients", lambda: table)
+    assert float(wood_speed(0.01, "forward_projection")) == pytest.approx(10.0 * 0.1 + 2.0)
+    with pytest.raises(ParameterError) as exc:
+        wood_speed(0.0, "forward_projection")
+    assert exc.value.allowed == "(0, inf) m"
