@@ -7,9 +7,11 @@ tests/cli/test_files.py; here each refusal's whole message is pinned, in millise
 
 import errno
 import os
+import signal
 import socket
 import stat
 import tempfile
+import threading
 from pathlib import Path
 
 import pytest
@@ -240,3 +242,24 @@ def test_the_folder_probe_is_a_pedthrow_tmp_file_that_is_removed(tmp_path, monke
     assert len(made) == 1 and made[0].parent == tmp_path
     assert made[0].name.startswith(".pedthrow-") and made[0].name.endswith(".tmp")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_write_all_from_a_worker_thread_writes_without_touching_signals(tmp_path):
+    """signal.signal works only in the main thread: elsewhere the write goes ahead without a
+    SIGTERM handler (and the main thread's handler is left as it was)."""
+    before = signal.getsignal(signal.SIGTERM)
+    errors = []
+
+    def work():
+        try:
+            files.write_all({tmp_path / "a.txt": "from a thread\n"})
+        except BaseException as exc:  # reported below
+            errors.append(exc)
+
+    t = threading.Thread(target=work)
+    t.start()
+    t.join()
+    assert errors == []
+    assert (tmp_path / "a.txt").read_text(encoding="utf-8") == "from a thread\n"
+    assert signal.getsignal(signal.SIGTERM) is before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.txt"]

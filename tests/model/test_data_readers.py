@@ -127,3 +127,29 @@ def test_read_csv_keeps_a_quoted_cell_s_line_break_as_written(tmp_path):
 def test_sheet_reads_the_published_spreadsheet_of_that_name():
     rows = data.sheet("appendix_b")
     assert rows == read_csv(data.PUBLISHED / "appendix_b.csv") and rows
+
+
+def test_a_preset_file_is_read_into_presets_with_their_values_and_source(tmp_path, monkeypatch):
+    (tmp_path / "kinds.csv").write_text(
+        "# provenance\nname,description,mass_kg,height_m,source\n"
+        "Big,a big one, 1500 ,,Brach 2016\nNamed,only named,,,Brach 2016 text\n",
+        encoding="utf-8",
+    )
+    monkeypatch.setattr(data, "DATA", tmp_path)
+    got = data._presets("kinds.csv")
+    assert list(got) == ["Big", "Named"]
+    big = got["Big"]
+    assert (big.name, big.description, big.source) == ("Big", "a big one", "Brach 2016")
+    assert big.values == {"mass_kg": 1500.0, "height_m": None}
+    assert big.provided == {"mass_kg": 1500.0} and big.has_values
+    assert got["Named"].provided == {} and not got["Named"].has_values
+
+
+def test_preset_names_that_differ_only_in_case_are_refused(tmp_path, monkeypatch):
+    (tmp_path / "twins.csv").write_text(
+        "name,description,mass_kg,source\nSUV,a,1,s\nsuv,b,2,s\n", encoding="utf-8"
+    )
+    monkeypatch.setattr(data, "DATA", tmp_path)
+    with pytest.raises(ValueError) as exc:
+        data._presets("twins.csv")
+    assert str(exc.value) == "twins.csv: preset names differ only in case: ['SUV', 'suv']"

@@ -166,3 +166,25 @@ def test_vehicle_pushed_backwards_by_the_impact_raises():
     while P_n > 0; the model must refuse it rather than return V'_c < 0."""
     with pytest.raises(ValueError, match="stop during contact"):
         throw(10.0, 50.0, 75.0, 0.0, 1.0, 0.0, 0.6, 0.9, 0.7)
+
+
+def test_the_kernels_use_the_momentum_convention_unless_told():
+    """`_throw` and `_throw_distance` (what the fit and the sweeps call) give, by default,
+    the vehicle speed after contact of `throw`'s default, the x-momentum balance (with
+    braking during contact, where the two conventions differ)."""
+    from pedthrow.model.throw import _throw, _throw_distance
+
+    checked = throw(**BASE)
+    args = (11.0, 1700.0, 75.7, np.radians(76.6), 0.6, 1.0, 0.5, 0.95)
+    res = _throw(*args, 0.8, 0.5, 1.0, 9.81, 0.8)
+    assert float(res.vehicle_speed_after) == float(checked.vehicle_speed_after)
+    assert float(res.vehicle_speed_after) == float(res.impact.vehicle_vx)
+    sheet = _throw(*args, 0.8, 0.5, 1.0, 9.81, 0.8, vehicle_convention="sheet")
+    assert float(sheet.vehicle_speed_after) > float(res.vehicle_speed_after)
+    c, s = np.cos(np.radians(76.6)), np.sin(np.radians(76.6))
+    s_p, p_n, v_after = _throw_distance(
+        11.0, 1700.0, 75.7, c, s, 0.6, 1.0, 0.5, 0.95, 0.5, 9.81, 0.8
+    )
+    assert float(v_after) == pytest.approx(float(checked.vehicle_speed_after), rel=1e-14)
+    assert float(s_p) == pytest.approx(float(checked.throw_distance), rel=1e-14)
+    assert float(p_n) == pytest.approx(float(checked.impact.normal_impulse), rel=1e-14)
