@@ -128,15 +128,18 @@ def test_a_speed_the_curve_does_not_reach_is_none_and_the_other_relation_still_g
     assert all(isinstance(x, float) for x in fwd) and fwd == sorted(fwd)
 
 
-def test_a_forward_curve_with_b_not_negative_takes_every_positive_distance(monkeypatch):
-    """The lower bound (B/A)² is where A √S + B crosses zero, so only for B < 0; a table with
-    B >= 0 (DATA follows PEDTHROW_ROOT) accepts any S > 0."""
-    import pedthrow.model.formulas as formulas
-
-    row = {"So_m": None, "C": None, "D": None, "A": 10.0, "B": 2.0, "n_real_cases": 21.0}
-    table = {("forward_projection", "mean"): row}
-    monkeypatch.setattr(formulas, "wood_coefficients", lambda: table)
-    assert float(wood_speed(0.01, "forward_projection")) == pytest.approx(10.0 * 0.1 + 2.0)
-    with pytest.raises(ParameterError) as exc:
-        wood_speed(0.0, "forward_projection")
-    assert exc.value.allowed == "(0, inf) m"
+@pytest.mark.parametrize(
+    ("model", "percentile", "named"),
+    [
+        ("wrap", "median", "'wrap', percentile 'median'"),
+        ("bus", "mean", "'bus', percentile 'mean'"),
+    ],
+)
+def test_an_unknown_curve_s_refusal_names_it_and_lists_the_curves(model, percentile, named):
+    with pytest.raises(ValueError) as exc:
+        wood_speed(10.0, model, percentile)
+    assert type(exc.value) is ValueError
+    assert str(exc.value) == (
+        f"wood_speed: model {named}: allowed ['forward_projection', 'wrap'] and "
+        "['0.1', 'mean', '99.9']"
+    )
