@@ -219,3 +219,21 @@ def test_an_energy_creating_impulse_ratio_is_refused_with_its_bound_in_one_line(
     assert str(info.value) == (
         f"impulse_ratio=2.0 is outside the allowed range [0, 0.7281] {reason}"
     )
+
+
+def test_reduced_mass_is_eq6():
+    assert float(reduced_mass(1500.0, 70.0)) == pytest.approx(1500.0 * 70.0 / 1570.0, rel=1e-15)
+    np.testing.assert_allclose(reduced_mass([1.0, 3.0], 1.0), [0.5, 0.75], rtol=1e-15)
+
+
+def test_an_impact_result_gives_its_fields_by_name_and_its_angle_in_degrees():
+    from dataclasses import fields
+
+    from pedthrow.model.impact import ImpactResult
+
+    r = impact(10.0, 1500.0, 70.0, 1.0, 0.5, 0.3, -50.0)
+    d = r.as_dict()
+    assert list(d) == [f.name for f in fields(ImpactResult)] and len(d) == 18
+    assert all(d[name] is getattr(r, name) for name in d)
+    assert float(r.launch_angle_deg) == pytest.approx(np.degrees(float(r.launch_angle)), rel=1e-15)
+    assert float(impact(10.0, 1500.0, 70.0, 0.0, 0.5, 0.0).launch_angle_deg) == 0.0

@@ -188,3 +188,10 @@ def test_the_kernels_use_the_momentum_convention_unless_told():
     assert float(v_after) == pytest.approx(float(checked.vehicle_speed_after), rel=1e-14)
     assert float(s_p) == pytest.approx(float(checked.throw_distance), rel=1e-14)
     assert float(p_n) == pytest.approx(float(checked.impact.normal_impulse), rel=1e-14)
+
+
+def test_a_trajectory_of_several_cases_is_refused_naming_the_field_and_its_shape():
+    res = throw(**{**BASE, "vehicle_speed": np.array([10.0, 11.0])})
+    with pytest.raises(ValueError) as exc:
+        trajectory(res)
+    assert str(exc.value) == "trajectory needs a single case; contact_time has shape (2,)"
