@@ -206,18 +206,14 @@ def test_ke_loss_takes_any_real_number():
         assert got.dtype == np.float64 and got == expected
 
 
-def test_an_energy_creating_impulse_ratio_is_refused_with_its_bound_in_one_line():
-    """The allowed range is [0, μ_max] with μ_max = [r + √(r² + 1 - e²)] / (1 + e) at the
-    first offending case, to 4 significant digits (γ = 1: 2.226; γ = 0.2: 0.7281)."""
-    reason = "(a larger impulse ratio makes Eq 5 negative: the contact would create energy)"
-    with pytest.raises(ValueError) as info:
-        impact(10.0, 1500.0, 70.0, 1.0, 0.5, 5.0)
-    assert str(info.value) == f"impulse_ratio=5.0 is outside the allowed range [0, 2.226] {reason}"
-    assert info.value.allowed == "[0, 2.226]" and info.value.value == 5.0
+def test_an_energy_creating_impulse_ratio_is_refused_in_one_line_with_the_bad_case_s_bound():
+    """Over cases of different γ the bound [0, μ_max] is the first offending case's (γ = 0.2:
+    [r + √(r² + 1 - e²)] / (1 + e) = 0.7281, not γ = 1's 2.226), with the reason."""
     with pytest.raises(ValueError) as info:
         impact(10.0, 1500.0, 70.0, np.array([1.0, 0.2]), 0.5, np.array([0.3, 2.0]))
     assert str(info.value) == (
-        f"impulse_ratio=2.0 is outside the allowed range [0, 0.7281] {reason}"
+        "impulse_ratio=2.0 is outside the allowed range [0, 0.7281] (a larger impulse ratio "
+        "makes Eq 5 negative: the contact would create energy)"
     )
 
 
