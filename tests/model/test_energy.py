@@ -367,3 +367,39 @@ def test_normal_energy_and_the_frictionless_loss_take_any_real_number():
         assert got.dtype == np.float64 and got == expected
     pct = ke_loss_percent_frictionless(1700.0, 75.7, Decimal("0.3"), Fraction(1, 5))
     assert pct.dtype == np.float64 and pct == ke_loss_percent_frictionless(1700.0, 75.7, 0.3, 0.2)
+
+
+def test_the_account_table_lists_sources_then_sinks_with_labels_and_both_percentages():
+    """One row a term, in the order of SOURCES then SINKS: side, term, its description
+    (LABELS), J, % of ½ m_c v_c² and of ½ m̄ v_c², and a range only for the contact's two
+    terms (NaN elsewhere)."""
+    from pedthrow.model.energy import LABELS, SINKS, SOURCES
+
+    kw = inputs_from_sheet(sheet("appendix_a"))
+    acc = energy_account(throw(**kw), kw["vehicle_mass"], kw["pedestrian_mass"])
+    table = acc.table()
+    assert list(table.columns) == [
+        "side",
+        "term",
+        "description",
+        "energy_J",
+        "percent_of_vehicle_ke",
+        "percent_of_reduced_ke",
+        "low_J",
+        "high_J",
+    ]
+    assert list(table.term) == [k for k, _ in SOURCES] + [k for k, _ in SINKS]
+    assert list(table.side) == ["source"] * len(SOURCES) + ["sink"] * len(SINKS)
+    assert list(table.description) == [LABELS[k] for k in table.term]
+    book = {**acc.sources, **acc.sinks}
+    assert list(table.energy_J) == [book[k] for k in table.term]
+    np.testing.assert_allclose(table.percent_of_vehicle_ke, 100 * table.energy_J / acc.vehicle_ke)
+    np.testing.assert_allclose(table.percent_of_reduced_ke, 100 * table.energy_J / acc.reduced_ke)
+    m_bar = (
+        kw["vehicle_mass"] * kw["pedestrian_mass"] / (kw["vehicle_mass"] + kw["pedestrian_mass"])
+    )
+    assert acc.reduced_ke == pytest.approx(0.5 * m_bar * kw["vehicle_speed"] ** 2, rel=1e-12)
+    ranged = table.set_index("term")[["low_J", "high_J"]]
+    for key in ("braking_work_contact", "contact_dissipation"):
+        assert tuple(ranged.loc[key]) == pytest.approx(acc.ranges[key])
+    assert ranged.drop(["braking_work_contact", "contact_dissipation"]).isna().all().all()
