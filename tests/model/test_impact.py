@@ -233,3 +233,18 @@ def test_an_impact_result_gives_its_fields_by_name_and_its_angle_in_degrees():
     assert all(d[name] is getattr(r, name) for name in d)
     assert float(r.launch_angle_deg) == pytest.approx(np.degrees(float(r.launch_angle)), rel=1e-15)
     assert float(impact(10.0, 1500.0, 70.0, 0.0, 0.5, 0.0).launch_angle_deg) == 0.0
+
+
+def test_the_defaults_are_no_braking_and_the_paper_s_gravity():
+    args = (10.0, 1500.0, 70.0, 1.0, 0.5, 0.3)
+    default, given = impact(*args).as_dict(), impact(*args, 0.0).as_dict()
+    assert default.keys() == given.keys()
+    for name, value in default.items():
+        assert np.array_equal(value, given[name]), name
+    assert float(braking_impulse(1500.0, 0.8, 0.1)) == float(
+        braking_impulse(1500.0, 0.8, 0.1, 9.81)
+    )
+    assert float(braking_impulse(1500.0, 0.8, 0.1)) == pytest.approx(-0.8 * 1500.0 * 9.81 * 0.1)
+    assert float(critical_impulse_ratio(10.0, 1500.0, 1.0, 0.5)) == float(
+        critical_impulse_ratio(10.0, 1500.0, 1.0, 0.5, 0.0)
+    )

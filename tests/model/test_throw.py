@@ -195,3 +195,35 @@ def test_a_trajectory_of_several_cases_is_refused_naming_the_field_and_its_shape
     with pytest.raises(ValueError) as exc:
         trajectory(res)
     assert str(exc.value) == "trajectory needs a single case; contact_time has shape (2,)"
+
+
+def test_the_defaults_of_throw_and_its_helpers_are_the_documented_ones():
+    """No contact or uniform travel, g = 9.81 m/s², f_c = a_2, the momentum convention, a level
+    road; vehicle_speed_after: no braking, momentum; x_L from P_B: g = 9.81 m/s²."""
+    from pedthrow.model.throw import contact_distance_from_braking_impulse, vehicle_speed_after
+
+    core = {k: BASE[k] for k in list(BASE)[:9]}
+    got = throw(**core)
+    given_all = throw(
+        **core,
+        contact_distance=0.0,
+        uniform_distance=0.0,
+        gravity=9.81,
+        contact_decel=0.8,
+        vehicle_convention="momentum",
+        road_grade=0.0,
+    )
+    for name in ("throw_distance", "vehicle_travel", "vehicle_time", "contact_time"):
+        assert float(getattr(got, name)) == float(getattr(given_all, name))
+    braked = throw(**BASE)
+    assert float(braked.braking_impulse) == float(throw(**BASE, contact_decel=0.8).braking_impulse)
+    assert float(braked.braking_impulse) != float(throw(**BASE, contact_decel=0.4).braking_impulse)
+    args = (11.0, 1700.0, 75.7, np.radians(76.6), 0.6, 1.0)
+    assert float(vehicle_speed_after(*args)) == float(vehicle_speed_after(*args, 0.0, "momentum"))
+    assert float(vehicle_speed_after(*args, -100.0)) == float(
+        vehicle_speed_after(*args, -100.0, "momentum")
+    )
+    x_l = contact_distance_from_braking_impulse(-100.0, 11.0, 1700.0, 0.8)
+    assert float(x_l) == float(
+        contact_distance_from_braking_impulse(-100.0, 11.0, 1700.0, 0.8, 9.81)
+    )
