@@ -204,3 +204,47 @@ def test_ke_loss_takes_any_real_number():
     for v, e in ((Decimal("11.1"), Decimal("0.2")), (Fraction(111, 10), Fraction(1, 5))):
         got = ke_loss(v, 1700.0, 75.7, 0.3, e, 0.1)
         assert got.dtype == np.float64 and got == expected
+
+
+def test_an_energy_creating_impulse_ratio_is_refused_in_one_line_with_the_bad_case_s_bound():
+    """Over cases of different γ the bound [0, μ_max] is the first offending case's (γ = 0.2:
+    [r + √(r² + 1 - e²)] / (1 + e) = 0.7281, not γ = 1's 2.226), with the reason."""
+    with pytest.raises(ValueError) as info:
+        impact(10.0, 1500.0, 70.0, np.array([1.0, 0.2]), 0.5, np.array([0.3, 2.0]))
+    assert str(info.value) == (
+        "impulse_ratio=2.0 is outside the allowed range [0, 0.7281] (a larger impulse ratio "
+        "makes Eq 5 negative: the contact would create energy)"
+    )
+
+
+def test_reduced_mass_is_eq6():
+    assert float(reduced_mass(1500.0, 70.0)) == pytest.approx(1500.0 * 70.0 / 1570.0, rel=1e-15)
+    np.testing.assert_allclose(reduced_mass([1.0, 3.0], 1.0), [0.5, 0.75], rtol=1e-15)
+
+
+def test_an_impact_result_gives_its_fields_by_name_and_its_angle_in_degrees():
+    from dataclasses import fields
+
+    from pedthrow.model.impact import ImpactResult
+
+    r = impact(10.0, 1500.0, 70.0, 1.0, 0.5, 0.3, -50.0)
+    d = r.as_dict()
+    assert list(d) == [f.name for f in fields(ImpactResult)] and len(d) == 18
+    assert all(d[name] is getattr(r, name) for name in d)
+    assert float(r.launch_angle_deg) == pytest.approx(np.degrees(float(r.launch_angle)), rel=1e-15)
+    assert float(impact(10.0, 1500.0, 70.0, 0.0, 0.5, 0.0).launch_angle_deg) == 0.0
+
+
+def test_the_defaults_are_no_braking_and_the_paper_s_gravity():
+    args = (10.0, 1500.0, 70.0, 1.0, 0.5, 0.3)
+    default, given = impact(*args).as_dict(), impact(*args, 0.0).as_dict()
+    assert default.keys() == given.keys()
+    for name, value in default.items():
+        assert np.array_equal(value, given[name]), name
+    assert float(braking_impulse(1500.0, 0.8, 0.1)) == float(
+        braking_impulse(1500.0, 0.8, 0.1, 9.81)
+    )
+    assert float(braking_impulse(1500.0, 0.8, 0.1)) == pytest.approx(-0.8 * 1500.0 * 9.81 * 0.1)
+    assert float(critical_impulse_ratio(10.0, 1500.0, 1.0, 0.5)) == float(
+        critical_impulse_ratio(10.0, 1500.0, 1.0, 0.5, 0.0)
+    )

@@ -166,3 +166,64 @@ def test_vehicle_pushed_backwards_by_the_impact_raises():
     while P_n > 0; the model must refuse it rather than return V'_c < 0."""
     with pytest.raises(ValueError, match="stop during contact"):
         throw(10.0, 50.0, 75.0, 0.0, 1.0, 0.0, 0.6, 0.9, 0.7)
+
+
+def test_the_kernels_use_the_momentum_convention_unless_told():
+    """`_throw` and `_throw_distance` (what the fit and the sweeps call) give, by default,
+    the vehicle speed after contact of `throw`'s default, the x-momentum balance (with
+    braking during contact, where the two conventions differ)."""
+    from pedthrow.model.throw import _throw, _throw_distance
+
+    checked = throw(**BASE)
+    args = (11.0, 1700.0, 75.7, np.radians(76.6), 0.6, 1.0, 0.5, 0.95)
+    res = _throw(*args, 0.8, 0.5, 1.0, 9.81, 0.8)
+    assert float(res.vehicle_speed_after) == float(checked.vehicle_speed_after)
+    assert float(res.vehicle_speed_after) == float(res.impact.vehicle_vx)
+    sheet = _throw(*args, 0.8, 0.5, 1.0, 9.81, 0.8, vehicle_convention="sheet")
+    assert float(sheet.vehicle_speed_after) > float(res.vehicle_speed_after)
+    c, s = np.cos(np.radians(76.6)), np.sin(np.radians(76.6))
+    s_p, p_n, v_after = _throw_distance(
+        11.0, 1700.0, 75.7, c, s, 0.6, 1.0, 0.5, 0.95, 0.5, 9.81, 0.8
+    )
+    assert float(v_after) == pytest.approx(float(checked.vehicle_speed_after), rel=1e-14)
+    assert float(s_p) == pytest.approx(float(checked.throw_distance), rel=1e-14)
+    assert float(p_n) == pytest.approx(float(checked.impact.normal_impulse), rel=1e-14)
+
+
+def test_a_trajectory_of_several_cases_is_refused_naming_the_field_and_its_shape():
+    res = throw(**{**BASE, "vehicle_speed": np.array([10.0, 11.0])})
+    with pytest.raises(ValueError) as exc:
+        trajectory(res)
+    assert str(exc.value) == "trajectory needs a single case; contact_time has shape (2,)"
+
+
+def test_the_defaults_of_throw_and_its_helpers_are_the_documented_ones():
+    """No contact or uniform travel, g = 9.81 m/s², f_c = a_2, the momentum convention, a level
+    road; vehicle_speed_after: no braking, momentum; x_L from P_B: g = 9.81 m/s²."""
+    from pedthrow.model.throw import contact_distance_from_braking_impulse, vehicle_speed_after
+
+    core = {k: BASE[k] for k in list(BASE)[:9]}
+    got = throw(**core)
+    given_all = throw(
+        **core,
+        contact_distance=0.0,
+        uniform_distance=0.0,
+        gravity=9.81,
+        contact_decel=0.8,
+        vehicle_convention="momentum",
+        road_grade=0.0,
+    )
+    for name in ("throw_distance", "vehicle_travel", "vehicle_time", "contact_time"):
+        assert float(getattr(got, name)) == float(getattr(given_all, name))
+    braked = throw(**BASE)
+    assert float(braked.braking_impulse) == float(throw(**BASE, contact_decel=0.8).braking_impulse)
+    assert float(braked.braking_impulse) != float(throw(**BASE, contact_decel=0.4).braking_impulse)
+    args = (11.0, 1700.0, 75.7, np.radians(76.6), 0.6, 1.0)
+    assert float(vehicle_speed_after(*args)) == float(vehicle_speed_after(*args, 0.0, "momentum"))
+    assert float(vehicle_speed_after(*args, -100.0)) == float(
+        vehicle_speed_after(*args, -100.0, "momentum")
+    )
+    x_l = contact_distance_from_braking_impulse(-100.0, 11.0, 1700.0, 0.8)
+    assert float(x_l) == float(
+        contact_distance_from_braking_impulse(-100.0, 11.0, 1700.0, 0.8, 9.81)
+    )

@@ -126,3 +126,20 @@ def test_a_speed_the_curve_does_not_reach_is_none_and_the_other_relation_still_g
     assert out["wrap"]["applies"] is True and out["forward_projection"]["applies"] is False
     fwd = [out["forward_projection"][k] for k in ("p0_1_kmh", "mean_kmh", "p99_9_kmh")]
     assert all(isinstance(x, float) for x in fwd) and fwd == sorted(fwd)
+
+
+@pytest.mark.parametrize(
+    ("model", "percentile", "named"),
+    [
+        ("wrap", "median", "'wrap', percentile 'median'"),
+        ("bus", "mean", "'bus', percentile 'mean'"),
+    ],
+)
+def test_an_unknown_curve_s_refusal_names_it_and_lists_the_curves(model, percentile, named):
+    with pytest.raises(ValueError) as exc:
+        wood_speed(10.0, model, percentile)
+    assert type(exc.value) is ValueError
+    assert str(exc.value) == (
+        f"wood_speed: model {named}: allowed ['forward_projection', 'wrap'] and "
+        "['0.1', 'mean', '99.9']"
+    )
