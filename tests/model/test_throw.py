@@ -195,6 +195,9 @@ def test_a_trajectory_of_several_cases_is_refused_naming_the_field_and_its_shape
     with pytest.raises(ValueError) as exc:
         trajectory(res)
     assert str(exc.value) == "trajectory needs a single case; contact_time has shape (2,)"
+    with pytest.raises(ValueError) as exc:
+        vehicle_path(res)
+    assert str(exc.value) == "vehicle_path needs a single case; contact_time has shape (2,)"
 
 
 def test_the_defaults_of_throw_and_its_helpers_are_the_documented_ones():

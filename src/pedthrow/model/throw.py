@@ -576,17 +576,17 @@ def throw(
     return res
 
 
-def _scalar(result: ThrowResult, name: str) -> float:
+def _scalar(result: ThrowResult, name: str, needs: str = "trajectory") -> float:
     value = np.asarray(getattr(result, name))
     if value.size != 1:
-        raise ValueError(f"trajectory needs a single case; {name} has shape {value.shape}")
+        raise ValueError(f"{needs} needs a single case; {name} has shape {value.shape}")
     return float(value.reshape(()))
 
 
-def _grade(result: ThrowResult) -> float:
+def _grade(result: ThrowResult, needs: str) -> float:
     """``φ`` of a single case, rad (0 for a result that does not carry one)."""
     value = getattr(result, "road_grade", None)
-    return 0.0 if value is None else _scalar(result, "road_grade")
+    return 0.0 if value is None else _scalar(result, "road_grade", needs)
 
 
 def trajectory(result: ThrowResult, n: int = 200) -> dict[str, np.ndarray]:
@@ -605,7 +605,7 @@ def trajectory(result: ThrowResult, n: int = 200) -> dict[str, np.ndarray]:
     """
     t_0, x_l = _scalar(result, "contact_time"), _scalar(result, "contact_distance")
     h, g = _scalar(result, "launch_height"), _scalar(result, "gravity")
-    phi = _grade(result)
+    phi = _grade(result, "trajectory")
     g_along, g_normal = g * np.sin(phi), g * np.cos(phi)
     t_f, rng = _scalar(result, "flight_time"), _scalar(result, "range")
     t_s, s = _scalar(result, "slide_time"), _scalar(result, "slide_distance")
@@ -640,11 +640,19 @@ def vehicle_path(result: ThrowResult, n: int = 200) -> dict[str, np.ndarray]:
     ``v'_c``, then braking to rest at ``g (a_2 cos φ + sin φ)`` (``a_2 g`` on the level
     road); ``x`` along the road. Returns ``t`` and ``x`` arrays.
     """
-    t_0, x_l = _scalar(result, "contact_time"), _scalar(result, "contact_distance")
-    s_1, v = _scalar(result, "uniform_distance"), _scalar(result, "vehicle_speed_after")
-    phi = _grade(result)
-    a_2 = _scalar(result, "vehicle_decel")
-    a = (a_2 * np.cos(phi) + np.sin(phi)) * _scalar(result, "gravity")
+    t_0, x_l, s_1, v, a_2, g = (
+        _scalar(result, name, "vehicle_path")
+        for name in (
+            "contact_time",
+            "contact_distance",
+            "uniform_distance",
+            "vehicle_speed_after",
+            "vehicle_decel",
+            "gravity",
+        )
+    )
+    phi = _grade(result, "vehicle_path")
+    a = (a_2 * np.cos(phi) + np.sin(phi)) * g
     tau = np.linspace(0.0, 1.0, n)
     t1, x1 = tau * t_0, tau * x_l
     t_u = s_1 / v
