@@ -132,6 +132,9 @@ def test_the_case_figure_has_path_and_time_side_by_side_over_the_energy_account(
         (ax.get_subplotspec().rowspan, ax.get_subplotspec().colspan)
         for ax in (ax_path, ax_time, ax_energy)
     ]
+    grid = ax_path.get_subplotspec().get_gridspec()
+    assert list(grid.get_height_ratios()) == [3, 3, 3.4]
+    assert tuple(fig.get_size_inches()) == (9.0, 9.0)
     assert spans == [
         (range(0, 2), range(0, 1)),
         (range(0, 2), range(1, 2)),
@@ -142,3 +145,40 @@ def test_the_case_figure_has_path_and_time_side_by_side_over_the_energy_account(
     assert path.height == pytest.approx(time.height, rel=0.05)  # the same two rows
     assert path.y1 == pytest.approx(time.y1, abs=0.02) and path.y0 > energy.y1
     assert ax_path.get_xlabel() == "x, m (from first contact)" and len(frame) and len(split)
+
+
+def test_each_value_is_written_right_of_its_dot_and_an_exact_zero_at_the_axis_floor():
+    """Appendix B (no braking during contact): its contact terms are exactly zero, written
+    "0 %" at the floor of the axis without a dot; every other value beside its dot, 4 pt to
+    its right, in its side's colour at 7 pt."""
+    from matplotlib.text import Annotation
+
+    sheet_b = inputs_from_sheet(data.sheet("appendix_b"))
+    run = throw(**sheet_b)
+    m_c, m_p = sheet_b["vehicle_mass"], sheet_b["pedestrian_mass"]
+    _fig, ax = plt.subplots()
+    plotting.plot_energy_split(ax, run, m_c, m_p)
+    rows = plotting.energy_rows(energy_account(run, m_c, m_p))
+    y = np.arange(len(rows))[::-1]
+    colours = {"source": "C2", "sink": "C3"}
+    floor = ax.get_xlim()[0] * 1.5
+    zero = rows.percent_of_vehicle_ke < 1e-9
+    assert zero.sum() >= 2
+    notes = [t for t in ax.texts if not isinstance(t, Annotation)]
+    assert [
+        (t.get_text(), t.get_va(), t.get_ha(), t.get_fontsize(), t.get_color()) for t in notes
+    ] == [("  0 %", "center", "left", 7, colours[side]) for side in rows.side[zero]]
+    for t, yi in zip(notes, y[zero.to_numpy()], strict=True):
+        assert t.get_position() == pytest.approx((floor, yi), rel=1e-12)
+    values = [t for t in ax.texts if isinstance(t, Annotation)]
+    drawn = rows[~zero]
+    assert len(values) == len(drawn)
+    for t, r, yi in zip(values, drawn.itertuples(), y[~zero.to_numpy()], strict=True):
+        assert t.xy == pytest.approx((max(r.percent_of_vehicle_ke, floor), yi), rel=1e-12)
+        assert (t.xyann, t.anncoords) == ((4, 0), "offset points")
+        assert (t.get_va(), t.get_ha(), t.get_fontsize(), t.get_color()) == (
+            "center",
+            "left",
+            7,
+            colours[r.side],
+        )

@@ -160,3 +160,39 @@ def test_a_label_in_data_coordinates_is_rounded_to_its_axes_one_in_axes_fraction
     # 5 digits of each axis' span: x to 1e-3 (span 10), y to 1e-4 (span 3)
     assert data_a == data_b == pytest.approx((3.333, 1.4142), abs=1e-12)
     assert axes_a == (0.123456789, 0.5) and axes_b == (0.123456789 * (1.0 + 4e-12), 0.5)
+
+
+def test_shown_keeps_a_series_of_whole_numbers_or_names_as_it_is():
+    whole = pd.Series([1, -2, 3])
+    assert plotting.shown(whole, 2).dtype == whole.dtype and plotting.shown(whole, 2).tolist() == [
+        1,
+        -2,
+        3,
+    ]
+    names = pd.Series(["male50", "child6"])
+    assert plotting.shown(names, 2).tolist() == ["male50", "child6"]
+    assert plotting.shown(pd.Series([-1e-9, 0.123456]), 3).tolist() == [0.0, 0.123]
+
+
+def test_a_saved_figure_carries_no_software_version_and_no_date(tmp_path):
+    from PIL import Image
+
+    fig, ax = plt.subplots()
+    ax.plot([0.0, 1.0], [0.0, 1.0])
+    png = plotting.save_figure(fig, "fig9_meta", pd.DataFrame({"x": [0.0]}), tmp_path)
+    plt.close(fig)
+    with Image.open(png) as image:
+        assert image.text == {}
+    pdf = (tmp_path / "fig9_meta.pdf").read_bytes()
+    for key in (b"/Creator", b"/Producer", b"/CreationDate", b"/ModDate", b"Matplotlib"):
+        assert key not in pdf, key
+
+
+def test_each_axis_keeps_its_own_limits_rounded_to_its_own_span():
+    fig, ax = plt.subplots()
+    ax.plot([0.0, 1.0], [0.0, 1.0])
+    ax.set(xlim=(-0.123456789, 10.000000001), ylim=(0.0, 3.0000000004))
+    plotting.round_figure(fig)
+    assert ax.get_xlim() == pytest.approx((-0.123, 10.0), abs=1e-12)  # 5 digits of 10
+    assert ax.get_ylim() == pytest.approx((0.0, 3.0), abs=1e-12)
+    plt.close(fig)
