@@ -410,3 +410,154 @@ def test_the_explorer_figure_grid_and_the_reference_vehicle_against_time():
         dotted[0].get_ydata(), veh["x"]
     )
     assert (dotted[0].get_color(), dotted[0].get_linewidth()) == ("0.55", 1.2)
+
+
+def _labels(ax):
+    """The plain texts of ``ax`` (no annotations) by their text."""
+    return {t.get_text(): t for t in ax.texts if not isinstance(t, matplotlib.text.Annotation)}
+
+
+@pytest.mark.parametrize(
+    ("inputs", "va"),
+    [(ONEBOX_RUB, "bottom"), ({**SHEET_A, "impulse_ratio": 0.1}, "center")],
+    ids=["OneBox, mu 0.05 (n along x)", "Appendix A, mu 0.1 (n steep)"],
+)
+def test_in_a_thin_triangle_p_n_is_named_beside_its_middle_and_p_t_below_its_tip(inputs, va):
+    """atan μ under 25°: the name of P_n half-way along it, 0.07 off it against t (above it
+    when n points forward, beside it when n is steep), P_t's name 0.12 along t below P's tip."""
+    from matplotlib.colors import to_hex
+
+    run = throw(**inputs)
+    _fig, ax = plt.subplots()
+    frame = diagrams.draw_impulses(ax, run.impact).set_index("vector")
+    k = 1.0 / frame.loc["P", "magnitude"]
+    n = frame.loc["n (unit)", ["x", "y"]].to_numpy(float)
+    t = frame.loc["t (unit)", ["x", "y"]].to_numpy(float)
+    p_n = k * frame.loc["P_n", ["x", "y"]].to_numpy(float)
+    p = k * frame.loc["P", ["x", "y"]].to_numpy(float)
+    labels = _labels(ax)
+    name = labels["$P_n$"]
+    assert name.get_position() == pytest.approx(tuple(0.5 * p_n - 0.07 * t), abs=1e-9)
+    assert (name.get_ha(), name.get_va(), to_hex(name.get_color())) == ("center", va, "#1f77b4")
+    assert (n[0] > 0.5) == (va == "bottom")
+    tangential = labels["$P_t$ = μ$P_n$"]
+    assert tangential.get_position() == pytest.approx(tuple(p + 0.12 * t), abs=1e-9)
+    assert (tangential.get_ha(), tangential.get_va(), to_hex(tangential.get_color())) == (
+        "left",
+        "top",
+        "#2ca02c",
+    )
+    assert "$P_n$ " not in labels  # not also at the tip
+
+
+@pytest.mark.parametrize("fontsize", [9.0, 8.0])
+def test_the_impulse_caption_is_in_the_lower_right_corner_half_a_point_smaller(fontsize):
+    _fig, ax = plt.subplots()
+    diagrams.draw_impulses(ax, throw(**SHEET_A).impact, fontsize=fontsize)
+    caption = ax.texts[-1]
+    assert caption.get_text().startswith("$P_n$ = ")
+    assert caption.get_position() == (0.99, 0.01) and caption.get_transform() == ax.transAxes
+    assert (caption.get_ha(), caption.get_va(), caption.get_color()) == ("right", "bottom", "0.15")
+    assert caption.get_fontsize() == fontsize - 0.5
+
+
+def test_the_explorer_draws_the_reference_pedestrian_dashed_grey_in_both_panels():
+    from pedthrow.model.throw import trajectory
+
+    _, ref, fig = _explorer_a_over_b(reference_label="reference: Appendix B")
+    ax_path, ax_time = fig.axes[:2]
+    ped = trajectory(ref)
+    for ax, (x, y) in ((ax_path, ("x", "y")), (ax_time, ("t", "x"))):
+        (line,) = [ln for ln in ax.lines if ln.get_label() == "reference: Appendix B"]
+        assert (line.get_color(), line.get_linestyle(), line.get_linewidth()) == ("0.55", "--", 1.2)
+        assert np.array_equal(line.get_xdata(), ped[x]) and np.array_equal(line.get_ydata(), ped[y])
+
+
+def test_the_explorer_s_diagram_table_is_numbered_through_impulses_then_velocities():
+    run, ref = throw(**SHEET_A), throw(**SHEET_B)
+    _fig, (_path, diagram, _energy) = diagrams.explorer_figure(
+        run,
+        SHEET_A["vehicle_speed"],
+        SHEET_A["vehicle_mass"],
+        SHEET_A["pedestrian_mass"],
+        reference=ref,
+    )
+    assert list(diagram.index) == list(range(11))
+    assert diagram.panel.tolist() == ["impulses"] * 7 + ["velocities"] * 4
+    assert diagram.unit.tolist()[7:] == ["m/s"] * 4
+
+
+def test_the_energy_against_mu_curves_have_400_points_from_zero_to_mu_max_by_default():
+    from pedthrow.model.impact import max_energy_impulse_ratio
+
+    _fig, ax = plt.subplots()
+    gamma = np.radians(70.0)
+    frame = diagrams.plot_ke_loss_vs_mu(ax, 12.0, 1500.0, 70.0, gamma, [0.2, 0.8])
+    assert len(frame) == 800 and frame.restitution.tolist() == [0.2] * 400 + [0.8] * 400
+    for e, curve in frame.groupby("restitution"):
+        mu = curve.impulse_ratio.to_numpy()
+        assert mu[0] == 0.0 and mu[-1] == pytest.approx(float(max_energy_impulse_ratio(gamma, e)))
+    assert [len(ln.get_xdata()) for ln in ax.lines if ln.get_label().startswith("e = ")] == [
+        400
+    ] * 2
+
+
+def test_the_contact_surface_the_vehicle_side_and_the_unit_vectors_n_and_t():
+    """The surface 1.8 long through the contact, the vehicle's side shaded 0.35 deep behind
+    it (below everything), named at its middle, and n, t drawn 0.3 long from 0.8 down it."""
+    from matplotlib.colors import to_hex
+
+    _fig, ax = plt.subplots()
+    frame = diagrams.draw_impulses(ax, throw(**SHEET_A).impact, fontsize=8.0).set_index("vector")
+    n = frame.loc["n (unit)", ["x", "y"]].to_numpy(float)
+    t = frame.loc["t (unit)", ["x", "y"]].to_numpy(float)
+    (body,) = ax.patches
+    corners = [-0.9 * t, 0.9 * t, 0.9 * t - 0.35 * n, -0.9 * t - 0.35 * n]
+    assert body.get_xy()[:4] == pytest.approx(np.array(corners), abs=1e-12)
+    assert to_hex(body.get_facecolor()) == "#e0e0e0" and body.get_zorder() == 0
+    (surface,) = [ln for ln in ax.lines if ln.get_color() == "0.3"]
+    assert np.column_stack(surface.get_data()) == pytest.approx(np.array(corners[:2]), abs=1e-12)
+    assert surface.get_linewidth() == 1.5
+    labels = _labels(ax)
+    vehicle = labels["vehicle"]
+    assert vehicle.get_position() == pytest.approx(tuple(0.5 * t - 0.2 * n), abs=1e-12)
+    assert (vehicle.get_color(), vehicle.get_fontsize(), vehicle.get_ha(), vehicle.get_va()) == (
+        "0.35",
+        8.0,
+        "center",
+        "center",
+    )
+    arrows = _arrows(ax)[:2]
+    base = tuple(np.round(-0.8 * t, 9))
+    assert [a[0] for a in arrows] == [base, base]
+    assert arrows[0][1] == pytest.approx(tuple(-0.8 * t + 0.3 * n), abs=1e-9)
+    assert arrows[1][1] == pytest.approx(tuple(-0.8 * t + 0.3 * t), abs=1e-9)
+    for name, colour, tip in (("n", "#1f77b4", arrows[0][1]), ("t", "#2ca02c", arrows[1][1])):
+        label = labels[name]
+        assert label.get_position() == pytest.approx(tip, abs=1e-9)
+        assert (to_hex(label.get_color()), label.get_fontsize()) == (colour, 8.0)
+
+
+def test_the_velocity_diagram_marks_the_pedestrian_and_labels_its_launch_above_the_tip():
+    run = throw(**SHEET_A)
+    v = SHEET_A["vehicle_speed"]
+    _fig, ax = plt.subplots()
+    diagrams.draw_velocities(ax, run.impact, v, title="mine")
+    (dot,) = [ln for ln in ax.lines if ln.get_marker() == "o"]
+    assert (list(dot.get_xdata()), list(dot.get_ydata())) == ([0], [0])
+    assert (dot.get_color(), dot.get_markersize()) == ("C1", 4)
+    vpx, vpy = float(run.impact.pedestrian_vx), float(run.impact.pedestrian_vy)
+    label = _labels(ax)[f"pedestrian after: {float(run.launch_speed):.2f} m/s"]
+    assert label.get_position() == pytest.approx((vpx, vpy + 0.02 * v))
+    assert (label.get_ha(), label.get_va(), label.get_color()) == ("left", "bottom", "C1")
+    tip = _arrows(ax)[2][1]
+    assert tip == pytest.approx((vpx, vpy), abs=1e-9)
+    assert ax.get_aspect() == 1.0
+    assert ax.get_title() == "mine" and ax.title.get_fontsize() == 10
+
+
+def test_the_impact_diagram_gives_the_velocities_the_wider_panel():
+    fig, _ = diagrams.impact_diagram(throw(**SHEET_A).impact, SHEET_A["vehicle_speed"])
+    grid = fig.axes[0].get_subplotspec().get_gridspec()
+    assert list(grid.get_width_ratios()) == [1, 1.2]
+    assert fig._suptitle is None  # no title asked for
