@@ -136,3 +136,23 @@ def test_the_comparison_table_has_its_columns_in_order_with_the_documented_reaso
     ]
     assert table["documented difference (printed inputs)"].tolist() == [r["reason"] for r in out]
     assert table.set_index("row").loc["d", "documented difference (printed inputs)"] != ""
+
+
+def test_sheet_values_write_a_negative_zero_as_zero():
+    """A row whose value is -0.0 (e.g. a braking impulse of an unbraked contact) reads 0.0."""
+    import math
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from pedthrow.paper.sheet import EXTRA_ROWS
+
+    result = SimpleNamespace(**{r.key: 1.5 for r in (*OUTPUT_ROWS, *EXTRA_ROWS)})
+    result.braking_impulse = -0.0
+    result.rest_gap = np.float64(-0.0)
+    values = sheet_values(result)
+    assert math.copysign(1.0, values["braking_impulse"]) == 1.0
+    assert math.copysign(1.0, values["rest_gap"]) == 1.0
+    assert values["launch_speed"] == 1.5 and list(values) == [
+        r.key for r in (*OUTPUT_ROWS, *EXTRA_ROWS)
+    ]

@@ -40,6 +40,24 @@ def test_textbook_forms_equal_the_solution():
     )
 
 
+def test_each_textbook_form_says_in_words_what_it_gives():
+    forms = symbolic.textbook_forms()
+    assert {name: (str(lhs), words) for name, (lhs, _, words) in forms.items()} == {
+        "normal impulse": (
+            "P_n",
+            "the reduced mass times (1 + e) times the closing speed v_c cos γ, less the share "
+            "of the braking impulse along the normal",
+        ),
+        "Eq 1": ("V_pn", "the pedestrian's normal velocity is P_n / m_p"),
+        "Eq 2": ("V_pt", "its tangential velocity is μ times that (P_t = μ P_n)"),
+        "Eq 3": (
+            "V_cn",
+            "the vehicle keeps its closing speed less P_n / m_c (and the braking share)",
+        ),
+        "Eq 4": ("V_ct", "the vehicle's tangential velocity loses μ P_n / m_c"),
+    }
+
+
 def test_a_wrong_textbook_form_is_caught(monkeypatch):
     forms = symbolic.textbook_forms()
     lhs, rhs, words = forms["Eq 3"]
