@@ -52,12 +52,17 @@ class Rendered:
         handler.emit = records.append
         log = logging.getLogger("xhtml2pdf")
         log.addHandler(handler)
+        self.figures = []  # each figure as drawn, before it is saved as PNG
+        to_png = casereport._png
+        mp = pytest.MonkeyPatch()
+        mp.setattr(casereport, "_png", lambda fig: self.figures.append(fig) or to_png(fig))
         try:
             self.html_path, self.pdf_path = casereport.write_case_report(
                 analysis, tmp, name=name, title=f"test {name}", command=f"pedthrow report {name}"
             )
         finally:
             log.removeHandler(handler)
+            mp.undo()
         self.typesetting_warnings = [r.getMessage() for r in records]
         self.html = self.html_path.read_text(encoding="utf-8")
         self.tree = lxml.html.fromstring(self.html)
@@ -890,3 +895,84 @@ def test_the_launch_angles_and_the_accepted_share_are_stated(suv, child):
     )
     assert mc["accepted_share"] == "66.1"
     assert casereport.report_context(suv.analysis, title="t", command="c")["mc"]["rejected"] is None
+
+
+def _vertical_lines(ax):
+    """The vertical lines of ``ax`` as (x, colour, style, width)."""
+    return [
+        (float(ln.get_xdata()[0]), ln.get_color(), ln.get_linestyle(), ln.get_linewidth())
+        for ln in ax.lines
+        if len(ln.get_xdata()) == 2 and ln.get_xdata()[0] == ln.get_xdata()[1]
+    ]
+
+
+def test_the_speed_figure_draws_the_samples_band_median_bounds_and_formulas_as_labelled(suv, child):
+    for rendered in (suv, child):
+        r, b, f = rendered.r, rendered.b, rendered.r.formulas
+        p = r.percentiles
+        (ax,) = rendered.figures[0].axes
+        assert tuple(rendered.figures[0].get_size_inches()) == (6.7, 3.4)
+        assert (ax.get_xlabel(), ax.get_ylabel()) == ("impact speed, km/h", "samples")
+        *bars, band = ax.patches
+        assert len(bars) == 80 and sum(bar.get_height() for bar in bars) == r.valid.sum()
+        assert min(bar.get_x() for bar in bars) == pytest.approx(r.speed_kmh[r.valid].min())
+        assert (band.get_x(), band.get_x() + band.get_width()) == pytest.approx((p[5], p[95]))
+        expected = [(p[50], "C0", "-", 2.0), (b.speed_kmh_min, "k", "-", 1.2)]
+        expected += [(b.speed_kmh_max, "k", "-", 1.2)]
+        if f["toor_araszewski_kmh"] is not None:
+            expected.append((f["toor_araszewski_kmh"], "C2", "--", 1.6))
+        for v in f["searle_impact_kmh"] or ():
+            expected.append((v, "C3", ":", 1.6))
+        assert _vertical_lines(ax) == expected
+        legend = ax.get_legend()
+        assert [t.get_text() for t in legend.get_texts()] == [
+            "accepted samples",
+            "5th–95th percentile",
+            f"median {casereport.num(p[50], 1)} km/h",
+            f"bounds {casereport.num(b.speed_kmh_min, 1)}–"
+            f"{casereport.num(b.speed_kmh_max, 1)} km/h",
+            *(["Toor–Araszewski"] if f["toor_araszewski_kmh"] is not None else []),
+            *(["Searle as impact speed"] if f["searle_impact_kmh"] is not None else []),
+        ]
+        assert legend._loc == 1 and legend.get_texts()[0].get_fontsize() == 7
+    assert child.r.formulas["toor_araszewski_kmh"] is not None  # both kinds drawn above
+
+
+def test_the_sensitivity_figure_is_a_tornado_about_the_median_by_input(suv):
+    from matplotlib.colors import to_rgba
+
+    sens = suv.analysis["sensitivity"]
+    fig = suv.figures[1]
+    (ax,) = fig.axes
+    assert tuple(fig.get_size_inches()) == pytest.approx((6.7, 0.9 + 0.4 * len(sens)))
+    assert ax.get_xlabel() == "impact speed, km/h (orange: input at its 5th pct, blue: at its 95th)"
+    assert ax.get_ylabel() == "input"
+    mid = suv.r.percentiles[50]
+    assert _vertical_lines(ax) == [(mid, "k", "-", 0.8)]
+    assert ax.yaxis_inverted()
+    labels = [t.get_text() for t in ax.get_yticklabels()]
+    assert labels == [casereport._LABEL.get(k, (k, ""))[1] or k for k in sens.input]
+    bars = iter(ax.patches)
+    for k, s in enumerate(sens.itertuples()):
+        for v, colour in ((s.speed_kmh_at_low, "C1"), (s.speed_kmh_at_high, "C0")):
+            if not np.isfinite(v):
+                continue
+            bar = next(bars)
+            assert (bar.get_x(), bar.get_width()) == pytest.approx((mid, v - mid))
+            assert bar.get_y() + bar.get_height() / 2 == pytest.approx(k)
+            assert bar.get_facecolor() == pytest.approx(to_rgba(colour, 0.8))
+    assert next(bars, None) is None
+
+
+def test_the_trajectory_figure_is_the_case_drawn_for_the_median_sample(suv):
+    fig = suv.figures[2]
+    ax_path, ax_time = fig.axes
+    assert tuple(fig.get_size_inches()) == (8.0, 3.3)
+    assert ax_path.get_title() == (
+        f"$s_p$ = {suv.r.formulas['throw_distance']:.2f} m, d = "
+        + ax_path.get_title().split("d = ")[1]
+    )
+    assert (
+        ax_path.get_legend()._loc == 0 and ax_path.get_legend().get_texts()[0].get_fontsize() == 7
+    )
+    assert [ln.get_label() for ln in ax_time.lines] == ["pedestrian", "vehicle front"]
