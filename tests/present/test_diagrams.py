@@ -561,3 +561,16 @@ def test_the_impact_diagram_gives_the_velocities_the_wider_panel():
     grid = fig.axes[0].get_subplotspec().get_gridspec()
     assert list(grid.get_width_ratios()) == [1, 1.2]
     assert fig._suptitle is None  # no title asked for
+
+
+def test_a_launch_angle_that_is_zero_up_to_round_off_is_captioned_0_0_not_minus_0_0():
+    """γ = atan μ = 45°: θ comes out at -1e-16 rad, shown as 0.0° (no signed zero)."""
+    run = impact(12.0, 1500.0, 70.0, np.arctan(1.0), 0.4, 1.0)
+    assert -1e-12 < float(run.launch_angle) < 0.0
+    _fig, ax = plt.subplots()
+    diagrams.draw_impulses(ax, run)
+    assert ax.texts[-1].get_text().splitlines()[1:] == [
+        "γ = 45.0°  (surface from the vertical)",
+        "atan μ = 45.0°  (P from the normal)",
+        "θ = γ − atan μ = 0.0°  (the launch)",
+    ]

@@ -115,3 +115,39 @@ def test_the_waiting_panel_wraps_its_text_to_the_axes_width():
     width = max(len(line) for line in ax.texts[1].get_text().splitlines())
     chars = max(30, int(0.85 * ax.get_position().width * 3.0 * 72 / (9.0 * 0.6)))
     assert chars - 5 < width <= chars
+
+
+def test_the_waiting_panel_s_box_heading_and_text_are_placed_in_axes_fractions():
+    _fig, ax = plt.subplots(figsize=(6.0, 4.0))
+    plotting.waiting_panel(ax, what="the runs", why="not published")
+    heading, body = ax.texts
+    for text in (heading, body):
+        assert text.get_transform() == ax.transAxes
+    assert heading.get_position() == (0.5, 0.9)
+    assert (heading.get_ha(), heading.get_va()) == ("center", "top")
+    assert (body.get_ha(), body.get_va(), body.get_color()) == ("left", "top", "0.15")
+    assert body.get_linespacing() == 1.3
+    assert " ".join(body.get_text().split()).endswith(
+        "To add: fill in data/madymo_hamacher2012.csv as data/README.md describes, then run "
+        "make all"
+    )
+    (box,) = ax.patches
+    assert box.get_transform() == ax.transAxes
+    assert (box.get_x(), box.get_y(), box.get_width(), box.get_height()) == (0.02, 0.02, 0.96, 0.96)
+    assert box.get_linewidth() == 1.2
+    assert box.get_boxstyle().pad == 0.01 and type(box.get_boxstyle()).__name__ == "Round"
+
+
+def test_fitted_lines_are_solid_unless_a_line_style_is_given():
+    results = _some_fitted(["fitted"] * 4)
+    _fig, ax = plt.subplots()
+    plotting.plot_vs_speed(ax, results, "restitution", marker="s")
+    plotting.plot_vs_speed(ax, results, "restitution", linestyle="--")
+    assert [(ln.get_linestyle(), ln.get_marker()) for ln in ax.lines] == [
+        ("-", "s"),
+        ("-", "s"),
+        ("--", "o"),
+        ("--", "o"),
+    ]
+    assert [list(ln.get_xdata()) for ln in ax.lines[:2]] == [[20.0, 30.0], [20.0, 27.5]]
+    assert not ax.texts  # nothing missing: no note
