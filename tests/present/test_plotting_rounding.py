@@ -196,3 +196,35 @@ def test_each_axis_keeps_its_own_limits_rounded_to_its_own_span():
     assert ax.get_xlim() == pytest.approx((-0.123, 10.0), abs=1e-12)  # 5 digits of 10
     assert ax.get_ylim() == pytest.approx((0.0, 3.0), abs=1e-12)
     plt.close(fig)
+
+
+def test_every_kind_of_artist_in_data_coordinates_is_rounded_to_its_axes():
+    """Axes 0-10 by 0-1 (x to 1e-3, y to 1e-4 of the span): a line, scatter offsets, a band,
+    vertical lines (a line collection), an annotation and its text in data coordinates; on a
+    log axis each value to 5 significant digits of itself."""
+    third = 1.0 / 3.0
+    fig, (ax, log) = plt.subplots(1, 2)
+    ax.set(xlim=(0.0, 10.0), ylim=(0.0, 1.0))
+    ax.plot([third, 2 * third], [third / 7, third])
+    ax.scatter([5 * third], [2 * third / 7])
+    ax.fill_between([third, 2.0], [0.1 / 3, 0.1 / 3], [0.2 / 3, 0.2 / 3])
+    ax.vlines([7 * third], 0.1 / 7, 0.9 / 7)
+    ax.annotate("a", (4 * third, 0.5 / 7), xytext=(8 * third, 0.6 / 7))
+    log.set_yscale("log")
+    log.plot([0.0, 1.0], [third, 2000 * third])
+    plotting.round_figure(fig)
+    (line,) = ax.get_lines()
+    assert list(line.get_xdata()) == pytest.approx([0.333, 0.667], abs=1e-12)
+    assert list(line.get_ydata()) == pytest.approx([0.0476, 0.3333], abs=1e-12)
+    dots, band, rules = ax.collections
+    assert np.asarray(dots.get_offsets()) == pytest.approx(np.array([[1.667, 0.0952]]), abs=1e-12)
+    assert set(np.round(band.get_paths()[0].vertices[:, 0], 12)) == {0.333, 2.0}
+    assert set(np.round(band.get_paths()[0].vertices[:, 1], 12)) == {0.0333, 0.0667}
+    assert np.asarray(rules.get_segments()[0]) == pytest.approx(
+        np.array([[2.333, 0.0143], [2.333, 0.1286]]), abs=1e-12
+    )
+    (note,) = ax.texts
+    assert note.xy == pytest.approx((1.333, 0.0714), abs=1e-12)
+    assert note.xyann == pytest.approx((2.667, 0.0857), abs=1e-12)
+    assert list(log.get_lines()[0].get_ydata()) == pytest.approx([0.33333, 666.67], rel=1e-12)
+    plt.close(fig)
