@@ -536,6 +536,11 @@ def test_the_contact_surface_the_vehicle_side_and_the_unit_vectors_n_and_t():
         label = labels[name]
         assert label.get_position() == pytest.approx(tip, abs=1e-9)
         assert (to_hex(label.get_color()), label.get_fontsize()) == (colour, 8.0)
+    # an arrow's name leans away from it: n points forward and up, t forward and down
+    assert (labels["n"].get_ha(), labels["n"].get_va()) == ("left", "bottom")
+    assert (labels["t"].get_ha(), labels["t"].get_va()) == ("left", "top")
+    p = labels[" P"]
+    assert (p.get_ha(), p.get_va(), p.get_fontsize()) == ("left", "center", 8.0)
 
 
 def test_the_velocity_diagram_marks_the_pedestrian_and_labels_its_launch_above_the_tip():
