@@ -133,6 +133,35 @@ def test_refit_with_the_derived_eq1_is_the_package_fit():
     assert mine["launch_speed"] == pytest.approx(theirs.launch_speed, rel=1e-10)
 
 
+def test_the_refit_runs_the_solver_as_fit_throw_does(monkeypatch):
+    """Same bounds, method, scaling, tolerances and evaluation limit as fit_throw, from the
+    start at the launch angle's μ and then the 8 grid starts (the solver stood in for: only
+    how it is called is read here)."""
+    from types import SimpleNamespace
+
+    import scipy.optimize
+
+    from pedthrow.analysis.fit import LOWER, UPPER
+
+    calls = []
+
+    def recording(fun, x0, **kw):
+        calls.append((np.asarray(x0, float), kw))
+        return SimpleNamespace(x=np.asarray(x0, float), cost=float(len(calls)))
+
+    monkeypatch.setattr(scipy.optimize, "least_squares", recording)
+    symbolic.fit_under_eq1_form("derived", *TABLE1, **FIXED_A)
+    mu0 = np.tan(FIXED_A["impact_angle"] - np.radians(TABLE1[1]))
+    grid = [[e, mu, fp] for e in (0.2, 0.8) for mu in (0.1, 1.0) for fp in (0.1, 0.6)]
+    assert np.array([x0 for x0, _ in calls]) == pytest.approx(np.array([[0.5, mu0, 0.5], *grid]))
+    for _, kw in calls:
+        bounds = kw.pop("bounds")
+        assert np.array_equal(bounds[0], LOWER) and np.array_equal(bounds[1], UPPER)
+        assert kw == dict(
+            method="trf", x_scale=[0.1, 0.1, 0.1], xtol=1e-15, ftol=1e-15, gtol=1e-15, max_nfev=2000
+        )
+
+
 def test_appendix_a_launch_speed_decides_eq1():
     """Appendix A row V_p0 = 9.27 m/s: the derived form refits to 9.271, the printed to 9.285
     (issue 10: the sheet discriminates by one printed digit)."""
