@@ -154,3 +154,33 @@ def test_the_median_sample_is_the_accepted_one_nearest_the_median_the_first_on_a
     assert casereport.median_sample(r) == 1
     r.valid = np.array([True, False, True, True, True])
     assert casereport.median_sample(r) == 0
+
+
+WOOD_WRAP = (
+    "wrap projection; fitted to models validated on 185 real wrap accidents (Wood, Simms & "
+    "Walsh 2005, Table 1); not split by vehicle class; "
+)
+WOOD_FORWARD = (
+    "forward projection; fitted to models validated on 21 real forward-projection accidents "
+    "(Wood, Simms & Walsh 2005, Table 1); not split by vehicle class; "
+)
+
+
+def test_the_wood_rows_say_whether_each_relation_applies_or_that_the_projection_is_unknown():
+    """12.4 m: wrap v = 4.0 (S − 1.6)^0.47 m/s (band 2.3 (S − 1.9)^0.51 to 5.3 (S − 1.2)^0.46),
+    forward v = 3.7 √S − 1.5 (band 2.5 √S − 1.2 to 4.6 √S − 1.0), in km/h."""
+    wrap = ["Wood et al. (2005), wrap (real accidents)", "impact speed"]
+    forward = ["Wood et al. (2005), forward projection (real accidents)", "impact speed"]
+    bands = ["44.1 (0.1–99.9 %: 27.5 to 58.0)", "41.5 (0.1–99.9 %: 27.4 to 54.7)"]
+    assert casereport._wood_rows(12.4, None) == [
+        [*wrap, bands[0], WOOD_WRAP + "projection unknown"],
+        [*forward, bands[1], WOOD_FORWARD + "projection unknown"],
+    ]
+    assert casereport._wood_rows(12.4, SimpleNamespace(kind="wrap")) == [
+        [*wrap, bands[0], WOOD_WRAP + "applies to this case"],
+        [*forward, bands[1], WOOD_FORWARD + "does not apply to this case"],
+    ]
+    assert casereport._wood_rows(1.0, SimpleNamespace(kind="forward")) == [
+        [*wrap, "not reached at this throw distance", WOOD_WRAP + "does not apply to this case"],
+        [*forward, "7.9 (0.1–99.9 %: 4.7 to 13.0)", WOOD_FORWARD + "applies to this case"],
+    ]
