@@ -40,6 +40,24 @@ def test_textbook_forms_equal_the_solution():
     )
 
 
+def test_each_textbook_form_says_in_words_what_it_gives():
+    forms = symbolic.textbook_forms()
+    assert {name: (str(lhs), words) for name, (lhs, _, words) in forms.items()} == {
+        "normal impulse": (
+            "P_n",
+            "the reduced mass times (1 + e) times the closing speed v_c cos γ, less the share "
+            "of the braking impulse along the normal",
+        ),
+        "Eq 1": ("V_pn", "the pedestrian's normal velocity is P_n / m_p"),
+        "Eq 2": ("V_pt", "its tangential velocity is μ times that (P_t = μ P_n)"),
+        "Eq 3": (
+            "V_cn",
+            "the vehicle keeps its closing speed less P_n / m_c (and the braking share)",
+        ),
+        "Eq 4": ("V_ct", "the vehicle's tangential velocity loses μ P_n / m_c"),
+    }
+
+
 def test_a_wrong_textbook_form_is_caught(monkeypatch):
     forms = symbolic.textbook_forms()
     lhs, rhs, words = forms["Eq 3"]
@@ -113,6 +131,35 @@ def test_refit_with_the_derived_eq1_is_the_package_fit():
     assert mine["impulse_ratio"] == pytest.approx(theirs.impulse_ratio, rel=1e-8)
     assert mine["ground_drag"] == pytest.approx(theirs.ground_drag, rel=1e-8)
     assert mine["launch_speed"] == pytest.approx(theirs.launch_speed, rel=1e-10)
+
+
+def test_the_refit_runs_the_solver_as_fit_throw_does(monkeypatch):
+    """Same bounds, method, scaling, tolerances and evaluation limit as fit_throw, from the
+    start at the launch angle's μ and then the 8 grid starts (the solver stood in for: only
+    how it is called is read here)."""
+    from types import SimpleNamespace
+
+    import scipy.optimize
+
+    from pedthrow.analysis.fit import LOWER, UPPER
+
+    calls = []
+
+    def recording(fun, x0, **kw):
+        calls.append((np.asarray(x0, float), kw))
+        return SimpleNamespace(x=np.asarray(x0, float), cost=float(len(calls)))
+
+    monkeypatch.setattr(scipy.optimize, "least_squares", recording)
+    symbolic.fit_under_eq1_form("derived", *TABLE1, **FIXED_A)
+    mu0 = np.tan(FIXED_A["impact_angle"] - np.radians(TABLE1[1]))
+    grid = [[e, mu, fp] for e in (0.2, 0.8) for mu in (0.1, 1.0) for fp in (0.1, 0.6)]
+    assert np.array([x0 for x0, _ in calls]) == pytest.approx(np.array([[0.5, mu0, 0.5], *grid]))
+    for _, kw in calls:
+        bounds = kw.pop("bounds")
+        assert np.array_equal(bounds[0], LOWER) and np.array_equal(bounds[1], UPPER)
+        assert kw == dict(
+            method="trf", x_scale=[0.1, 0.1, 0.1], xtol=1e-15, ftol=1e-15, gtol=1e-15, max_nfev=2000
+        )
 
 
 def test_appendix_a_launch_speed_decides_eq1():
