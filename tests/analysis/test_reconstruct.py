@@ -545,7 +545,7 @@ def test_speed_cli_json_names_its_interval_bounds_projection_and_sources(capsys)
     assert out["projection"] == "forward"
     assert out["speed_kmh_min"] < out["speed_kmh_p05"] < out["speed_kmh_p95"] < out["speed_kmh_max"]
     assert set(out["at_min"]) == {"restitution", "ground_drag", "impact_angle", "impulse_ratio"}
-    assert out["input_sources"]["vehicle_mass"] == "preset OneBox (Appendix B)"
+    assert out["input_sources"]["vehicle_mass"] == "preset OneBox (text, Appendix B)"
     assert out["input_sources"]["restitution"] == "user"
     assert out["formulas"]["toor_araszewski_applies"] == "forward projection"
     assert REASON_REVERSAL in out["reasons_without_solution"]
@@ -580,7 +580,7 @@ def test_speed_cli_wrap_case_warns_and_drops_toor(capsys):
     assert "effective values" in captured.err
     # the launch angle is given: neither asked for nor compared with the implied ones
     assert "--launch-angle)" not in captured.err and "imply launch angles" not in captured.err
-    assert "from preset SUV (Appendix A, Table 1)" in captured.err
+    assert "from preset SUV (text, Appendix A)" in captured.err
 
 
 def test_speed_cli_bonnet_angle_from_horizontal(capsys):

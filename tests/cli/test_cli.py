@@ -115,7 +115,7 @@ def test_sheet_option_equals_presets(capsys):
     a, b = json.loads(a), json.loads(b)
     # Same numbers; the sources say where they came from ("sheet A" against the presets).
     assert a["input_sources"]["vehicle_mass"] == "sheet A"
-    assert b["input_sources"]["vehicle_mass"] == "preset SUV (Appendix A, Table 1)"
+    assert b["input_sources"]["vehicle_mass"] == "preset SUV (text, Appendix A)"
     for d in (a, b):
         d.pop("input_sources"), d.pop("warnings")
     assert a == b

@@ -67,7 +67,7 @@ def test_fit_flags_an_unreachable_launch_angle(capsys):
     assert code == 0 and out["projection"] == "wrap"
     text = "\n".join(out["warnings"])
     assert "above the surface angle" in text and "outside 0.3 to 1.0" in text
-    assert "from preset SUV (Appendix A, Table 1)" in text
+    assert "from preset SUV (text, Appendix A)" in text
 
 
 @pytest.mark.parametrize(
@@ -117,18 +117,18 @@ NOT_GIVEN = {
 # Each input's source for the OneBox / child6 case with the user's e, mu and f_p
 ONEBOX_CHILD_SOURCES = {
     "speed_kmh": "user",
-    "vehicle_mass": "preset OneBox (Appendix B)",
-    "pedestrian_mass": "preset child6 (Appendix B)",
-    "bonnet_angle": "preset OneBox (Appendix B)",
-    "launch_height": "preset child6 (Appendix B)",
+    "vehicle_mass": "preset OneBox (text, Appendix B)",
+    "pedestrian_mass": "preset child6 (text, Appendix B)",
+    "bonnet_angle": "preset OneBox (text, Appendix B)",
+    "launch_height": "preset child6 (text, Appendix B)",
     "restitution": "user",
     "impulse_ratio": "user",
     "ground_drag": "user",
-    "vehicle_decel": "preset OneBox (Appendix B)",
-    "contact_distance": "preset OneBox (Appendix B)",
-    "uniform_distance": "preset OneBox (Appendix B)",
+    "vehicle_decel": "preset OneBox (text, Appendix B)",
+    "contact_distance": "preset OneBox (text, Appendix B)",
+    "uniform_distance": "preset OneBox (text, Appendix B)",
     "gravity": NOT_GIVEN["gravity"],
-    "bonnet_edge_height": "preset OneBox (Appendix B)",
+    "bonnet_edge_height": "preset OneBox (text, Appendix B)",
     "road_grade": NOT_GIVEN["road_grade"],
     "contact_decel": NOT_GIVEN["contact_decel"],
 }
@@ -175,9 +175,9 @@ ONEBOX_CHILD_SOURCES = {
             {
                 "speed_kmh": "user",
                 "vehicle_mass": "preset average (text)",
-                "pedestrian_mass": "preset male50 (Appendix A, Table 1)",
+                "pedestrian_mass": "preset male50 (text, Appendix A)",
                 "bonnet_angle": "user (--bonnet-angle-from-horizontal)",
-                "launch_height": "preset male50 (Appendix A, Table 1)",
+                "launch_height": "preset male50 (text, Appendix A)",
                 "restitution": "user",
                 "impulse_ratio": "user",
                 "ground_drag": "user",
@@ -343,7 +343,7 @@ def test_a_published_case_s_contact_distance_and_deceleration_are_flagged_by_pre
     assert code == 0
     flags = [w for w in out["warnings"] if " comes from " in w]
     assert flags == [
-        f"{dest} comes from preset SUV (Appendix A, Table 1): the value of one published case, "
+        f"{dest} comes from preset SUV (text, Appendix A): the value of one published case, "
         "not measured for this one"
         for dest in ("contact_distance", "vehicle_decel")
     ]

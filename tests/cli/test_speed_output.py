@@ -115,7 +115,7 @@ def test_the_vehicle_travel_and_rest_gap_keep_the_samples_within_their_tolerance
 def test_speed_json_names_the_source_of_every_input(capsys):
     assert main([*ONEBOX, "--samples", "50", "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
-    preset = {"vehicle": "preset OneBox (Appendix B)", "pedestrian": "preset child6 (Appendix B)"}
+    preset = {"vehicle": "preset OneBox (text, Appendix B)", "pedestrian": "preset child6 (text, Appendix B)"}
     assert d["input_sources"] == {
         "vehicle_mass": preset["vehicle"],
         "pedestrian_mass": preset["pedestrian"],
@@ -259,7 +259,7 @@ def test_json_leaves_out_a_stand_in_vehicle_deceleration(capsys):
     assert main([*ONEBOX, "--samples", "20", "--json"]) == 0
     onebox = json.loads(capsys.readouterr().out)
     assert onebox["inputs"]["vehicle_decel"] == "0.7 g"
-    assert onebox["input_sources"]["vehicle_decel"] == "preset OneBox (Appendix B)"
+    assert onebox["input_sources"]["vehicle_decel"] == "preset OneBox (text, Appendix B)"
 
 
 @pytest.mark.parametrize(

@@ -71,7 +71,7 @@ def test_report_files_are_self_contained_and_reproducible(report):
     text = " ".join(lxml.html.fromstring(html).text_content().split())
     for needle in (
         "1 Inputs and their sources",
-        "preset OneBox (Appendix B)",
+        "preset OneBox (text, Appendix B)",
         "Projection: forward",
         "2 Projection type",
         "3 Impact speed: input-propagated percentiles",

@@ -821,7 +821,7 @@ def test_figure_captions_in_full(suv):
 
 
 def test_the_suv_inputs_table_in_full(suv):
-    preset, male = "preset SUV (Appendix A, Table 1)", "preset male50 (Appendix A, Table 1)"
+    preset, male = "preset SUV (text, Appendix A)", "preset male50 (text, Appendix A)"
     assert suv.table("t-inputs") == [
         ["input", "symbol", "value or distribution", "unit", "source"],
         ["throw distance", "s_p", "12.4", "m", "user"],

@@ -9,6 +9,7 @@ horizontal, the road grade, and braking during contact separate from braking aft
 from __future__ import annotations
 
 import math
+import re
 
 from pedthrow.cli.common import CASE_OPTIONS, UsageError, distribution, option_names
 from pedthrow.data import pedestrian, vehicle
@@ -158,10 +159,12 @@ def projection_of(args, kw):
 
 
 def _preset_label(kind: str, preset) -> str:
-    where = [w for w in ("Appendix A", "Appendix B", "Table 1") if w in preset.source]
-    if not where:
-        where = ["text"]
-    return f"preset {preset.name} ({', '.join(where)})"
+    """``preset NAME (where)``: the parts of the paper its source note says the values are
+    printed in. "text before Table 1" is a place in the text, and a part the note says the
+    values contradict ("contradicts Appendix A's 0.959 m") is not one of them."""
+    note = re.sub(r"contradicts[^;]*", "", preset.source.replace("text before Table 1", "text"))
+    where = [w for w in ("text", "Appendix A", "Appendix B", "Table 1") if w in note]
+    return f"preset {preset.name} ({', '.join(where or ['text'])})"
 
 
 def case_sources(args) -> dict[str, str]:
