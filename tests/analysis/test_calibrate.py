@@ -275,3 +275,36 @@ def test_speed_text_shows_wood_with_its_band_and_the_searle_sentence(capsys):
     assert "forward_projection: mean 54.2 km/h" in out and "not applicable here" in out
     assert "in a wrap V_p < v_c, so Searle's minimum is a conservative lower bound" in out
     assert "prior calibrated-wrap" in out
+
+
+def test_check_with_reconstruct_passes_its_seed_on_to_reconstruct():
+    """The band ``pedthrow calibrate`` prints is that of the seed given: reconstruct's own
+    percentiles, km/h, for that seed (and another seed gives another sample)."""
+    import math
+
+    from pedthrow.analysis.reconstruct import reconstruct
+    from pedthrow.data import pedestrian, vehicle
+
+    prior = read_priors()["calibrated-wrap"]
+    got = check_with_reconstruct(prior.dists, "average", "male50", [20.0], samples=300, seed=7)
+    v, p = vehicle("average"), pedestrian("male50")
+    kw = {k: d for k, d in prior.dists.items() if k != "impulse_ratio_fraction"}
+    kw.setdefault("impulse_ratio", 0.0)
+    with np.errstate(all="ignore"):
+        r = reconstruct(
+            20.0,
+            vehicle_mass=v.get("mass_kg"),
+            pedestrian_mass=p.get("mass_kg"),
+            impact_angle=math.radians(v.get("impact_angle_deg")),
+            launch_height=p.get("cg_height_m"),
+            vehicle_decel=1.0,
+            contact_decel=0.0,
+            impulse_ratio_fraction=prior.dists.get("impulse_ratio_fraction"),
+            bonnet_edge_height=v.get("ble_height_m"),
+            samples=300,
+            seed=7,
+            **kw,
+        )
+    assert got.tolist() == [[r.percentiles[5], r.percentiles[50], r.percentiles[95]]]
+    other = check_with_reconstruct(prior.dists, "average", "male50", [20.0], samples=300, seed=0)
+    assert other.tolist() != got.tolist()

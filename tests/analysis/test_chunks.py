@@ -71,3 +71,14 @@ def test_memory_is_bounded_by_retain_and_four_bytes_a_sample(monkeypatch):
     assert tally.store.dtype == np.float32 and tally.store.size == 10**6
     small = rec._Tally(400, ["restitution"], {"fraction": False, "launch_angle": False})
     assert small.store is None and small.speed.size == 400
+
+
+def test_a_progress_bar_counts_samples_on_stderr_and_leaves_no_line(monkeypatch, capsys):
+    """``progress=True``: after the first chunk a tqdm bar on stderr counts samples (its
+    unit ``sample``), and it is cleared when the run ends (nothing on stdout)."""
+    monkeypatch.setattr(rec, "BLOCK", 100)
+    reconstruct(18.76, **CASE, samples=200, seed=3, chunk=1, progress=True)
+    out, err = capsys.readouterr()
+    assert out == ""
+    assert "100/200 [" in err and "sample/s]" in err and "it/s" not in err
+    assert err.endswith("\r")

@@ -126,3 +126,14 @@ def test_exponent_step_default_and_its_range():
         local_speed_exponent(v, step=0.2, **kw)
     with pytest.raises(ValueError, match="vehicle_speed"):
         local_speed_exponent(np.array([0.0]), **kw)
+
+
+def test_exponent_refusals_name_the_argument_its_value_and_range_with_unit():
+    """The one-line refusal a caller reads: argument, first bad value, interval, unit."""
+    kw = dict(ONEBOX, restitution=0.1, impact_angle=0.0)
+    with pytest.raises(ValueError) as speed:
+        local_speed_exponent(np.array([12.0, -1.0]), **kw)
+    assert str(speed.value) == "vehicle_speed=-1.0 is outside the allowed range (0, inf) m/s"
+    with pytest.raises(ValueError) as step:
+        local_speed_exponent(np.array([10.0]), step=0.0, **kw)
+    assert str(step.value) == "step=0.0 is outside the allowed range (0, 0.1]"
