@@ -461,3 +461,23 @@ def test_a_fit_without_a_slide_reports_the_smallest_ground_drag_and_says_it_is_n
     assert row.ground_drag == pytest.approx(fits[0].ground_drag, rel=1e-9)
     assert "f_p not determined: the best fit ends without a slide" in row["flags"]
     assert row.d_ground_drag_d_throw_distance == 0.0
+
+
+def test_fit_throw_refusals_read_in_full():
+    """The one-line refusals of a target or a standard deviation: name, value, range, unit."""
+    from pedthrow.analysis.fit import fit_throw
+
+    def refusal(*targets, **kw):
+        with pytest.raises(ValueError) as err:
+            fit_throw(*targets, **SUV, **kw)
+        return str(err.value)
+
+    assert refusal(9.4, 90.0, 12.4) == (
+        "launch_angle_deg=90.0 is outside the allowed range (-90, 90) deg"
+    )
+    assert refusal(9.4, 17.5, 12.4, sd=(1.0, 1.0)) == (
+        "sd must give three standard deviations (m/s, deg, m) or None"
+    )
+    assert refusal(9.4, 17.5, 12.4, sd=(1.0, 0.0, 1.0)) == (
+        "sd_launch_angle=0.0 is outside the allowed range (0, inf) deg"
+    )

@@ -163,3 +163,21 @@ def test_a_columns_range_is_open_or_closed_at_each_end():
     assert (closed.allowed(), opened.allowed()) == ("[0, 1]", "(0, 1)")
     assert runs.Column("x", "m", "float", "no", "d").allowed() == "(-inf, inf)"
     assert runs.Column("k", "-", "str", "no", "d", choices=("a", "b")).allowed() == '"a" or "b"'
+
+
+def test_the_readme_is_rewritten_in_utf8_whatever_the_locale(tmp_path):
+    """Under an ASCII locale (LC_CTYPE=C) the README, with its μ and °, is still written
+    as UTF-8, not in the locale's encoding."""
+    import locale
+
+    readme = tmp_path / "README.md"
+    readme.write_text(f"# Data (μ, °)\n{runs.SCHEMA_BEGIN}\nold\n{runs.SCHEMA_END}\n", "utf-8")
+    saved = locale.setlocale(locale.LC_CTYPE)
+    try:
+        locale.setlocale(locale.LC_CTYPE, "C")
+        assert runs.update_readme(readme) is True
+    finally:
+        locale.setlocale(locale.LC_CTYPE, saved)
+    assert readme.read_bytes().decode("utf-8") == (
+        f"# Data (μ, °)\n{runs.SCHEMA_BEGIN}\n{runs.schema_markdown()}{runs.SCHEMA_END}\n"
+    )

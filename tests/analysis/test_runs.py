@@ -451,3 +451,15 @@ def test_a_flat_bonnet_from_the_horizontal_is_refused(tmp_path):
     )
     with pytest.raises(runs.RunTableError, match=r"row 1 \(run_id 'flat'\), column bonnet_angle"):
         runs.resolve(runs.read_runs(path))
+
+
+def test_a_row_without_a_pedestrian_names_its_mass_and_cg_height_columns_in_missing(tmp_path):
+    path = write(
+        tmp_path,
+        "run_id,source_tool,vehicle,pedestrian,pedestrian_mass_kg,cg_height_m,speed_kmh,"
+        "launch_speed_m_per_s,launch_angle_deg,throw_distance_m\n"
+        "p0,X,SUV,,,,40,9.4,17.5,12.4\n"
+        "p1,X,SUV,,75,,40,9.4,17.5,12.4\n",
+    )
+    r = runs.resolve(runs.read_runs(path))
+    assert list(r.missing) == ["pedestrian_mass_kg, cg_height_m", "cg_height_m"]
