@@ -315,6 +315,11 @@ def test_from_hamacher_reads_the_paper_file_itself_as_read_runs_does():
     alone, through = runs.from_hamacher(path), runs.read_runs(path, allow_missing=True)
     assert len(alone) == 17 and alone.attrs["hamacher"]
     assert alone.run_id.iloc[0] == "SUV/male50/40 km/h"
+    assert alone.source_tool.iloc[0] == "MADYMO"
+    assert alone.source_reference.iloc[0] == (
+        "Brach 2016 Table 1 (MADYMO row), quoting Hamacher et al. 2012"
+    )
+    assert list(alone.notes.iloc[:2]) == ["used in Table 1", "used in Figures 4-6"]
     assert alone.attrs["comments"] == through.attrs["comments"]
     pd.testing.assert_frame_equal(alone, through)
 

@@ -727,3 +727,36 @@ def test_a_source_without_a_header_is_paired_with_its_ipynb(tmp_path):
         "formats": "ipynb,py:percent",
         "text_representation": {"extension": ".py", "format_name": "percent"},
     }
+
+
+def test_build_execute_flushes_each_line_before_papermill_runs_and_after(monkeypatch, tmp_path):
+    """The "executing" line reaches the terminal before the notebook runs (minutes), the
+    "executed" line as soon as it is done: each is flushed, not left in a buffer."""
+    import sys
+
+    import papermill
+
+    from pedthrow.notebook import build
+
+    events = []
+
+    class _Recorder:
+        def write(self, s):
+            events.append(("write", s))
+
+        def flush(self):
+            events.append(("flush", None))
+
+    def execute_notebook(src, dst, **kw):
+        events.append(("papermill", None))
+        nbformat.write(nbformat.read(src, as_version=4), dst)
+
+    monkeypatch.setattr(papermill, "execute_notebook", execute_notebook)
+    monkeypatch.setattr(sys, "stdout", _Recorder())
+    build.execute(NOTEBOOKS / "01_single_suv_case", "pedthrow", 7, out_dir=tmp_path)
+    monkeypatch.undo()
+    kinds = [k for k, _ in events]
+    written = [s for k, s in events if k == "write" and s.strip()]
+    assert written[0].startswith("executing ") and written[1].startswith("executed ")
+    assert kinds.index("papermill") > kinds.index("flush")
+    assert kinds[-1] == "flush"
