@@ -481,3 +481,6 @@ def test_fit_throw_refusals_read_in_full():
     assert refusal(9.4, 17.5, 12.4, sd=(1.0, 0.0, 1.0)) == (
         "sd_launch_angle=0.0 is outside the allowed range (0, inf) deg"
     )
+    with pytest.raises(ValueError) as err:
+        fit_throw(9.4, 17.5, 12.4, **{**SUV, "vehicle_mass": np.array([1700.0, 1800.0])})
+    assert str(err.value) == "a fit is for one case: vehicle_mass must be a scalar"

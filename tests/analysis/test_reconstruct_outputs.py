@@ -156,3 +156,22 @@ def test_a_scene_measure_rejects_samples_beyond_its_tolerance_naming_it():
     assert r.reasons == {"the vehicle's travel is more than 0.5 m from the measured 30 m": 3}
     r = reconstruct(20.0, **FIXED, rest_gap=5.0, rest_gap_tolerance=0.3, samples=3)
     assert r.reasons == {"the rest gap d is more than 0.3 m from the measured 5 m": 3}
+
+
+@pytest.mark.parametrize(
+    ("kind", "params", "message"),
+    [
+        ("lognormal", (1.0, 2.0), "unknown distribution 'lognormal'"),
+        ("uniform", (1.0,), "uniform needs 2 finite numbers, got (1.0,)"),
+        ("fixed", (float("nan"),), "fixed needs 1 finite numbers, got (nan,)"),
+        ("uniform", (0.3, 0.1), "uniform range 0.3:0.1 needs low <= high"),
+        ("triangular", (0.1, 0.5, 0.3), "triangular (0.1, 0.5, 0.3) needs low <= mode <= high"),
+        ("normal", (0.5, 0.0), "normal standard deviation must be > 0, got 0"),
+    ],
+)
+def test_a_distribution_that_cannot_be_is_refused_in_one_line(kind, params, message):
+    from pedthrow.analysis.reconstruct import Distribution
+
+    with pytest.raises(ValueError) as err:
+        Distribution(kind, params)
+    assert str(err.value) == message

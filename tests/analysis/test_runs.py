@@ -468,3 +468,30 @@ def test_a_row_without_a_pedestrian_names_its_mass_and_cg_height_columns_in_miss
     )
     r = runs.resolve(runs.read_runs(path))
     assert list(r.missing) == ["pedestrian_mass_kg, cg_height_m", "cg_height_m"]
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        (
+            HEADER.replace("throw_distance_m", "throw_distanse_m") + "\n",
+            "runs.csv: header: unknown column 'throw_distanse_m' (did you mean "
+            "'throw_distance_m' (m)?); the columns and their units are listed in data/README.md",
+        ),
+        (
+            HEADER + "\nc1,MADYMO,SUV,male50,40,fast,17.5,12.4\n",
+            "runs.csv: row 1 (run_id 'c1'), column launch_speed_m_per_s: 'fast' is not a "
+            "number (unit m/s)",
+        ),
+        (
+            HEADER + "\n#c1,MADYMO,SUV,male50,40,9.4,17.5,12.4\n",
+            "runs.csv: the line '#c1,MADYMO,SUV,male50,40,9.4,17.5,12.4' has the header's 8 "
+            'cells but starts with #, which makes it a comment: quote its first cell ("#...") '
+            "to keep the row",
+        ),
+    ],
+)
+def test_a_table_refusal_names_the_file_the_row_and_what_to_do(tmp_path, text, message):
+    with pytest.raises(runs.RunTableError) as err:
+        runs.read_runs(write(tmp_path, text))
+    assert str(err.value) == message
