@@ -158,7 +158,14 @@ def test_run_names_outside_the_allowed_characters_are_refused(tmp_path, capsys):
     from pedthrow.notebook.build import run
 
     assert run("01", "pedthrow", 60, [], None, name="../figures", page=False) == 2
-    assert "run name" in capsys.readouterr().err
+    assert capsys.readouterr().err == (
+        "error: run name '../figures': use up to 100 letters, digits and ._=+,- "
+        "(starting with a letter or digit)\n"
+    )
+    for bad in ("-x", "a/b", "a" * 101, ""):
+        assert run("01", "pedthrow", 60, [], tmp_path / "o", name=bad, page=False) == 2
+        assert capsys.readouterr().err.startswith(f"error: run name {bad!r}: ")
+    assert not (tmp_path / "o").exists()
 
 
 def test_kernels_are_started_over_ipc_and_not_interrupted_at_shutdown(monkeypatch):
