@@ -50,3 +50,21 @@ def test_time_and_the_equivalent_distance_fit_the_same(tmp_path):
     # and a different contact gives a different fit (the contact reaches the model)
     g = fit_table(_table(tmp_path, ["no-contact,test,SUV,male50,40,9.4,17.5,12.4,,0"]))
     assert abs(g.loc[0, "ground_drag"] - f.loc[0, "ground_drag"]) > 1e-4
+
+
+def test_a_distance_and_a_time_that_disagree_by_more_than_5_percent_are_flagged(tmp_path):
+    """At 40 km/h, t_0 = 0.12 s is x_L = 1.33 m: 0.5 m is used and flagged; 1.3 m (2.5 %
+    off) is used without the flag."""
+    f = fit_table(
+        _table(
+            tmp_path,
+            [
+                "far,test,SUV,male50,40,9.4,17.5,12.4,0.12,0.5",
+                "near,test,SUV,male50,40,9.4,17.5,12.4,0.12,1.3",
+            ],
+        )
+    )
+    assert f.loc[0, "flags"] == (
+        "contact_distance_m 0.5 m used; v_c t_0 = 1.33 m differs by more than 5 %"
+    )
+    assert "v_c t_0" not in f.loc[1, "flags"]
