@@ -767,3 +767,23 @@ def test_build_execute_flushes_each_line_before_papermill_runs_and_after(monkeyp
     assert written[0].startswith("executing ") and written[1].startswith("executed ")
     assert kinds.index("papermill") > kinds.index("flush")
     assert kinds[-1] == "flush"
+
+
+def test_pair_differences_names_a_missing_notebook_a_cell_count_and_a_tag(tmp_path):
+    """What check-sync prints for each way a pair can differ: the .ipynb missing, another
+    number of cells, a cell whose tags differ (the parameters tag), each cell in order."""
+    from pedthrow.notebook.build import pair_differences
+
+    (tmp_path / "a.py").write_text('# %% tags=["parameters"]\nx = 1\n\n# %%\ny = 2\n')
+    assert pair_differences(tmp_path / "a") == ["a.ipynb is missing"]
+    nb = nbformat.v4.new_notebook()
+    nb.cells.append(nbformat.v4.new_code_cell("x = 1"))
+    nbformat.write(nb, tmp_path / "a.ipynb")
+    assert pair_differences(tmp_path / "a") == ["a: 2 cells in .py, 1 in .ipynb"]
+    nb.cells.append(nbformat.v4.new_code_cell("y = 3"))
+    nbformat.write(nb, tmp_path / "a.ipynb")
+    assert pair_differences(tmp_path / "a") == ["a: cell 0 differs", "a: cell 1 differs"]
+    nb.cells[0].metadata["tags"] = ["parameters"]
+    nb.cells[1].source = "y = 2"
+    nbformat.write(nb, tmp_path / "a.ipynb")
+    assert pair_differences(tmp_path / "a") == []
