@@ -342,3 +342,15 @@ def test_a_notebook_source_is_read_as_utf8_whatever_the_locale(monkeypatch):
     assert params.try_it_prompts("01_single_suv_case")
     assert params.parameters("01_single_suv_case")
     assert encodings and set(encodings) == {"utf-8"}
+
+
+def test_the_long_yaml_and_file_options_are_read_as_the_short_ones(tmp_path):
+    f = tmp_path / "p.yaml"
+    f.write_text("vehicle: SUV\n", encoding="utf-8")
+    got = params.parse_papermill_args(
+        ["--parameters_yaml", "speeds_kmh: [20, 30]", "--parameters_file", str(f)]
+    )
+    assert got == {"speeds_kmh": [20, 30], "vehicle": "SUV"}
+    with pytest.raises(ValueError) as exc:
+        params.parse_papermill_args(["--parameters_file"])
+    assert str(exc.value) == "--parameters_file needs a value"
