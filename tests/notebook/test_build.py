@@ -54,6 +54,28 @@ def test_clean_removes_timestamps():
     assert "papermill" not in nb.metadata and not cell.metadata
 
 
+def test_clean_drops_a_widgets_view_and_keeps_every_other_output():
+    """A widget's view (a random model id) goes, its text/plain stays; a stream output and an
+    error (no "data") are kept as they are."""
+    nb = nbformat.v4.new_notebook()
+    cell = nbformat.v4.new_code_cell("w")
+    view = {"model_id": "0a1b", "version_major": 2, "version_minor": 0}
+    cell.outputs = [
+        nbformat.v4.new_output("stream", name="stdout", text="hello\n"),
+        nbformat.v4.new_output(
+            "display_data",
+            data={"text/plain": "Slider()", "application/vnd.jupyter.widget-view+json": view},
+        ),
+        nbformat.v4.new_output("error", ename="ValueError", evalue="x", traceback=[]),
+    ]
+    nb.cells.append(cell)
+    clean(nb)
+    stream, shown, error = cell.outputs
+    assert (stream.output_type, stream.text) == ("stream", "hello\n")
+    assert shown.data == {"text/plain": "Slider()"}
+    assert (error.output_type, error.ename) == ("error", "ValueError")
+
+
 def test_readme_status_matches_the_notebooks_checks():
     readme = (ROOT / "README.md").read_text(encoding="utf-8")
     block = readme.split(STATUS_BEGIN, 1)[1].split(STATUS_END, 1)[0].strip()
