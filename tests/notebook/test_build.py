@@ -306,6 +306,27 @@ def test_a_run_page_shares_one_mathjax_copy_with_the_runs_beside_it(monkeypatch,
     assert PAGE_CSS + "</head>" in html and "e = 0.5" in html
 
 
+def test_a_run_page_is_written_in_utf8_whatever_the_locale(tmp_path):
+    """Under an ASCII locale (LC_CTYPE=C) the page, with its μ and °, is still UTF-8 (as
+    its <meta charset> says), not the locale's encoding."""
+    import locale
+
+    from pedthrow.notebook.build import _run_page
+
+    (tmp_path / "run" / "mathjax").mkdir(parents=True)
+    (tmp_path / "run" / "mathjax" / "MathJax.js").write_text("// MathJax")
+    (tmp_path / "run" / "01_a").mkdir()
+    nb = _notebook_with_markdown("**μ = 0.5 at 45°**.")
+    saved = locale.setlocale(locale.LC_CTYPE)
+    try:
+        locale.setlocale(locale.LC_CTYPE, "C")
+        page = _run_page(nb, tmp_path / "run" / "01_a" / "01_single_suv_case.html")
+    finally:
+        locale.setlocale(locale.LC_CTYPE, saved)
+    html = page.read_bytes().decode("utf-8")
+    assert "μ = 0.5 at 45°" in html and '<meta charset="utf-8"/>' in html
+
+
 def test_check_sync_exits_0_for_pairs_in_sync_and_1_naming_the_pair_out_of_sync(tmp_path, capsys):
     from pedthrow.notebook.build import main
 
