@@ -223,3 +223,17 @@ def test_an_interrupted_write_of_the_priors_leaves_the_old_file_and_a_tmp_beside
         .read_text(encoding="utf-8")
         .startswith("# Calibrated priors of the Type II model's effective parameters")
     )
+
+
+def test_the_priors_files_are_written_in_utf8_whatever_the_locale(tmp_path):
+    """Under an ASCII locale (LC_CTYPE=C) the priors file, with its μ_c, is still UTF-8."""
+    import locale
+
+    saved = locale.setlocale(locale.LC_CTYPE)
+    try:
+        locale.setlocale(locale.LC_CTYPE, "C")
+        path, fit_path = write_priors([_result()], tmp_path / "p.csv", tmp_path / "f.csv")
+    finally:
+        locale.setlocale(locale.LC_CTYPE, saved)
+    assert "fixed, not calibrated (vertical front: μ_c = 0)" in path.read_bytes().decode("utf-8")
+    assert fit_path.read_bytes().decode("utf-8").startswith("# Calibration fit of ")

@@ -306,6 +306,27 @@ def test_a_run_page_shares_one_mathjax_copy_with_the_runs_beside_it(monkeypatch,
     assert PAGE_CSS + "</head>" in html and "e = 0.5" in html
 
 
+def test_the_readme_status_is_rewritten_in_utf8_whatever_the_locale(tmp_path):
+    """Under an ASCII locale (LC_CTYPE=C) the README, with its μ, is read and written as
+    UTF-8, not in the locale's encoding."""
+    import locale
+
+    from pedthrow.notebook.build import write_status
+
+    readme = tmp_path / "README.md"
+    readme.write_text(f"# μ\n{STATUS_BEGIN}\nold\n{STATUS_END}\n", encoding="utf-8")
+    saved = locale.setlocale(locale.LC_CTYPE)
+    try:
+        locale.setlocale(locale.LC_CTYPE, "C")
+        assert write_status(readme, FIGURES / "checks") is True
+    finally:
+        locale.setlocale(locale.LC_CTYPE, saved)
+    assert readme.read_bytes().decode("utf-8") == (
+        f"# μ\n{STATUS_BEGIN}\n{status_markdown(FIGURES / 'checks', detail=False)}\n"
+        f"{STATUS_END}\n"
+    )
+
+
 def test_a_run_page_is_written_in_utf8_whatever_the_locale(tmp_path):
     """Under an ASCII locale (LC_CTYPE=C) the page, with its μ and °, is still UTF-8 (as
     its <meta charset> says), not the locale's encoding."""

@@ -354,3 +354,18 @@ def test_the_long_yaml_and_file_options_are_read_as_the_short_ones(tmp_path):
     with pytest.raises(ValueError) as exc:
         params.parse_papermill_args(["--parameters_file"])
     assert str(exc.value) == "--parameters_file needs a value"
+
+
+def test_a_parameters_file_is_read_as_utf8_whatever_the_locale(tmp_path):
+    """Under an ASCII locale (LC_CTYPE=C) a -f file with a μ in it is still read as UTF-8."""
+    import locale
+
+    f = tmp_path / "p.yaml"
+    f.write_text("vehicle: SUV  # μ from the preset\n", encoding="utf-8")
+    saved = locale.setlocale(locale.LC_CTYPE)
+    try:
+        locale.setlocale(locale.LC_CTYPE, "C")
+        got = params.parse_papermill_args(["-f", str(f)])
+    finally:
+        locale.setlocale(locale.LC_CTYPE, saved)
+    assert got == {"vehicle": "SUV"}
