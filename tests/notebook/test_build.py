@@ -322,8 +322,7 @@ def test_the_readme_status_is_rewritten_in_utf8_whatever_the_locale(tmp_path):
     finally:
         locale.setlocale(locale.LC_CTYPE, saved)
     assert readme.read_bytes().decode("utf-8") == (
-        f"# μ\n{STATUS_BEGIN}\n{status_markdown(FIGURES / 'checks', detail=False)}\n"
-        f"{STATUS_END}\n"
+        f"# μ\n{STATUS_BEGIN}\n{status_markdown(FIGURES / 'checks', detail=False)}\n{STATUS_END}\n"
     )
 
 
