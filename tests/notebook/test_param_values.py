@@ -369,3 +369,17 @@ def test_a_parameters_file_is_read_as_utf8_whatever_the_locale(tmp_path):
     finally:
         locale.setlocale(locale.LC_CTYPE, saved)
     assert got == {"vehicle": "SUV"}
+
+
+def test_a_notebook_is_named_by_its_stem_its_path_or_a_py_file_in_the_working_folder(
+    tmp_path, monkeypatch
+):
+    """A bare stem is a notebook of notebooks/; a name ending .py, or with a folder, is a
+    file path (relative to the working folder), with or without its .py."""
+    (tmp_path / "09_x.py").write_text('# %% tags=["parameters"]\nseed = 3\n', encoding="utf-8")
+    monkeypatch.chdir(tmp_path)
+    assert params.defaults("09_x.py") == {"seed": 3}
+    assert params.defaults(tmp_path / "09_x") == {"seed": 3}
+    assert params.defaults("01_single_suv_case") == params.defaults(
+        params.NOTEBOOKS / "01_single_suv_case.py"
+    )
