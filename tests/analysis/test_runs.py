@@ -495,3 +495,11 @@ def test_a_table_refusal_names_the_file_the_row_and_what_to_do(tmp_path, text, m
     with pytest.raises(runs.RunTableError) as err:
         runs.read_runs(write(tmp_path, text))
     assert str(err.value) == message
+
+
+def test_a_pedestrian_preset_without_values_is_named_in_missing(tmp_path):
+    path = write(tmp_path, HEADER + "\nm95,X,SUV,male95,40,9.4,17.5,12.4\n")
+    r = runs.resolve(runs.read_runs(path))
+    assert list(r.missing) == [
+        "pedestrian 'male95' pedestrian_mass_kg, pedestrian 'male95' cg_height_m"
+    ]
