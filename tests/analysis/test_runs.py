@@ -315,6 +315,11 @@ def test_from_hamacher_reads_the_paper_file_itself_as_read_runs_does():
     alone, through = runs.from_hamacher(path), runs.read_runs(path, allow_missing=True)
     assert len(alone) == 17 and alone.attrs["hamacher"]
     assert alone.run_id.iloc[0] == "SUV/male50/40 km/h"
+    assert alone.source_tool.iloc[0] == "MADYMO"
+    assert alone.source_reference.iloc[0] == (
+        "Brach 2016 Table 1 (MADYMO row), quoting Hamacher et al. 2012"
+    )
+    assert list(alone.notes.iloc[:2]) == ["used in Table 1", "used in Figures 4-6"]
     assert alone.attrs["comments"] == through.attrs["comments"]
     pd.testing.assert_frame_equal(alone, through)
 
@@ -451,3 +456,50 @@ def test_a_flat_bonnet_from_the_horizontal_is_refused(tmp_path):
     )
     with pytest.raises(runs.RunTableError, match=r"row 1 \(run_id 'flat'\), column bonnet_angle"):
         runs.resolve(runs.read_runs(path))
+
+
+def test_a_row_without_a_pedestrian_names_its_mass_and_cg_height_columns_in_missing(tmp_path):
+    path = write(
+        tmp_path,
+        "run_id,source_tool,vehicle,pedestrian,pedestrian_mass_kg,cg_height_m,speed_kmh,"
+        "launch_speed_m_per_s,launch_angle_deg,throw_distance_m\n"
+        "p0,X,SUV,,,,40,9.4,17.5,12.4\n"
+        "p1,X,SUV,,75,,40,9.4,17.5,12.4\n",
+    )
+    r = runs.resolve(runs.read_runs(path))
+    assert list(r.missing) == ["pedestrian_mass_kg, cg_height_m", "cg_height_m"]
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        (
+            HEADER.replace("throw_distance_m", "throw_distanse_m") + "\n",
+            "runs.csv: header: unknown column 'throw_distanse_m' (did you mean "
+            "'throw_distance_m' (m)?); the columns and their units are listed in data/README.md",
+        ),
+        (
+            HEADER + "\nc1,MADYMO,SUV,male50,40,fast,17.5,12.4\n",
+            "runs.csv: row 1 (run_id 'c1'), column launch_speed_m_per_s: 'fast' is not a "
+            "number (unit m/s)",
+        ),
+        (
+            HEADER + "\n#c1,MADYMO,SUV,male50,40,9.4,17.5,12.4\n",
+            "runs.csv: the line '#c1,MADYMO,SUV,male50,40,9.4,17.5,12.4' has the header's 8 "
+            'cells but starts with #, which makes it a comment: quote its first cell ("#...") '
+            "to keep the row",
+        ),
+    ],
+)
+def test_a_table_refusal_names_the_file_the_row_and_what_to_do(tmp_path, text, message):
+    with pytest.raises(runs.RunTableError) as err:
+        runs.read_runs(write(tmp_path, text))
+    assert str(err.value) == message
+
+
+def test_a_pedestrian_preset_without_values_is_named_in_missing(tmp_path):
+    path = write(tmp_path, HEADER + "\nm95,X,SUV,male95,40,9.4,17.5,12.4\n")
+    r = runs.resolve(runs.read_runs(path))
+    assert list(r.missing) == [
+        "pedestrian 'male95' pedestrian_mass_kg, pedestrian 'male95' cg_height_m"
+    ]

@@ -54,6 +54,28 @@ def test_clean_removes_timestamps():
     assert "papermill" not in nb.metadata and not cell.metadata
 
 
+def test_clean_drops_a_widgets_view_and_keeps_every_other_output():
+    """A widget's view (a random model id) goes, its text/plain stays; a stream output and an
+    error (no "data") are kept as they are."""
+    nb = nbformat.v4.new_notebook()
+    cell = nbformat.v4.new_code_cell("w")
+    view = {"model_id": "0a1b", "version_major": 2, "version_minor": 0}
+    cell.outputs = [
+        nbformat.v4.new_output("stream", name="stdout", text="hello\n"),
+        nbformat.v4.new_output(
+            "display_data",
+            data={"text/plain": "Slider()", "application/vnd.jupyter.widget-view+json": view},
+        ),
+        nbformat.v4.new_output("error", ename="ValueError", evalue="x", traceback=[]),
+    ]
+    nb.cells.append(cell)
+    clean(nb)
+    stream, shown, error = cell.outputs
+    assert (stream.output_type, stream.text) == ("stream", "hello\n")
+    assert shown.data == {"text/plain": "Slider()"}
+    assert (error.output_type, error.ename) == ("error", "ValueError")
+
+
 def test_readme_status_matches_the_notebooks_checks():
     readme = (ROOT / "README.md").read_text(encoding="utf-8")
     block = readme.split(STATUS_BEGIN, 1)[1].split(STATUS_END, 1)[0].strip()
@@ -158,7 +180,14 @@ def test_run_names_outside_the_allowed_characters_are_refused(tmp_path, capsys):
     from pedthrow.notebook.build import run
 
     assert run("01", "pedthrow", 60, [], None, name="../figures", page=False) == 2
-    assert "run name" in capsys.readouterr().err
+    assert capsys.readouterr().err == (
+        "error: run name '../figures': use up to 100 letters, digits and ._=+,- "
+        "(starting with a letter or digit)\n"
+    )
+    for bad in ("-x", "a/b", "a" * 101, ""):
+        assert run("01", "pedthrow", 60, [], tmp_path / "o", name=bad, page=False) == 2
+        assert capsys.readouterr().err.startswith(f"error: run name {bad!r}: ")
+    assert not (tmp_path / "o").exists()
 
 
 def test_kernels_are_started_over_ipc_and_not_interrupted_at_shutdown(monkeypatch):
@@ -275,6 +304,47 @@ def test_a_run_page_shares_one_mathjax_copy_with_the_runs_beside_it(monkeypatch,
         + '<script src="../mathjax/MathJax.js?config=TeX-AMS-MML_HTMLorMML-full,Safe"'
     ) in html
     assert PAGE_CSS + "</head>" in html and "e = 0.5" in html
+
+
+def test_the_readme_status_is_rewritten_in_utf8_whatever_the_locale(tmp_path):
+    """Under an ASCII locale (LC_CTYPE=C) the README, with its μ, is read and written as
+    UTF-8, not in the locale's encoding."""
+    import locale
+
+    from pedthrow.notebook.build import write_status
+
+    readme = tmp_path / "README.md"
+    readme.write_text(f"# μ\n{STATUS_BEGIN}\nold\n{STATUS_END}\n", encoding="utf-8")
+    saved = locale.setlocale(locale.LC_CTYPE)
+    try:
+        locale.setlocale(locale.LC_CTYPE, "C")
+        assert write_status(readme, FIGURES / "checks") is True
+    finally:
+        locale.setlocale(locale.LC_CTYPE, saved)
+    assert readme.read_bytes().decode("utf-8") == (
+        f"# μ\n{STATUS_BEGIN}\n{status_markdown(FIGURES / 'checks', detail=False)}\n{STATUS_END}\n"
+    )
+
+
+def test_a_run_page_is_written_in_utf8_whatever_the_locale(tmp_path):
+    """Under an ASCII locale (LC_CTYPE=C) the page, with its μ and °, is still UTF-8 (as
+    its <meta charset> says), not the locale's encoding."""
+    import locale
+
+    from pedthrow.notebook.build import _run_page
+
+    (tmp_path / "run" / "mathjax").mkdir(parents=True)
+    (tmp_path / "run" / "mathjax" / "MathJax.js").write_text("// MathJax")
+    (tmp_path / "run" / "01_a").mkdir()
+    nb = _notebook_with_markdown("**μ = 0.5 at 45°**.")
+    saved = locale.setlocale(locale.LC_CTYPE)
+    try:
+        locale.setlocale(locale.LC_CTYPE, "C")
+        page = _run_page(nb, tmp_path / "run" / "01_a" / "01_single_suv_case.html")
+    finally:
+        locale.setlocale(locale.LC_CTYPE, saved)
+    html = page.read_bytes().decode("utf-8")
+    assert "μ = 0.5 at 45°" in html and '<meta charset="utf-8"/>' in html
 
 
 def test_check_sync_exits_0_for_pairs_in_sync_and_1_naming_the_pair_out_of_sync(tmp_path, capsys):
@@ -727,3 +797,56 @@ def test_a_source_without_a_header_is_paired_with_its_ipynb(tmp_path):
         "formats": "ipynb,py:percent",
         "text_representation": {"extension": ".py", "format_name": "percent"},
     }
+
+
+def test_build_execute_flushes_each_line_before_papermill_runs_and_after(monkeypatch, tmp_path):
+    """The "executing" line reaches the terminal before the notebook runs (minutes), the
+    "executed" line as soon as it is done: each is flushed, not left in a buffer."""
+    import sys
+
+    import papermill
+
+    from pedthrow.notebook import build
+
+    events = []
+
+    class _Recorder:
+        def write(self, s):
+            events.append(("write", s))
+
+        def flush(self):
+            events.append(("flush", None))
+
+    def execute_notebook(src, dst, **kw):
+        events.append(("papermill", None))
+        nbformat.write(nbformat.read(src, as_version=4), dst)
+
+    monkeypatch.setattr(papermill, "execute_notebook", execute_notebook)
+    monkeypatch.setattr(sys, "stdout", _Recorder())
+    build.execute(NOTEBOOKS / "01_single_suv_case", "pedthrow", 7, out_dir=tmp_path)
+    monkeypatch.undo()
+    kinds = [k for k, _ in events]
+    written = [s for k, s in events if k == "write" and s.strip()]
+    assert written[0].startswith("executing ") and written[1].startswith("executed ")
+    assert kinds.index("papermill") > kinds.index("flush")
+    assert kinds[-1] == "flush"
+
+
+def test_pair_differences_names_a_missing_notebook_a_cell_count_and_a_tag(tmp_path):
+    """What check-sync prints for each way a pair can differ: the .ipynb missing, another
+    number of cells, a cell whose tags differ (the parameters tag), each cell in order."""
+    from pedthrow.notebook.build import pair_differences
+
+    (tmp_path / "a.py").write_text('# %% tags=["parameters"]\nx = 1\n\n# %%\ny = 2\n')
+    assert pair_differences(tmp_path / "a") == ["a.ipynb is missing"]
+    nb = nbformat.v4.new_notebook()
+    nb.cells.append(nbformat.v4.new_code_cell("x = 1"))
+    nbformat.write(nb, tmp_path / "a.ipynb")
+    assert pair_differences(tmp_path / "a") == ["a: 2 cells in .py, 1 in .ipynb"]
+    nb.cells.append(nbformat.v4.new_code_cell("y = 3"))
+    nbformat.write(nb, tmp_path / "a.ipynb")
+    assert pair_differences(tmp_path / "a") == ["a: cell 0 differs", "a: cell 1 differs"]
+    nb.cells[0].metadata["tags"] = ["parameters"]
+    nb.cells[1].source = "y = 2"
+    nbformat.write(nb, tmp_path / "a.ipynb")
+    assert pair_differences(tmp_path / "a") == []

@@ -342,3 +342,44 @@ def test_a_notebook_source_is_read_as_utf8_whatever_the_locale(monkeypatch):
     assert params.try_it_prompts("01_single_suv_case")
     assert params.parameters("01_single_suv_case")
     assert encodings and set(encodings) == {"utf-8"}
+
+
+def test_the_long_yaml_and_file_options_are_read_as_the_short_ones(tmp_path):
+    f = tmp_path / "p.yaml"
+    f.write_text("vehicle: SUV\n", encoding="utf-8")
+    got = params.parse_papermill_args(
+        ["--parameters_yaml", "speeds_kmh: [20, 30]", "--parameters_file", str(f)]
+    )
+    assert got == {"speeds_kmh": [20, 30], "vehicle": "SUV"}
+    with pytest.raises(ValueError) as exc:
+        params.parse_papermill_args(["--parameters_file"])
+    assert str(exc.value) == "--parameters_file needs a value"
+
+
+def test_a_parameters_file_is_read_as_utf8_whatever_the_locale(tmp_path):
+    """Under an ASCII locale (LC_CTYPE=C) a -f file with a μ in it is still read as UTF-8."""
+    import locale
+
+    f = tmp_path / "p.yaml"
+    f.write_text("vehicle: SUV  # μ from the preset\n", encoding="utf-8")
+    saved = locale.setlocale(locale.LC_CTYPE)
+    try:
+        locale.setlocale(locale.LC_CTYPE, "C")
+        got = params.parse_papermill_args(["-f", str(f)])
+    finally:
+        locale.setlocale(locale.LC_CTYPE, saved)
+    assert got == {"vehicle": "SUV"}
+
+
+def test_a_notebook_is_named_by_its_stem_its_path_or_a_py_file_in_the_working_folder(
+    tmp_path, monkeypatch
+):
+    """A bare stem is a notebook of notebooks/; a name ending .py, or with a folder, is a
+    file path (relative to the working folder), with or without its .py."""
+    (tmp_path / "09_x.py").write_text('# %% tags=["parameters"]\nseed = 3\n', encoding="utf-8")
+    monkeypatch.chdir(tmp_path)
+    assert params.defaults("09_x.py") == {"seed": 3}
+    assert params.defaults(tmp_path / "09_x") == {"seed": 3}
+    assert params.defaults("01_single_suv_case") == params.defaults(
+        params.NOTEBOOKS / "01_single_suv_case.py"
+    )
