@@ -410,3 +410,25 @@ def test_case_flags_e_on_a_bound_and_f_p_outside_the_usual_band_on_stderr_and_in
     assert code == 0
     assert out["warnings"] == flags
     assert err == "".join(f"pedthrow: warning: {w}\n" for w in flags)
+
+
+def test_preset_labels_name_the_parts_of_the_paper_their_values_are_printed_in():
+    """ "text before Table 1" is a place in the text; male50-text contradicts Appendix A."""
+    from pedthrow.cli.scene import _preset_label
+    from pedthrow.data import pedestrians, vehicles
+
+    labels = {
+        p.name: _preset_label(kind, p)
+        for kind, table in (("vehicle", vehicles()), ("pedestrian", pedestrians()))
+        for p in table.values()
+        if p.has_values
+    }
+    assert labels == {
+        "SUV": "preset SUV (text, Appendix A)",
+        "SUV-text": "preset SUV-text (text)",
+        "OneBox": "preset OneBox (text, Appendix B)",
+        "average": "preset average (text)",
+        "male50": "preset male50 (text, Appendix A)",
+        "male50-text": "preset male50-text (text)",
+        "child6": "preset child6 (text, Appendix B)",
+    }
