@@ -725,16 +725,6 @@ def check_speed_inputs(kw: dict, speeds, omit: Sequence[str] = ()) -> None:
                 )
 
 
-def critical_warning(mu: float, mu_c: float) -> list[str]:
-    """The μ > μ_c warning of ``pedthrow case``, as ``fit`` reports it (empty if μ <= μ_c)."""
-    if mu <= mu_c + 1e-12:  # the tolerance of pedthrow.analysis.fit's below_critical
-        return []
-    return [
-        f"impulse ratio μ = {mu:.3g} is above the critical ratio μ_c = {mu_c:.3g}: tangential "
-        "sliding reverses before separation (every MADYMO fit in the paper has μ <= μ_c)"
-    ]
-
-
 def one_line(exc: Exception) -> str:
     if isinstance(exc, ParameterError):
         name = OPTION_OF.get(exc.parameter, exc.parameter)
