@@ -282,3 +282,16 @@ def test_a_front_is_built_from_its_row_of_fronts_csv_and_its_preset(name):
         assert part.start == pytest.approx(start) and part.end == pytest.approx(stop), pname
         kcc = tuple(float(row[f"{pname}_{x}"]) for x in ("k", "c", "crush_m"))
         assert (part.k, part.c, part.crush) == kcc, pname
+
+
+def test_wad_of_a_point_beyond_the_profile_is_that_of_its_nearest_end():
+    """A point beyond the windscreen's top (on its line, half its length further) has the WAD
+    of the windscreen's top, the whole profile's length; one below the ground ahead of the
+    bumper face has the WAD of the tape's start, 0."""
+    fr = front("SUV")
+    pts = profile(fr)
+    total = float(np.hypot(*np.diff(pts, axis=0).T).sum())
+    ws = fr.parts[-1]
+    beyond = np.add(ws.end, 0.5 * np.subtract(ws.end, ws.start))
+    assert wrap_around_distance(fr, *beyond) == pytest.approx(total, abs=1e-12)
+    assert wrap_around_distance(fr, pts[0][0] + 0.3, -0.2) == 0.0

@@ -113,6 +113,9 @@ def test_no_initial_overlap(f):
         ((0.0, 1.0), (0.0, 0.0), (1.0, 0.0)),  # ... and drawn downwards
         ((0.0, 1.0), (-1.0, 1.0), (0.0, 1.0)),  # a level plate drawn rearwards faces up
         ((-1.0, 1.0), (0.0, 1.0), (0.0, 1.0)),  # ... and drawn forwards
+        # a face leaning forward as it rises faces forward and down (forward wins over up)
+        ((0.0, 0.0), (1.0, 1.0), (0.5**0.5, -(0.5**0.5))),
+        ((1.0, 1.0), (0.0, 0.0), (0.5**0.5, -(0.5**0.5))),  # ... drawn downwards
     ],
 )
 def test_a_front_part_faces_forward_or_up_whichever_way_it_is_drawn(start, end, normal):
@@ -228,6 +231,33 @@ def test_frames_table_places_geoms_in_both_frames_and_refuses_frames_of_unequal_
     assert list(tab.x0_vehicle) == [0.5, 1.5, -0.5, 0.5]
     with pytest.raises(ValueError):
         grid.frames_table(_stand_in_run(frames={**frames, "vehicle_x": [0.5]}))
+
+
+def test_frames_table_rows_run_in_time_the_geoms_before_the_points_at_one_time():
+    """Geom rows and trajectory-point rows of a hand-built run merge in time order; at a time
+    that has both, the geoms come first; points and their times of different lengths are
+    refused, not cut."""
+    frames = {
+        "segment_names": ["head"],
+        "part_names": [],
+        "t": [0.0, 0.1],
+        "segments": [[(1.0, 1.5, 1.0, 1.6, 0.1)]] * 2,
+        "vehicle_x": [0.5, 1.5],
+        "points_t": [0.0, 0.05, 0.1],
+        "points": [(0.5, (1.0, 1.5), (1.0, 1.3), (1.0, 0.9))] * 3,
+    }
+    tab = grid.frames_table(_stand_in_run(frames=frames))
+    assert list(zip(tab.t, tab.geom, strict=True)) == [
+        (0.0, "head"),
+        *((0.0, name) for name in ("head_cg", "T1", "pelvis")),
+        *((0.05, name) for name in ("head_cg", "T1", "pelvis")),
+        (0.1, "head"),
+        *((0.1, name) for name in ("head_cg", "T1", "pelvis")),
+    ]
+    assert list(tab.z0[tab.geom == "T1"]) == [1.3] * 3
+    assert list(tab.x0_vehicle[tab.geom == "pelvis"]) == [0.5] * 3
+    with pytest.raises(ValueError):
+        grid.frames_table(_stand_in_run(frames={**frames, "points_t": [0.0, 0.05]}))
 
 
 def test_sensitivity_rows_name_their_variation(short_runs, monkeypatch, committed):
@@ -849,3 +879,26 @@ def test_each_bad_input_is_named_in_full(call, error, message):
         call()
     text = info.value.args[0] if error is KeyError else str(info.value)
     assert text == message
+
+
+def test_the_vehicle_starts_three_metres_behind_centred_on_the_pedestrian():
+    """The MJCF's vehicle root starts at x = -3 m (VEHICLE_START_X), at y = 0 (the
+    pedestrian's plane) and z = 0; each front plate is 1.6 m wide (vehicle_half_width_m 0.8
+    of settings.csv), 4 cm thick, on a 1 kg body of its own; the root carries the rest of the
+    front's mass."""
+    import xml.etree.ElementTree as ET
+
+    from pedthrow.multibody.mjcf import VEHICLE_ROOT
+
+    fr = front("SUV")
+    xml = ET.fromstring(build_mjcf(fr, pedestrian("male50")))
+    body = xml.find(f".//body[@name='{VEHICLE_ROOT}']")
+    assert body.get("pos") == "-3 0 0"
+    geoms = list(body.iter("geom"))
+    assert [g.get("name") for g in geoms] == [f"front_{p.name}" for p in fr.parts]
+    assert [g.get("size").split()[1:] for g in geoms] == [["0.8", "0.02"]] * len(fr.parts)
+    inertials = [b.find("inertial") for b in body.iter("body")]
+    assert [i.get("mass") for i in inertials] == [f"{fr.mass - len(fr.parts):g}"] + ["1"] * len(
+        fr.parts
+    )
+    assert {i.get("pos") for i in inertials[1:]} == {"0 0 0"}

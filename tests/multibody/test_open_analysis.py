@@ -553,3 +553,45 @@ def test_outside_by_is_signed_and_zero_on_the_bounds(value, by):
     got = validation.outside_by([value], 1.0, 2.0)[0]
     assert got == pytest.approx(by, nan_ok=True)
     assert np.isnan(validation.outside_by([1.5], None, 2.0)[0])  # a missing bound: NaN
+
+
+def test_a_nan_written_as_text_is_no_flag():
+    """A flags cell that reads "nan" (a float NaN turned to text) or a "nan" among the flags is
+    no flag: the fit's row has no flags and an excluded run gives only its real flags' reasons."""
+    fits = analysis.fit_runs(_fit_row(flags="nan"))
+    assert fits["flags"][0] == "" and fits.status[0] == "fitted"
+    table = pd.DataFrame(
+        dict(run_id=["a"], front=["F"], pedestrian=["p"], speed_kmh=[20.0], flags=["carry;nan"])
+    )
+    assert list(analysis.excluded_runs(table).reason) == [analysis.FLAG_MEANING["carry"]]
+
+
+def test_fit_runs_names_the_details_table_it_would_read_the_missing_columns_from():
+    row = _fit_row().drop(columns=["launch_height", "launch_position"])
+    with pytest.raises(KeyError) as err:
+        analysis.fit_runs(row)
+    assert err.value.args[0] == (
+        "fit_runs: columns launch_height, launch_position are neither in the runs nor in the "
+        "details table (data/generated/open_multibody_details.csv)"
+    )
+
+
+def test_head_strike_rows_of_two_sources_at_one_speed_are_numbered_on():
+    """Two reference rows at the run's speed: one row per (source, run), the second source's
+    rows after the first's, numbered 0, 1, 2, ... (not each source's from 0 again)."""
+    ref = pd.DataFrame([CORRIDOR_X, {**CORRIDOR_X, "source_id": "Z"}])
+    det = pd.DataFrame(
+        dict(
+            run_id=["a", "b"],
+            front=["low-sedan", "SUV"],
+            pedestrian=["male50", "male50"],
+            speed_kmh=[40.0, 40.0],
+            head_impact_time=[0.138, 0.120],
+            head_wad=[2.19, 2.30],
+        )
+    )
+    out = validation.head_strike_comparison(det, ref)
+    assert list(out.index) == [0, 1, 2, 3]
+    assert list(out.source_id) == ["X", "X", "Z", "Z"]
+    assert list(out.run_id) == ["a", "b", "a", "b"]
+    assert out.loc[3, "time_outside_by_s"] == pytest.approx(0.120 - 0.135)
