@@ -295,3 +295,57 @@ def test_wad_of_a_point_beyond_the_profile_is_that_of_its_nearest_end():
     beyond = np.add(ws.end, 0.5 * np.subtract(ws.end, ws.start))
     assert wrap_around_distance(fr, *beyond) == pytest.approx(total, abs=1e-12)
     assert wrap_around_distance(fr, pts[0][0] + 0.3, -0.2) == 0.0
+
+
+def test_standing_cg_height_is_the_run_tables_cg_height():
+    """standing_cg_height (public) is the built pedestrian's cg height before any settle: the
+    cg_height_m every committed run of that pedestrian carries (6 digits), within 1 mm of the
+    cited cg height where pedestrians.csv gives one."""
+    from pedthrow.multibody.anthropometry import pedestrian_names, standing_cg_height
+
+    runs = pd.read_csv(GENERATED / "open_multibody.csv", comment="#")
+    for name in pedestrian_names():
+        h = standing_cg_height(name)
+        assert h == pedestrian(name).cg[2]
+        assert set(runs.cg_height_m[runs.pedestrian == name]) == {float(f"{h:.6g}")}
+        target = pedestrian(name).target_cg_height
+        assert np.isnan(target) or abs(h - target) < 1e-3
+
+
+def test_a_front_with_neither_its_own_nor_a_preset_value_is_refused_by_name(monkeypatch):
+    """A fronts.csv row that leaves the mass to a preset without one (compact has no mass_kg in
+    data/vehicles.csv) is refused with the front, the value and the preset named; given its
+    own mass, the next missing value is named."""
+    from pedthrow.multibody import fronts
+
+    row = {**_row("SUV"), "name": "x", "preset": "compact"}
+    monkeypatch.setattr(fronts, "_table", lambda: {"x": row})
+    build = fronts.front.__wrapped__  # not the cached front()
+    with pytest.raises(ValueError) as err:
+        build("x")
+    assert str(err.value) == "front 'x': no mass_kg in fronts.csv nor in preset compact"
+    row["mass_kg"] = "1200"
+    with pytest.raises(ValueError, match="^front 'x': no ble_height_m in fronts.csv nor in"):
+        build("x")
+
+
+def test_settings_digest_names_the_committed_rows_settings():
+    """settings_digest(step, variation) is the 12-hex digest the committed sensitivity rows
+    carry: the step and the variation (in any key order) name the settings; no variation is
+    the same as an empty one, and another step another digest."""
+    from pedthrow.multibody.run import settings_digest
+
+    sens = pd.read_csv(GENERATED / "open_multibody_sensitivity.csv", comment="#")
+    digest = dict(zip(sens.run_id, sens.settings_digest, strict=True))
+    side_on = {"model": "3d", "side": "left"}
+    base = "open-SUV-male50-40kmh"
+    assert settings_digest(2e-4, side_on) == digest[f"{base}-k1-ground0.6"]
+    assert (
+        settings_digest(1e-4, {"stiffness_scale": 0.5, **side_on})
+        == digest[f"{base}-k0.5-ground0.6"]
+    )
+    ground = settings_digest(2e-4, {**side_on, "ground_friction": 0.4})
+    assert ground == settings_digest(2e-4, {"ground_friction": 0.4, **side_on})
+    assert ground == digest[f"{base}-k1-ground0.4"]
+    assert settings_digest(2e-4) == settings_digest(2e-4, {}) != settings_digest(1e-4)
+    assert len(settings_digest()) == 12 and int(settings_digest(), 16) >= 0

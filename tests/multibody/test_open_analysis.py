@@ -595,3 +595,52 @@ def test_head_strike_rows_of_two_sources_at_one_speed_are_numbered_on():
     assert list(out.source_id) == ["X", "X", "Z", "Z"]
     assert list(out.run_id) == ["a", "b", "a", "b"]
     assert out.loc[3, "time_outside_by_s"] == pytest.approx(0.120 - 0.135)
+
+
+@pytest.mark.parametrize(
+    ("vehicle", "expected"),
+    [
+        ("OneBox", (0.0, "vehicles.csv OneBox impact_angle_deg")),  # Appendix B: 0 deg
+        ("SUV", (76.6, "vehicles.csv SUV impact_angle_deg")),
+        ("sedan", (70.0, "the run's bonnet angle")),  # no impact_angle_deg in its preset
+    ],
+)
+def test_the_launch_surface_angle_is_the_presets_else_the_runs_bonnet_angle(vehicle, expected):
+    got = analysis.launch_surface_angle_deg({"vehicle": vehicle, "bonnet_angle_deg": 70.0})
+    assert got == expected
+
+
+def test_fresh_fits_are_the_committed_fits_table_every_column_and_value(all_fits):
+    """fit_runs of the committed runs gives figures/ext_open_fig5_coefficients.csv (the fits
+    behind notebook 07's figures): each run's front, γ, flags, status (or why not fitted),
+    the fitted e, μ, f_p and the inputs used, to the 6 digits printed."""
+    _same_table(all_fits, pd.read_csv(FIGURES / "ext_open_fig5_coefficients.csv"))
+
+
+def test_a_throw_on_the_edges_of_woods_band_is_inside_and_at_s_o_there_is_no_speed():
+    """inside is v_low <= v <= v_high: runs at exactly the 0.1 and 99.9 percentile speeds of
+    their throw are inside, one 1e-9 m/s below the low edge is not; at S = S_o (1.9 m for the
+    0.1 percentile, 1.6 m for the mean) the wrap relation gives no speed (NaN), not 0."""
+    wood = validation.read_reference(validation.WOOD_CSV)
+    band = validation.wood_speed_band([10.0], "wrap", wood)
+    low, high = band["low"][0], band["high"][0]
+    speeds = [low * 3.6, high * 3.6, (low - 1e-9) * 3.6]
+    runs = pd.DataFrame(
+        dict(
+            run_id=["low", "high", "below"],
+            notes=["open-model front SUV; 3-D"] * 3,
+            pedestrian=["male50"] * 3,
+            speed_kmh=speeds,
+            throw_distance_m=[10.0] * 3,
+            cg_height_m=[0.96] * 3,
+            bonnet_edge_height_m=[0.965] * 3,
+            bonnet_angle_deg=[76.6] * 3,
+        )
+    )
+    out = validation.throw_comparison(runs, wood)
+    assert list(out.projection) == ["wrap"] * 3
+    assert list(out.speed_m_per_s[:2]) == [low, high]
+    assert list(out.inside) == [True, True, False]
+    at_so = validation.wood_speed_band([1.9, 1.6], "wrap", wood)
+    assert np.isnan(at_so["low"][0]) and np.isnan(at_so["mean"][1])
+    assert at_so["mean"][0] == pytest.approx(4.0 * 0.3**0.47)
