@@ -484,9 +484,9 @@ def _fit_row(**given):
 
 
 def test_a_launch_at_the_surface_angle_is_fitted_and_one_above_it_is_named():
-    """The rejection "launched above γ" on both sides of γ (the SUV's bonnet angle here, no
-    preset angle): at γ the run is fitted, 0.01 deg above it is not representable; a run with
-    no launch speed is named too."""
+    """The rejection "launched above γ" on both sides of γ (the SUV's 76.6 deg here, its
+    preset's impact_angle_deg): at γ the run is fitted, 0.01 deg above it is not
+    representable; a run with no launch speed is named too."""
     gamma = 76.6
     at, above, none = (
         analysis.fit_runs(_fit_row(**kw))
