@@ -115,7 +115,10 @@ def test_the_vehicle_travel_and_rest_gap_keep_the_samples_within_their_tolerance
 def test_speed_json_names_the_source_of_every_input(capsys):
     assert main([*ONEBOX, "--samples", "50", "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
-    preset = {"vehicle": "preset OneBox (text, Appendix B)", "pedestrian": "preset child6 (text, Appendix B)"}
+    preset = {
+        "vehicle": "preset OneBox (text, Appendix B)",
+        "pedestrian": "preset child6 (text, Appendix B)",
+    }
     assert d["input_sources"] == {
         "vehicle_mass": preset["vehicle"],
         "pedestrian_mass": preset["pedestrian"],
