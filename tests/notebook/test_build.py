@@ -396,7 +396,7 @@ options:
   --from-env         take NB, PARAMS, NAME from PEDTHROW_NB, PEDTHROW_PARAMS, PEDTHROW_RUN_NAME
 """,
     ("execute",): """\
-usage: python -m pedthrow.notebook.build execute [-h] [--out OUT] [--kernel KERNEL]
+usage: python -m pedthrow.notebook.build execute [-h] [--out OUT] [--jobs JOBS] [--kernel KERNEL]
                                                  [--timeout TIMEOUT]
                                                  stems [stems ...]
 
@@ -406,6 +406,7 @@ positional arguments:
 options:
   -h, --help         show this help message and exit
   --out OUT          write the .ipynb here (default: beside)
+  --jobs JOBS        notebooks executed at once, in the order given
   --kernel KERNEL
   --timeout TIMEOUT
 """,
