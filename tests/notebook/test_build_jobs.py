@@ -14,10 +14,10 @@ from pedthrow.notebook import build
 
 def _stand_in(record: Path, fail: set[str] = frozenset(), seconds: float = 0.0):
     def execute(stem, kernel, timeout, out_dir=None):
-        time.sleep(seconds)
         (record / f"{stem.name}.called").write_text(f"{kernel} {timeout} {out_dir}")
-        if stem.name in fail:
+        if stem.name in fail:  # at once, before any other notebook can end
             raise RuntimeError(f"cell 3 of {stem.name} raised")
+        time.sleep(seconds)
         return stem
 
     return execute
@@ -55,8 +55,9 @@ def test_one_at_a_time_stops_at_the_first_failure(monkeypatch, tmp_path, capsys)
 
 
 def test_side_by_side_a_failure_starts_no_more_of_the_waiting_notebooks(monkeypatch, tmp_path):
-    # Two at a time: 00 fails while 01 runs; 01 is finished and none of the others is started.
-    monkeypatch.setattr(build, "execute", _stand_in(tmp_path, fail={"00_x"}, seconds=0.2))
+    # Two at a time: 00 fails at once while 01 runs for a second; 01 is finished and none of the
+    # others is started.
+    monkeypatch.setattr(build, "execute", _stand_in(tmp_path, fail={"00_x"}, seconds=1.0))
     stems = [Path("notebooks") / f"0{i}_x" for i in range(8)]
     assert build.execute_all(stems, "pedthrow", 600, jobs=2) == 1
     assert sorted(_called(tmp_path)) == ["00_x", "01_x"]
