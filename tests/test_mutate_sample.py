@@ -115,31 +115,52 @@ def test_timeouts_that_pass_in_a_fresh_interpreter_count_as_survived(tmp_path):
     assert row[:6] == ["10", "9", "1", "0", "0", "90 %"] and row[9] == "100 %"
 
 
-def test_the_documented_seed_2_estimate_is_computed_from_the_committed_verdicts(tmp_path):
-    """The table in docs/mutation-testing.md and README's figures are what the summary computes
-    from the committed sample, mutmut's verdicts and the rechecks (not typed in by hand)."""
+def _documented_table(tmp_path, commit: str) -> str:
+    """The summary of a committed sample: mutmut's verdicts, overlaid by the rechecks."""
     import gzip
 
     res = ROOT / "benchmarks/results"
-    verdicts = tmp_path / "results.txt"
+    verdicts = tmp_path / f"results_{commit}.txt"
     verdicts.write_bytes(
-        gzip.decompress((res / "mutate_sample_results_ca5a941.txt.gz").read_bytes())
+        gzip.decompress((res / f"mutate_sample_results_{commit}.txt.gz").read_bytes())
     )
-    sample = (res / "mutate_sample_ca5a941.txt").read_text(encoding="utf-8").split()
+    sample = (res / f"mutate_sample_{commit}.txt").read_text(encoding="utf-8").split()
     results = ms.read_results(str(verdicts))
     before = dict(results)
     results.update(
-        dict.fromkeys(ms.read_equivalent(str(res / "mutation_recheck_ca5a941.md")), "killed")
+        dict.fromkeys(ms.read_equivalent(str(res / f"mutation_recheck_{commit}.md")), "killed")
     )
     results.update(
-        dict.fromkeys(ms.read_equivalent(str(res / "mutation_alive_ca5a941.md")), "survived")
+        dict.fromkeys(ms.read_equivalent(str(res / f"mutation_alive_{commit}.md")), "survived")
     )
-    equivalent = ms.read_equivalent(str(res / "mutation_equivalent_ca5a941.md"))
+    equivalent = ms.read_equivalent(str(res / f"mutation_equivalent_{commit}.md"))
     table = ms.summary(sample, results, equivalent, before)
-    assert (res / "mutate_sample_ca5a941_final.md").read_text(encoding="utf-8") == table
+    assert (res / f"mutate_sample_{commit}_final.md").read_text(encoding="utf-8") == table
     assert table in (ROOT / "docs/mutation-testing.md").read_text(encoding="utf-8")
-    total = rows_of(table)["**all**"]
+    return table
+
+
+def test_the_documented_seed_2_estimate_is_computed_from_the_committed_verdicts(tmp_path):
+    """The seed-2 table in docs/mutation-testing.md is what the summary computes from the
+    committed sample, mutmut's verdicts and the rechecks (not typed in by hand)."""
+    total = rows_of(_documented_table(tmp_path, "ca5a941"))["**all**"]
     assert total[:6] == ["440", "397", "30", "13", "0", "90.2 %"]
+
+
+def test_the_documented_seed_3_estimate_is_computed_from_the_committed_verdicts(tmp_path):
+    """The latest estimate: the seed-3 table in docs/mutation-testing.md and the README's
+    figures are what the summary computes from the committed files."""
+    table = _documented_table(tmp_path, "effc5f3")
+    total = rows_of(table)["**all**"]
+    assert total[:6] == ["870", "800", "44", "19", "7", "92.7 %"]
     readme = (ROOT / "README.md").read_text(encoding="utf-8")
     assert f"**{total[5]} killed (95 % interval {total[6]})**" in readme
-    assert f"{total[7]} with the {total[3]} equivalent mutants" in readme
+    assert f"{total[7]} with the {total[3]}\nequivalent mutants" in readme
+    below = [m for m, row in rows_of(table).items() if m != "**all**" and int(row[7][:-2]) < 85]
+    assert below == [
+        "`pedthrow.analysis.runs`",
+        "`pedthrow.cli.common`",
+        "`pedthrow.multibody.grid`",
+        "`pedthrow.present.casereport`",
+    ]
+    assert all(name.strip("`").removeprefix("pedthrow.") in readme for name in below)
