@@ -181,3 +181,41 @@ def test_the_readme_is_rewritten_in_utf8_whatever_the_locale(tmp_path):
     assert readme.read_bytes().decode("utf-8") == (
         f"# Data (μ, °)\n{runs.SCHEMA_BEGIN}\n{runs.schema_markdown()}{runs.SCHEMA_END}\n"
     )
+
+
+HEADER6 = "run_id,source_tool,speed_kmh,launch_speed_m_per_s,launch_angle_deg,throw_distance_m"
+
+
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        (
+            "run_id,source_tool,speed_kmh,speed_kmh,launch_speed_m_per_s,launch_angle_deg,"
+            "throw_distance_m\nr1,madymo,40,40,10,5,20\n",
+            "header: column 'speed_kmh' appears twice",
+        ),
+        (
+            "run_id,source_tool,speed_kmh,launch_speed_m_per_s\nr1,madymo,40,10\n",
+            "header: required columns 'launch_angle_deg', 'throw_distance_m' are missing",
+        ),
+        (
+            f"{HEADER6}\nr1,madymo,40,10,5\n",
+            "row 1 (run_id 'r1') (line 2): 5 cells but the header has 6: no cell for column "
+            "throw_distance_m",
+        ),
+        (
+            f"{HEADER6}\nr1,madymo,40,10\n",
+            "row 1 (run_id 'r1') (line 2): 4 cells but the header has 6: no cell for column "
+            "launch_angle_deg (nor for the 1 after it)",
+        ),
+    ],
+    ids=["repeated column", "two required missing", "one cell short", "two cells short"],
+)
+def test_a_run_table_s_header_and_short_rows_are_refused_in_full(tmp_path, text, message):
+    from pedthrow.analysis.runs import RunTableError, read_runs
+
+    path = tmp_path / "runs.csv"
+    path.write_text(text, encoding="utf-8")
+    with pytest.raises(RunTableError) as exc:
+        read_runs(path)
+    assert str(exc.value) == f"{path.name}: {message}"
