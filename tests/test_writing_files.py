@@ -228,22 +228,6 @@ def test_a_socket_is_refused_in_full(tmp_path):
         )
 
 
-def test_the_folder_probe_is_a_pedthrow_tmp_file_that_is_removed(tmp_path, monkeypatch):
-    made = []
-    real = tempfile.mkstemp
-
-    def mkstemp(*args, **kw):
-        fd, name = real(*args, **kw)
-        made.append(Path(name))
-        return fd, name
-
-    monkeypatch.setattr(tempfile, "mkstemp", mkstemp)
-    assert files.check_output(tmp_path / "out.csv") == tmp_path / "out.csv"
-    assert len(made) == 1 and made[0].parent == tmp_path
-    assert made[0].name.startswith(".pedthrow-") and made[0].name.endswith(".tmp")
-    assert list(tmp_path.iterdir()) == []
-
-
 def test_write_all_from_a_worker_thread_writes_without_touching_signals(tmp_path):
     """signal.signal works only in the main thread: elsewhere the write goes ahead without a
     SIGTERM handler (and the main thread's handler is left as it was)."""

@@ -196,8 +196,8 @@ def test_the_folder_probe_is_named_as_the_temporary_files_are(tmp_path, monkeypa
         return fd, name
 
     monkeypatch.setattr(tempfile, "mkstemp", mkstemp)
-    files.check_output(tmp_path / "out.csv")
-    assert [p.parent for p in made] == [tmp_path]
+    assert files.check_output(tmp_path / "out.csv") == tmp_path / "out.csv"
+    assert [p.parent for p in made] == [tmp_path]  # one probe, in the folder
     assert made[0].name.startswith(".pedthrow-") and made[0].name.endswith(".tmp"), made
     assert list(tmp_path.iterdir()) == []
 

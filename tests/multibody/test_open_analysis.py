@@ -235,9 +235,9 @@ def test_head_strike_inside_and_outside_are_signed():
     assert list(out.comparable) == [True, False, False]
 
 
-def test_head_strike_rows_carry_the_runs_measures_under_their_names():
-    ref = pd.DataFrame([CORRIDOR_X])
-    det = pd.DataFrame(
+def _two_head_strikes_at_40() -> pd.DataFrame:
+    """Two runs' head-strike measures at 40 km/h (low sedan and SUV, 50th male)."""
+    return pd.DataFrame(
         dict(
             run_id=["a", "b"],
             front=["low-sedan", "SUV"],
@@ -247,6 +247,11 @@ def test_head_strike_rows_carry_the_runs_measures_under_their_names():
             head_wad=[2.19, 2.30],
         )
     )
+
+
+def test_head_strike_rows_carry_the_runs_measures_under_their_names():
+    ref = pd.DataFrame([CORRIDOR_X])
+    det = _two_head_strikes_at_40()
     out = validation.head_strike_comparison(det, ref)
     assert list(out.columns) == [
         "source_id",
@@ -580,16 +585,7 @@ def test_head_strike_rows_of_two_sources_at_one_speed_are_numbered_on():
     """Two reference rows at the run's speed: one row per (source, run), the second source's
     rows after the first's, numbered 0, 1, 2, ... (not each source's from 0 again)."""
     ref = pd.DataFrame([CORRIDOR_X, {**CORRIDOR_X, "source_id": "Z"}])
-    det = pd.DataFrame(
-        dict(
-            run_id=["a", "b"],
-            front=["low-sedan", "SUV"],
-            pedestrian=["male50", "male50"],
-            speed_kmh=[40.0, 40.0],
-            head_impact_time=[0.138, 0.120],
-            head_wad=[2.19, 2.30],
-        )
-    )
+    det = _two_head_strikes_at_40()
     out = validation.head_strike_comparison(det, ref)
     assert list(out.index) == [0, 1, 2, 3]
     assert list(out.source_id) == ["X", "X", "Z", "Z"]
