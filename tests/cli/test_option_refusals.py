@@ -116,11 +116,18 @@ def test_speed_with_a_vehicle_travel_or_rest_gap_asks_for_the_vehicle_decel(caps
     with either the vehicle's travel is computed, and a_2 must be given."""
     wrap = ["speed", "--vehicle", "average", "--pedestrian", "male50", "--throw-distance", "20"]
     wrap += ["--samples", "5"]
-    for scene in (["--vehicle-travel", "11"], ["--rest-gap", "-2"]):
+    for scene, needs in (
+        (["--vehicle-travel", "11"], "a measured vehicle travel needs a_2"),
+        (["--rest-gap", "-2"], "a measured rest gap needs a_2"),
+        (
+            ["--vehicle-travel", "11", "--rest-gap", "-2"],
+            "a measured vehicle travel and rest gap need a_2",
+        ),
+    ):
         assert run(capsys, *wrap, *scene) == (
             2,
             "",
-            "pedthrow: error: missing --vehicle-decel (a measured vehicle travel needs a_2); "
+            f"pedthrow: error: missing --vehicle-decel ({needs}); "
             "vehicle preset 'average' has no --vehicle-decel (pedthrow presets lists what each "
             "preset provides)\n",
         )

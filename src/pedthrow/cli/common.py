@@ -279,7 +279,7 @@ def _may_be_positive(value) -> bool:
     return value > 0
 
 
-def resolve(args, *, not_needed: Sequence[str] = (), need_vehicle_decel: bool = False) -> Resolved:
+def resolve(args, *, not_needed: Sequence[str] = (), need_vehicle_decel: str = "") -> Resolved:
     """Merge sheet, presets, defaults and explicit options into :func:`throw` keywords.
 
     Later sources win: defaults (x_L = s_1 = 0), a ``--sheet``, the presets, then explicit
@@ -287,8 +287,9 @@ def resolve(args, *, not_needed: Sequence[str] = (), need_vehicle_decel: bool = 
     ``--speed-kmh``: the sheet's speed is what it solves for). ``not_needed`` may stay unset
     (e.g. the parameters a fit finds). ``--vehicle-decel`` is required only where it changes
     the result: braking during contact (``f_c = a_2``) when ``x_L > 0``, or when the caller
-    says so (``need_vehicle_decel``, e.g. a measured vehicle travel). Every missing option is
-    reported in one line.
+    says so: ``need_vehicle_decel`` is why (e.g. ``"a measured vehicle travel needs a_2"``),
+    given as the reason when ``--vehicle-decel`` is missing. Every missing option
+    is reported in one line.
     """
     from pedthrow.cli.scene import case_sources
 
@@ -321,7 +322,7 @@ def resolve(args, *, not_needed: Sequence[str] = (), need_vehicle_decel: bool = 
     if args.gravity is not None:
         values["gravity"] = args.gravity
     x_l = values["contact_distance"]
-    decel_needed = need_vehicle_decel or (x_l is not None and _may_be_positive(x_l))
+    decel_needed = bool(need_vehicle_decel) or (x_l is not None and _may_be_positive(x_l))
     missing = [
         dest
         for dest in offered
@@ -358,7 +359,7 @@ def _missing_message(missing, presets, need_vehicle_decel) -> str:
         opt = OPTION_OF[dest]
         if dest == "vehicle_decel":
             opt += (
-                " (a measured vehicle travel needs a_2)"
+                f" ({need_vehicle_decel})"
                 if need_vehicle_decel
                 else " (braking during contact, f_c = a_2, since --contact-distance > 0)"
             )

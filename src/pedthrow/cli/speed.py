@@ -195,8 +195,17 @@ def analyse(args) -> dict:
     priors = getattr(args, "priors", "none")
     if priors != "none":
         not_needed += PRIOR_PARAMETERS
-    scene = args.vehicle_travel is not None or args.rest_gap is not None
-    case = resolve(args, not_needed=not_needed, need_vehicle_decel=scene)
+    measured = [
+        what
+        for what, value in (("vehicle travel", args.vehicle_travel), ("rest gap", args.rest_gap))
+        if value is not None
+    ]
+    needs = (
+        f"a measured {' and '.join(measured)} need{'s' if len(measured) == 1 else ''} a_2"
+        if measured
+        else ""
+    )
+    case = resolve(args, not_needed=not_needed, need_vehicle_decel=needs)
     kw = case.model_kwargs()
     # a stand-in a_2 (not given, and nothing asked for needs it) is not shown
     omit = () if case.has_vehicle_decel else VEHICLE_DECEL_ROWS
