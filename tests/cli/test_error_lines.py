@@ -352,7 +352,7 @@ def test_speed_inputs_are_checked_for_overflow_at_each_end_and_a_normal_at_its_m
         assert str(exc.value) == refusal
 
 
-def test_fit_whose_best_fit_creates_energy_is_refused_naming_the_parameter_and_its_range(capsys):
+def test_fit_whose_best_fit_creates_energy_is_refused_naming_mu_and_its_range_once(capsys):
     """Behind a 30° front a 25 m/s launch at -10° needs μ near tan 40°, above the
     μ_max = tan 30° = 0.5774 that creates no energy at e = 1 (tests/analysis/test_fit_throw.py):
     the fitted value, not an option given, is what lies outside."""
@@ -363,7 +363,6 @@ def test_fit_whose_best_fit_creates_energy_is_refused_naming_the_parameter_and_i
         *("--throw-distance", "8"),
     )
     assert err == (
-        "pedthrow: error: the targets are outside the model: the best fit needs impulse_ratio "
-        "= 0.8559, outside [0, 0.5774] (the best fit needs a contact that creates energy: these "
-        "targets are outside the model)\n"
+        "pedthrow: error: the targets are outside the model: the best fit needs μ = 0.8559, "
+        "outside [0, 0.5774], a contact that creates energy\n"
     )

@@ -614,11 +614,10 @@ def run_fit(launch_speed, launch_angle_deg, throw_distance, kw: dict, *, sd=None
         with np.errstate(all="ignore"):
             fit = fit_throw(launch_speed, launch_angle_deg, throw_distance, sd=sd, **kw)
     except ParameterError as exc:
-        if exc.parameter in ("restitution", "impulse_ratio", "ground_drag"):  # found, not given
+        if exc.parameter == "impulse_ratio":  # found by the fit (μ above μ_max), not given
             raise UsageError(
                 f"pedthrow: error: the targets are outside the model: the best fit needs "
-                f"{exc.parameter} = {exc.value:.4g}, outside {exc.allowed}"
-                + (f" ({exc.reason})" if exc.reason else "")
+                f"μ = {exc.value:.4g}, outside {exc.allowed}, a contact that creates energy"
             ) from None
         raise
     except (ValueError, FloatingPointError) as exc:  # scipy: residuals not finite, no bracket
