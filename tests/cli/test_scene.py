@@ -88,19 +88,21 @@ def test_an_uncertain_bonnet_angle_from_the_horizontal_is_shown_from_the_vertica
     assert line.endswith("user (--bonnet-angle-from-horizontal)")
 
 
-def test_the_projection_of_uncertain_inputs_is_that_of_their_midpoints():
-    """projection_of given reconstruct Distributions: h and γ at the middle of their ranges."""
+def test_the_projection_of_uncertain_inputs_is_that_of_their_medians():
+    """projection_of given reconstruct Distributions: h and γ at their medians, where speed
+    classifies them (a skewed triangular h: its median, not the middle of its range)."""
     import argparse
 
     from pedthrow.analysis.reconstruct import Distribution
     from pedthrow.cli.scene import projection_of
 
     kw = {
-        "launch_height": Distribution("triangular", (0.9, 0.91, 1.0)),  # middle 0.95, not 0.91
+        # median 1 - sqrt(0.5 * 0.1 * 0.09) = 0.93292, not the middle 0.95 nor the mode 0.91
+        "launch_height": Distribution("triangular", (0.9, 0.91, 1.0)),
         "impact_angle": Distribution("uniform", (0.2, 0.4)),  # 11° to 23°: a front, no bonnet
     }
     p = projection_of(argparse.Namespace(bonnet_edge_height=0.8), kw)
-    assert p.kind == "wrap" and p.launch_height == pytest.approx(0.95)
+    assert p.kind == "wrap" and p.launch_height == pytest.approx(1 - 0.0045**0.5, rel=1e-12)
     assert p.bonnet_edge_height == 0.8
 
 

@@ -22,6 +22,7 @@ __all__ = [
     "case_sources",
     "case_warnings",
     "input_sources",
+    "median",
     "prepare_scene",
     "projection_of",
 ]
@@ -141,21 +142,20 @@ def bonnet_edge_height(args) -> tuple[float | None, str]:
     return None, "missing"
 
 
-def _middle(x, name):
-    if hasattr(x, "kind"):  # a range: its midpoint (a normal: its mean)
-        lo, hi = x.box(name)
-        return 0.5 * (lo + hi) if x.kind != "normal" else x.params[0]
-    return float(x)
+def median(x, name: str) -> float:
+    """A value, or an uncertain input's median (``Distribution.quantile``): where
+    :func:`pedthrow.analysis.reconstruct.reconstruct` classifies the projection it reports."""
+    return x.quantile(0.5, name) if hasattr(x, "quantile") else float(x)
 
 
 def projection_of(args, kw):
-    """The projection check of a case:
-    :func:`pedthrow.analysis.plausibility.classify_projection`."""
+    """The projection check of a case: :func:`pedthrow.analysis.plausibility.classify_projection`
+    (of uncertain inputs: at their medians, as ``speed`` classifies them)."""
     from pedthrow.analysis.plausibility import classify_projection
 
     b, _ = bonnet_edge_height(args)
-    h = _middle(kw["launch_height"], "launch_height")
-    return classify_projection(h, b, _middle(kw["impact_angle"], "impact_angle"))
+    h = median(kw["launch_height"], "launch_height")
+    return classify_projection(h, b, median(kw["impact_angle"], "impact_angle"))
 
 
 def _preset_label(kind: str, preset) -> str:

@@ -25,6 +25,7 @@ from pedthrow.cli.scene import (
     add_scene_options,
     apply_scene,
     input_sources,
+    median,
     prepare_scene,
 )
 from pedthrow.paper.sheet import VEHICLE_DECEL_ROWS
@@ -290,10 +291,6 @@ def _apply_priors(priors, kw, given, sources, b, derived_mu) -> None:
 
     name = priors
     if priors == "calibrated":
-
-        def median(x, key):  # where reconstruct() classifies the projection it reports
-            return x.quantile(0.5, key) if hasattr(x, "quantile") else float(x)
-
         proj = classify_projection(
             median(kw["launch_height"], "launch_height"),
             b,
