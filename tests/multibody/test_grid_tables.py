@@ -17,6 +17,7 @@ from pedthrow import __version__
 from pedthrow.multibody import grid
 from pedthrow.multibody.fronts import front
 from pedthrow.multibody.run import RunResult
+from pedthrow.paths import DATA
 
 
 def _run(**given) -> RunResult:
@@ -72,7 +73,9 @@ def test_a_fresh_run_table_row_carries_each_field_of_its_run():
         "vehicle_speed_at_separation_m_per_s": r.vehicle_speed_at_separation,
         "vehicle_rest_position_m": r.vehicle_rest_position,
         "timestep_s": r.timestep,
-        "separation_definition": grid.SEPARATION_TEXT,
+        "separation_definition": "primary: end of the primary vehicle-pedestrian contact phase "
+        "(contact gaps shorter than primary_gap_s merged); cg velocity of the state after the "
+        "last contact step",
         "settings_digest": "digest0",
         "flags": "no_rest",
         "notes": "open-model front low-sedan; 3-D, struck side-on on the left; "
@@ -199,3 +202,16 @@ def test_write_csv_writes_utf8_with_lf_line_ends(monkeypatch, tmp_path):
     grid.write_csv(pd.DataFrame({"note": ["Brach’s 1/3"], "v": [1 / 3]}), path, ("# größe",))
     assert opened == [(path, "w", {"encoding": "utf-8", "newline": "\n"})]
     assert path.read_bytes() == "# größe\nnote,v\nBrach’s 1/3,0.333333\n".encode()
+
+
+@pytest.mark.parametrize(
+    ("table", "name"),
+    [(grid.run_table, "open_multibody.csv"), (grid.details_table, "open_multibody_details.csv")],
+)
+def test_fresh_tables_are_written_with_the_committed_files_provenance_and_header(
+    table, name, tmp_path
+):
+    grid.write_csv(table([_run()]), tmp_path / name)
+    written = (tmp_path / name).read_text(encoding="utf-8").splitlines()
+    committed = (DATA / "generated" / name).read_text(encoding="utf-8").splitlines()
+    assert written[:4] == committed[:4]  # three provenance lines and the column names

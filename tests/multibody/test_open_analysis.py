@@ -640,3 +640,14 @@ def test_a_throw_on_the_edges_of_woods_band_is_inside_and_at_s_o_there_is_no_spe
     at_so = validation.wood_speed_band([1.9, 1.6], "wrap", wood)
     assert np.isnan(at_so["low"][0]) and np.isnan(at_so["mean"][1])
     assert at_so["mean"][0] == pytest.approx(4.0 * 0.3**0.47)
+
+
+def test_throw_comparison_returns_its_speeds_as_floats_and_inside_as_booleans():
+    """Wood's band speeds are float columns even where a projection has no run (NaN), not
+    object columns; ``inside`` is a boolean column."""
+    wood = validation.read_reference(validation.WOOD_CSV)
+    runs = pd.read_csv(GENERATED / "open_multibody.csv", comment="#", nrows=3)
+    out = validation.throw_comparison(runs, wood)
+    for k in ("v_low", "v_mean", "v_high", "speed_m_per_s", "throw_distance_m"):
+        assert out[k].dtype == np.float64, k
+    assert out["inside"].dtype == bool
