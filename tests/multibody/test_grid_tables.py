@@ -215,3 +215,13 @@ def test_fresh_tables_are_written_with_the_committed_files_provenance_and_header
     written = (tmp_path / name).read_text(encoding="utf-8").splitlines()
     committed = (DATA / "generated" / name).read_text(encoding="utf-8").splitlines()
     assert written[:4] == committed[:4]  # three provenance lines and the column names
+
+
+def test_an_empty_grid_returns_no_results_without_starting_a_pool(monkeypatch):
+    def no_pool(max_workers):
+        raise AssertionError(f"a pool of {max_workers} started")
+
+    monkeypatch.setattr(grid, "ProcessPoolExecutor", no_pool)
+    monkeypatch.setattr(grid.os, "cpu_count", lambda: 4)
+    assert grid.run_grid([]) == []
+    assert grid.run_grid(iter([]), workers=2) == []

@@ -123,7 +123,7 @@ def run_grid(
             if client is not scheduler:
                 client.close()
     n = workers or os.cpu_count() or 1
-    if n == 1 or len(case_list) == 1:
+    if n == 1 or len(case_list) <= 1:  # no pool for one case or none
         return [_one(c, timestep) for c in case_list]
     with ProcessPoolExecutor(max_workers=min(n, len(case_list))) as pool:
         return list(pool.map(_one, case_list, itertools.repeat(timestep)))
