@@ -445,7 +445,15 @@ def test_fresh_fits_claims_and_exclusions_are_notebook_07s_tables(all_fits):
     fits = all_fits
     assert list(fits.columns) == list(analysis.FIT_COLUMNS)
     table = analysis.claims(fits)
-    assert list(table.columns) == analysis.CLAIM_COLUMNS
+    assert list(table.columns) == [
+        "model",
+        "separation",
+        "front",
+        "claim",
+        "holds",
+        "of",
+        "verdict",
+    ]
     assert (table.holds.dtype, table["of"].dtype) == ("Int64", "Int64")
     committed = pd.read_csv(FIGURES / "ext_open_claims.csv")
     _same_table(table, committed[committed.separation == "primary"])
@@ -651,3 +659,22 @@ def test_throw_comparison_returns_its_speeds_as_floats_and_inside_as_booleans():
     for k in ("v_low", "v_mean", "v_high", "speed_m_per_s", "throw_distance_m"):
         assert out[k].dtype == np.float64, k
     assert out["inside"].dtype == bool
+
+
+def test_claims_of_fits_with_no_clean_fitted_run_are_an_empty_table_with_its_columns():
+    fits = pd.DataFrame(
+        {"status": ["failed", "fitted"], "flags": ["", "carry"], "separation": ["primary"] * 2}
+        | {"front": ["F", "F"], "pedestrian": ["p", "p"], "speed_kmh": [20.0, 30.0]}
+    )
+    table = analysis.claims(fits)
+    assert table.empty
+    assert list(table.columns) == [
+        "model",
+        "separation",
+        "front",
+        "claim",
+        "holds",
+        "of",
+        "verdict",
+    ]
+    assert (table.holds.dtype, table["of"].dtype) == ("Int64", "Int64")
