@@ -40,6 +40,23 @@ def test_a_path_under_a_file_is_refused_naming_the_path(tmp_path):
     )
 
 
+def test_a_folder_replaced_by_a_file_after_the_path_was_examined_is_named(tmp_path, monkeypatch):
+    """The path is examined (nothing there), then its folder is found to be a file: the
+    message names that file (a folder swapped for a file between the two looks)."""
+    a_file = tmp_path / "afile"
+    a_file.write_text("x", encoding="utf-8")
+    p = a_file / "out.csv"
+    real = os.lstat
+
+    def lstat(path, *args, **kw):
+        if Path(path) == p:
+            raise FileNotFoundError(errno.ENOENT, "No such file or directory")
+        return real(path, *args, **kw)
+
+    monkeypatch.setattr(files.os, "lstat", lstat)
+    assert refusal(p, option="--out") == f"--out {p}: {a_file} is a file, not a folder"
+
+
 def test_a_path_that_cannot_be_examined_says_why(tmp_path):
     p = tmp_path / ("x" * 300)
     assert refusal(p, option="--out") == f"--out {p}: cannot be examined (File name too long)"

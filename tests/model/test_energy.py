@@ -403,3 +403,14 @@ def test_the_account_table_lists_sources_then_sinks_with_labels_and_both_percent
     for key in ("braking_work_contact", "contact_dissipation"):
         assert tuple(ranged.loc[key]) == pytest.approx(acc.ranges[key])
     assert ranged.drop(["braking_work_contact", "contact_dissipation"]).isna().all().all()
+
+
+def test_a_nan_field_is_unknown_like_a_missing_one():
+    """A result that holds NaN for a_2, s_2 and v'_c0 (a partial case) books the vehicle's
+    braking as unknown (None), as when the fields are absent, not as a NaN number."""
+    kw = inputs_from_sheet(sheet("appendix_b"))
+    names = ("vehicle_decel", "vehicle_braking_distance", "vehicle_speed_after")
+    partial = _Hiding(throw(**kw), **dict.fromkeys(names, np.nan))
+    acc = energy_account(partial, kw["vehicle_mass"], kw["pedestrian_mass"])
+    assert acc.sinks["vehicle_braking"] is None
+    assert not acc.complete and acc.residual is None

@@ -248,3 +248,19 @@ def test_the_defaults_are_no_braking_and_the_paper_s_gravity():
     assert float(critical_impulse_ratio(10.0, 1500.0, 1.0, 0.5)) == float(
         critical_impulse_ratio(10.0, 1500.0, 1.0, 0.5, 0.0)
     )
+
+
+@pytest.mark.parametrize(
+    ("bad", "message"),
+    [
+        ({"vehicle_mass": 0.0}, "vehicle_mass=0.0 is outside the allowed range (0, inf) kg"),
+        ({"contact_decel": -1.0}, "contact_decel=-1.0 is outside the allowed range [0, inf) g"),
+        ({"contact_time": -0.1}, "contact_time=-0.1 is outside the allowed range [0, inf) s"),
+        ({"gravity": 0.0}, "gravity=0.0 is outside the allowed range (0, inf) m/s²"),
+    ],
+)
+def test_a_bad_braking_impulse_input_is_refused_with_its_range_and_unit(bad, message):
+    kw = {"vehicle_mass": 1000.0, "contact_decel": 0.7, "contact_time": 0.1, **bad}
+    with pytest.raises(ValueError) as info:
+        braking_impulse(**kw)
+    assert str(info.value) == message

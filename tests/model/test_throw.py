@@ -230,3 +230,31 @@ def test_the_defaults_of_throw_and_its_helpers_are_the_documented_ones():
     assert float(x_l) == float(
         contact_distance_from_braking_impulse(-100.0, 11.0, 1700.0, 0.8, 9.81)
     )
+
+
+@pytest.mark.parametrize(
+    ("bad", "message"),
+    [
+        (
+            {"braking_impulse": 1.0},
+            "braking_impulse=1.0 is outside the allowed range (-inf, 0] N·s",
+        ),
+        ({"vehicle_speed": 0.0}, "vehicle_speed=0.0 is outside the allowed range (0, inf) m/s"),
+        ({"vehicle_mass": 0.0}, "vehicle_mass=0.0 is outside the allowed range (0, inf) kg"),
+        ({"contact_decel": 0.0}, "contact_decel=0.0 is outside the allowed range (0, inf) g"),
+        ({"gravity": 0.0}, "gravity=0.0 is outside the allowed range (0, inf) m/s²"),
+    ],
+)
+def test_a_bad_input_of_the_contact_distance_is_refused_with_its_range_and_unit(bad, message):
+    from pedthrow.model.throw import contact_distance_from_braking_impulse
+
+    kw = {
+        "braking_impulse": -100.0,
+        "vehicle_speed": 10.0,
+        "vehicle_mass": 1000.0,
+        "contact_decel": 0.7,
+        **bad,
+    }
+    with pytest.raises(ValueError) as info:
+        contact_distance_from_braking_impulse(**kw)
+    assert str(info.value) == message

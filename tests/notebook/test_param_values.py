@@ -383,3 +383,27 @@ def test_a_notebook_is_named_by_its_stem_its_path_or_a_py_file_in_the_working_fo
     assert params.defaults("01_single_suv_case") == params.defaults(
         params.NOTEBOOKS / "01_single_suv_case.py"
     )
+
+
+def test_an_unknown_preset_is_named_after_its_parameter():
+    known = "male50, male50-text, child6 (male95, female5: named in the paper, no values printed)"
+    with pytest.raises(ValueError) as one:
+        params.check("01_single_suv_case", {"pedestrian": "nobody"})
+    assert (
+        str(one.value) == f"pedestrian: unknown pedestrian 'nobody'; presets with values: {known}"
+    )
+    with pytest.raises(ValueError) as listed:
+        params.check("02_average_vehicle", {"pedestrians": ["male50", "nobody"]})
+    assert str(listed.value) == (
+        f"pedestrians: unknown pedestrian 'nobody'; presets with values: {known}"
+    )
+
+
+def test_a_list_of_mixed_ints_and_floats_takes_numbers_only(tmp_path):
+    src = tmp_path / "09_x.py"
+    src.write_text(
+        '# %% tags=["parameters"]\nspeeds_kmh: list = [20, 30.5]  # speeds\n', encoding="utf-8"
+    )
+    params.check(src, {"speeds_kmh": [25, 31.5]})
+    with pytest.raises(ValueError, match=r"^speeds_kmh=\['fast'\] has the wrong type: 09_x"):
+        params.check(src, {"speeds_kmh": ["fast"]})
