@@ -155,6 +155,18 @@ def test_check_outputs_skips_none_and_refuses_one_file_named_twice(tmp_path):
         files.check_outputs({"--out": a}, inputs=[None, a])
 
 
+def test_check_outputs_refuses_one_existing_file_under_two_names(tmp_path):
+    """Two existing files are two outputs; a hard link to the first is the same file."""
+    a, b, link = tmp_path / "a.csv", tmp_path / "b.csv", tmp_path / "link.csv"
+    a.write_text("a\n", encoding="utf-8")
+    b.write_text("b\n", encoding="utf-8")
+    assert files.check_outputs({"--grid": a, "--details": b}) == {"--grid": a, "--details": b}
+    os.link(a, link)
+    with pytest.raises(files.OutputError) as exc:
+        files.check_outputs({"--grid": a, "--details": link})
+    assert str(exc.value) == f"--details {link}: is also --grid; give two different files"
+
+
 def test_write_all_writes_text_bytes_and_writers_and_returns_the_paths(tmp_path, monkeypatch):
     monkeypatch.setenv("HOME", str(tmp_path))
     seen = []

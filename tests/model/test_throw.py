@@ -258,3 +258,17 @@ def test_a_bad_input_of_the_contact_distance_is_refused_with_its_range_and_unit(
     with pytest.raises(ValueError) as info:
         contact_distance_from_braking_impulse(**kw)
     assert str(info.value) == message
+
+
+def test_the_flight_of_the_trajectory_is_the_ballistic_arc_from_launch_height():
+    """Launched upwards (V_py > 0), the pedestrian rises above h, then lands at x_L + range."""
+    r = throw(**BASE)
+    tr = trajectory(r)
+    flight = tr["phase"] == "flight"
+    t = tr["t"][flight] - float(r.contact_time)
+    h, v_y0 = BASE["launch_height"], float(r.impact.pedestrian_vy)
+    assert v_y0 > 0.0
+    arc = np.maximum(h + v_y0 * t - 0.5 * 9.81 * t**2, 0.0)
+    arc[-1] = 0.0
+    assert tr["y"][flight] == pytest.approx(arc, rel=1e-12, abs=1e-12)
+    assert tr["y"][flight].max() > h

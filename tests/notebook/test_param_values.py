@@ -407,3 +407,26 @@ def test_a_list_of_mixed_ints_and_floats_takes_numbers_only(tmp_path):
     params.check(src, {"speeds_kmh": [25, 31.5]})
     with pytest.raises(ValueError, match=r"^speeds_kmh=\['fast'\] has the wrong type: 09_x"):
         params.check(src, {"speeds_kmh": ["fast"]})
+
+
+def test_a_preset_check_built_for_its_kind_refuses_in_one_sentence():
+    """The check of a preset parameter, built for its kind (what VALUE_CHECKS holds): an empty
+    list lists that kind's presets, an unknown name is named after the parameter, known
+    names in any spelling pass."""
+    vehicle, pedestrian = params._preset("vehicle"), params._preset("pedestrian")
+    vehicle("vehicle", ["suv", "OneBox"])
+    pedestrian("pedestrians", "Male50")
+    with pytest.raises(ValueError) as empty:
+        vehicle("vehicles", [])
+    assert str(empty.value) == (
+        "vehicles=[] is empty; give at least one of: "
+        "SUV, SUV-text, OneBox, average, compact, sedan, van, sports-car"
+    )
+    with pytest.raises(ValueError) as unknown:
+        vehicle("selfcheck_vehicle", "bus")
+    assert str(unknown.value) == (
+        "selfcheck_vehicle: unknown vehicle 'bus'; presets with values: SUV, SUV-text, OneBox, "
+        "average (compact, sedan, van, sports-car: named in the paper, no values printed)"
+    )
+    with pytest.raises(ValueError, match=r"^pedestrians: unknown pedestrian 'nobody'; "):
+        pedestrian("pedestrians", ["male50", "nobody"])
