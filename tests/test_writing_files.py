@@ -109,6 +109,12 @@ def test_an_output_that_is_an_input_is_refused_naming_the_input(tmp_path):
     )
 
 
+def test_an_input_that_cannot_be_examined_is_not_taken_for_the_output(tmp_path):
+    long_name = tmp_path / ("x" * 300)  # stat raises "File name too long"
+    out = tmp_path / "out.csv"
+    assert files.check_output(out, option="--out", inputs=[long_name]) == out
+
+
 def test_a_read_only_file_is_refused(tmp_path, monkeypatch):
     p = tmp_path / "out.csv"
     p.write_text("old\n", encoding="utf-8")

@@ -414,3 +414,21 @@ def test_a_nan_field_is_unknown_like_a_missing_one():
     acc = energy_account(partial, kw["vehicle_mass"], kw["pedestrian_mass"])
     assert acc.sinks["vehicle_braking"] is None
     assert not acc.complete and acc.residual is None
+
+
+def test_without_a_contact_the_reduced_ke_is_at_the_impact_speed():
+    """Appendix B has no contact phase (t_0 = x_L = 0): v_c is read from ½ m_c v_c²."""
+    kw = inputs_from_sheet(sheet("appendix_b"))
+    r = throw(**kw)
+    assert float(r.contact_time) == 0.0
+    m_c, m_p = kw["vehicle_mass"], kw["pedestrian_mass"]
+    acc = energy_account(r, m_c, m_p)
+    m_bar = m_c * m_p / (m_c + m_p)
+    assert acc.reduced_ke == pytest.approx(0.5 * m_bar * kw["vehicle_speed"] ** 2, rel=1e-12)
+
+
+def test_the_normal_energy_is_computed_in_double_precision_whatever_the_angle_s_type():
+    single = np.float32(0.3)
+    assert normal_energy(10.0, 1500.0, 70.0, single) == normal_energy(
+        10.0, 1500.0, 70.0, float(single)
+    )

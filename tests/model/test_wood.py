@@ -48,6 +48,10 @@ def test_wrap_mean_at_10_20_30_m_is_about_39_57_69_kmh():
     assert v == pytest.approx([39.15, 56.60, 69.41], abs=0.01)
 
 
+def test_the_default_curve_is_the_wrap_mean():
+    assert wood_speed(20.0) == wood_speed(20.0, "wrap") == wood_speed(20.0, "wrap", "mean")
+
+
 def test_forward_curves_are_a_sqrt_s_plus_b_in_m_per_s():
     assert float(wood_speed(16.0, "forward_projection", "mean")) == pytest.approx(3.7 * 4 - 1.5)
     assert float(wood_speed(16.0, "forward", "0.1")) == pytest.approx(2.5 * 4 - 1.2)
