@@ -148,7 +148,9 @@ def truncate_printed(value: float, decimals: int) -> str:
     ``0.1759`` → ``"0.175"`` at 3 decimals; negative zero prints as ``0.000``.
     """
     q = Decimal(1).scaleb(-decimals)
-    text = str(Decimal(repr(float(value))).quantize(q, rounding=ROUND_DOWN))
+    with localcontext() as ctx:  # enough digits for any finite float (up to 1.8e308)
+        ctx.prec = 330 + decimals
+        text = str(Decimal(repr(float(value))).quantize(q, rounding=ROUND_DOWN))
     if text.startswith("-") and Decimal(text) == 0:
         text = text[1:]
     return text

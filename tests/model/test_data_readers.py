@@ -110,6 +110,8 @@ def test_round_printed_rounds_half_away_from_zero(value, decimals, text):
         (-0.0004, 3, "0.000"),  # negative zero prints without its sign
         (-0.0, 2, "0.00"),
         (7.0, 2, "7.00"),
+        (1e30, 2, "1" + "0" * 30 + ".00"),  # past decimal's default 28 digits
+        (-1.7976931348623157e308, 3, "-17976931348623157" + "0" * 292 + ".000"),
     ],
 )
 def test_truncate_printed_cuts_toward_zero(value, decimals, text):
