@@ -129,21 +129,21 @@ def test_max_energy_impulse_ratio_is_where_eq5_vanishes():
     assert float(ke_loss(10.0, 1500.0, 70.0, g, e, mu)) == pytest.approx(0.0, abs=1e-9)
 
 
-BAD = [
-    ("vehicle_speed", 0.0, "(0, inf)"),
-    ("vehicle_speed", -1.0, "(0, inf)"),
-    ("vehicle_speed", np.nan, "finite"),
-    ("vehicle_speed", np.inf, "finite"),
-    ("vehicle_mass", 0.0, "(0, inf)"),
-    ("vehicle_mass", -5.0, "(0, inf)"),
-    ("pedestrian_mass", 0.0, "(0, inf)"),
-    ("pedestrian_mass", np.nan, "finite"),
-    ("impact_angle", -0.1, "[0, 1.5708)"),
-    ("impact_angle", np.pi / 2, "[0, 1.5708)"),
+BAD = [  # the range, its unit and, for NaN or inf, why
+    ("vehicle_speed", 0.0, "(0, inf) m/s"),
+    ("vehicle_speed", -1.0, "(0, inf) m/s"),
+    ("vehicle_speed", np.nan, "(0, inf) m/s (must be a finite number)"),
+    ("vehicle_speed", np.inf, "(0, inf) m/s (must be a finite number)"),
+    ("vehicle_mass", 0.0, "(0, inf) kg"),
+    ("vehicle_mass", -5.0, "(0, inf) kg"),
+    ("pedestrian_mass", 0.0, "(0, inf) kg"),
+    ("pedestrian_mass", np.nan, "(0, inf) kg (must be a finite number)"),
+    ("impact_angle", -0.1, "[0, 1.5708) rad"),
+    ("impact_angle", np.pi / 2, "[0, 1.5708) rad"),
     ("restitution", -0.01, "[0, 1]"),
     ("restitution", 1.01, "[0, 1]"),
     ("impulse_ratio", -0.1, "[0, inf)"),
-    ("braking_impulse", 10.0, "(-inf, 0]"),
+    ("braking_impulse", 10.0, "(-inf, 0] N·s"),
 ]
 
 
@@ -159,10 +159,9 @@ def test_bad_input_names_parameter_value_and_range(name, value, allowed):
         braking_impulse=0.0,
     )
     kw[name] = value
-    with pytest.raises(ValueError, match=name) as info:
+    with pytest.raises(ValueError) as info:
         impact(**kw)
-    assert allowed in str(info.value)
-    assert str(value) in str(info.value) or "nan" in str(info.value) or "inf" in str(info.value)
+    assert str(info.value) == f"{name}={value} is outside the allowed range {allowed}"
 
 
 def test_bad_value_inside_an_array_is_reported():

@@ -125,27 +125,32 @@ def test_trajectory_and_vehicle_path_end_at_rest_positions():
         trajectory(throw(**{**BASE, "vehicle_speed": np.array([10.0, 12.0])}))
 
 
-BAD = [
+BAD = [  # the range, its unit and, for NaN or inf, why
     ("ground_drag", 0.0, "(0, inf)"),
     ("ground_drag", -0.5, "(0, inf)"),
-    ("launch_height", -0.1, "[0, inf)"),
-    ("vehicle_decel", 0.0, "(0, inf)"),
-    ("contact_distance", -1.0, "[0, inf)"),
-    ("uniform_distance", -1.0, "[0, inf)"),
-    ("gravity", 0.0, "(0, inf)"),
-    ("launch_height", np.nan, "finite"),
-    ("ground_drag", np.inf, "finite"),
-    ("vehicle_speed", -3.0, "(0, inf)"),
+    ("launch_height", -0.1, "[0, inf) m"),
+    ("vehicle_decel", 0.0, "(0, inf) g"),
+    ("contact_distance", -1.0, "[0, inf) m"),
+    ("uniform_distance", -1.0, "[0, inf) m"),
+    ("gravity", 0.0, "(0, inf) m/s²"),
+    ("launch_height", np.nan, "[0, inf) m (must be a finite number)"),
+    ("ground_drag", np.inf, "(0, inf) (must be a finite number)"),
+    ("vehicle_speed", -3.0, "(0, inf) m/s"),
+    ("vehicle_mass", -1.0, "(0, inf) kg"),
+    ("pedestrian_mass", 0.0, "(0, inf) kg"),
     ("restitution", 2.0, "[0, 1]"),
-    ("impact_angle", 2.0, "[0, 1.5708)"),
+    ("impulse_ratio", -1.0, "[0, inf)"),
+    ("impact_angle", 2.0, "[0, 1.5708) rad"),
+    ("contact_decel", -0.1, "[0, inf) g"),
+    ("road_grade", 0.6, "[-0.523599, 0.523599] rad"),
 ]
 
 
 @pytest.mark.parametrize(("name", "value", "allowed"), BAD)
 def test_bad_input(name, value, allowed):
-    with pytest.raises(ValueError, match=name) as info:
+    with pytest.raises(ValueError) as info:
         throw(**{**BASE, name: value})
-    assert allowed in str(info.value)
+    assert str(info.value) == f"{name}={value} is outside the allowed range {allowed}"
 
 
 def test_vehicle_stopped_during_contact_raises():
