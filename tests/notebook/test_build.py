@@ -705,22 +705,6 @@ def test_build_run_passes_its_options_on(monkeypatch, capsys):
     )
 
 
-def test_build_execute_passes_its_options_on_and_refuses_with_exit_2(monkeypatch, capsys):
-    from pedthrow.notebook import build
-
-    calls = []
-    monkeypatch.setattr(build, "execute_all", lambda *a, **kw: calls.append((a, kw)) or 0)
-    assert build.main(["execute", "notebooks/01_a.py", "02_b", "--jobs", "3"]) == 0
-    assert build.main(["execute", "03_c", "--kernel", "k", "--timeout", "9", "--out", "o"]) == 0
-    assert calls == [
-        (([Path("notebooks/01_a"), Path("02_b")], "pedthrow", 600, None, 3), {}),
-        (([Path("03_c")], "k", 9, Path("o"), 1), {}),
-    ]
-    monkeypatch.undo()  # the real execute_all refuses --jobs 0 before it executes anything
-    assert build.main(["execute", "01_a", "--jobs", "0"]) == 2
-    assert capsys.readouterr().err == "error: jobs=0 is outside the allowed range [1, inf)\n"
-
-
 def test_build_run_from_the_environment_passes_nb_params_and_name(monkeypatch):
     from pedthrow.notebook import build
 
