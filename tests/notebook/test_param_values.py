@@ -385,17 +385,12 @@ def test_a_notebook_is_named_by_its_stem_its_path_or_a_py_file_in_the_working_fo
     )
 
 
-def test_an_unknown_preset_is_named_after_its_parameter():
-    known = "male50, male50-text, child6 (male95, female5: named in the paper, no values printed)"
-    with pytest.raises(ValueError) as one:
-        params.check("01_single_suv_case", {"pedestrian": "nobody"})
-    assert (
-        str(one.value) == f"pedestrian: unknown pedestrian 'nobody'; presets with values: {known}"
-    )
-    with pytest.raises(ValueError) as listed:
+def test_check_names_an_unknown_preset_after_its_parameter():
+    with pytest.raises(ValueError) as exc:
         params.check("02_average_vehicle", {"pedestrians": ["male50", "nobody"]})
-    assert str(listed.value) == (
-        f"pedestrians: unknown pedestrian 'nobody'; presets with values: {known}"
+    assert str(exc.value) == (
+        "pedestrians: unknown pedestrian 'nobody'; presets with values: male50, male50-text, "
+        "child6 (male95, female5: named in the paper, no values printed)"
     )
 
 
@@ -428,5 +423,5 @@ def test_a_preset_check_built_for_its_kind_refuses_in_one_sentence():
         "selfcheck_vehicle: unknown vehicle 'bus'; presets with values: SUV, SUV-text, OneBox, "
         "average (compact, sedan, van, sports-car: named in the paper, no values printed)"
     )
-    with pytest.raises(ValueError, match=r"^pedestrians: unknown pedestrian 'nobody'; "):
-        pedestrian("pedestrians", ["male50", "nobody"])
+    with pytest.raises(ValueError, match=r"^pedestrian: unknown pedestrian 'nobody'; "):
+        pedestrian("pedestrian", "nobody")
