@@ -40,6 +40,23 @@ def test_a_path_under_a_file_is_refused_naming_the_path(tmp_path):
     )
 
 
+def test_a_folder_replaced_by_a_file_after_the_path_was_examined_is_named(tmp_path, monkeypatch):
+    """The path is examined (nothing there), then its folder is found to be a file: the
+    message names that file (a folder swapped for a file between the two looks)."""
+    a_file = tmp_path / "afile"
+    a_file.write_text("x", encoding="utf-8")
+    p = a_file / "out.csv"
+    real = os.lstat
+
+    def lstat(path, *args, **kw):
+        if Path(path) == p:
+            raise FileNotFoundError(errno.ENOENT, "No such file or directory")
+        return real(path, *args, **kw)
+
+    monkeypatch.setattr(files.os, "lstat", lstat)
+    assert refusal(p, option="--out") == f"--out {p}: {a_file} is a file, not a folder"
+
+
 def test_a_path_that_cannot_be_examined_says_why(tmp_path):
     p = tmp_path / ("x" * 300)
     assert refusal(p, option="--out") == f"--out {p}: cannot be examined (File name too long)"
@@ -92,6 +109,12 @@ def test_an_output_that_is_an_input_is_refused_naming_the_input(tmp_path):
     )
 
 
+def test_an_input_that_cannot_be_examined_is_not_taken_for_the_output(tmp_path):
+    long_name = tmp_path / ("x" * 300)  # stat raises "File name too long"
+    out = tmp_path / "out.csv"
+    assert files.check_output(out, option="--out", inputs=[long_name]) == out
+
+
 def test_a_read_only_file_is_refused(tmp_path, monkeypatch):
     p = tmp_path / "out.csv"
     p.write_text("old\n", encoding="utf-8")
@@ -136,6 +159,18 @@ def test_check_outputs_skips_none_and_refuses_one_file_named_twice(tmp_path):
     )
     with pytest.raises(files.OutputError, match=r"^--out .*: is an input of this command"):
         files.check_outputs({"--out": a}, inputs=[None, a])
+
+
+def test_check_outputs_refuses_one_existing_file_under_two_names(tmp_path):
+    """Two existing files are two outputs; a hard link to the first is the same file."""
+    a, b, link = tmp_path / "a.csv", tmp_path / "b.csv", tmp_path / "link.csv"
+    a.write_text("a\n", encoding="utf-8")
+    b.write_text("b\n", encoding="utf-8")
+    assert files.check_outputs({"--grid": a, "--details": b}) == {"--grid": a, "--details": b}
+    os.link(a, link)
+    with pytest.raises(files.OutputError) as exc:
+        files.check_outputs({"--grid": a, "--details": link})
+    assert str(exc.value) == f"--details {link}: is also --grid; give two different files"
 
 
 def test_write_all_writes_text_bytes_and_writers_and_returns_the_paths(tmp_path, monkeypatch):
