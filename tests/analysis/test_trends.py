@@ -137,3 +137,12 @@ def test_exponent_refusals_name_the_argument_its_value_and_range_with_unit():
     with pytest.raises(ValueError) as step:
         local_speed_exponent(np.array([10.0]), step=0.0, **kw)
     assert str(step.value) == "step=0.0 is outside the allowed range (0, 0.1]"
+
+
+def test_a_bracket_end_that_gives_the_restitution_exactly_is_the_answer():
+    """A difference of zero at an end of the bracket is a match there, not "no match"."""
+    v = 30 / 3.6
+    s, kw = _onebox_at(v)
+    e_at_low = restitution_for(s, v, "ground_drag", 0.6, **kw)
+    got = parameter_for_restitution("ground_drag", e_at_low, s, v, (0.6, 2.0), **kw)
+    assert got == 0.6
