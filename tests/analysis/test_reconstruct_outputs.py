@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import pedthrow.analysis.reconstruct as rec
-from pedthrow.analysis.reconstruct import percentile_standard_error, reconstruct
+from pedthrow.analysis.reconstruct import percentile_standard_error, reconstruct, uniform
 from tests.cases import APPENDIX_B_RANGES
 
 FIXED = dict(
@@ -175,3 +175,51 @@ def test_a_distribution_that_cannot_be_is_refused_in_one_line(kind, params, mess
     with pytest.raises(ValueError) as err:
         Distribution(kind, params)
     assert str(err.value) == message
+
+
+@pytest.mark.parametrize(
+    ("name", "message"),
+    [
+        (
+            "impact_angle",
+            "impact_angle=1.5707963267948966 is outside the allowed range [0, 1.5708) rad",
+        ),
+        (
+            "launch_angle",
+            "launch_angle=1.5707963267948966 is outside the allowed range (-1.5708, 1.5708) rad",
+        ),
+    ],
+)
+def test_an_angle_of_90_degrees_given_as_a_number_is_refused_with_its_open_end(name, message):
+    with pytest.raises(ValueError) as exc:
+        reconstruct(20.0, **{**FIXED, "impact_angle": 0.3, name: np.pi / 2}, samples=3)
+    assert str(exc.value) == message
+
+
+def test_a_launch_angle_equal_to_the_surface_angle_is_mu_zero_not_steep():
+    r = reconstruct(20.0, **{**FIXED, "impact_angle": 0.3}, launch_angle=0.3, samples=4)
+    assert (r.accepted, r.reasons) == (4, {})
+    assert r.fixed_inputs["impulse_ratio"] == 0.0
+
+
+def test_a_launch_angle_above_the_surface_angle_keeps_mu_zero_in_the_draws():
+    """μ = tan(γ - θ) of each sample, 0 (not negative) for the rejected θ > γ."""
+    r = reconstruct(
+        20.0, **{**FIXED, "impact_angle": 0.3}, launch_angle=uniform(0.2, 0.4), samples=6, seed=1
+    )
+    steep = r.draws["launch_angle"] > 0.3
+    assert r.reasons == {"the launch angle is above the surface angle (μ would be < 0)": 3}
+    assert steep.sum() == 3 and (r.draws["impulse_ratio"][steep] == 0.0).all()
+    assert r.draws["impulse_ratio"][~steep] == pytest.approx(
+        np.tan(0.3 - r.draws["launch_angle"][~steep]), rel=1e-12
+    )
+
+
+def test_the_rank_correlation_of_a_constant_input_is_nan_without_a_warning():
+    import warnings
+
+    from pedthrow.analysis.reconstruct import _spearman
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert np.isnan(_spearman(np.ones(4), np.arange(4.0)))
