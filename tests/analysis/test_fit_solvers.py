@@ -423,3 +423,17 @@ def test_fit_throw_multi_start_reaches_the_better_optimum():
     assert fit.active_bounds == ("restitution=1 (upper)",)
     # the local minimum the single start ends in is worse: the grid confirms it is not the best
     assert float(_grid_cost(0.596, 0.2037)) > cost[i, j] + 10.0
+
+
+def test_an_unbounded_start_is_clipped_to_a_finite_point_and_tried_with_the_others():
+    """A start of (e, μ, f_p) = (0.5, inf, inf) is clipped (μ, f_p to 1e6): one more start,
+    the same fit as without it."""
+    from tests.cases import SUV, forward, targets
+
+    goal = targets(forward(0.3, 0.5, 0.6))
+    alone = fit_throw(*goal, **SUV)
+    more = fit_throw(*goal, **SUV, start=(0.5, np.inf, np.inf))
+    assert more.starts == alone.starts + 1
+    assert (more.restitution, more.impulse_ratio, more.ground_drag) == pytest.approx(
+        (alone.restitution, alone.impulse_ratio, alone.ground_drag), abs=1e-9
+    )
