@@ -28,6 +28,13 @@ def test_the_standard_error_of_a_percentile_needs_two_finite_samples():
     assert np.isnan(percentile_standard_error(np.array([1.0, np.inf]), 50))
 
 
+def test_the_standard_error_near_an_end_stops_at_the_first_or_last_sample():
+    """The order statistics one sd either side are clipped to the samples: at the 95th of 5
+    both are the largest (0); at the 5th the first and second (half their gap)."""
+    x = np.array([1.0, 2.0, 4.0, 8.0, 16.0])
+    assert [percentile_standard_error(x, q) for q in (5, 50, 95)] == [0.5, 7.0, 0.0]
+
+
 @pytest.mark.parametrize("retain", [1_000_000, 0])
 def test_one_sample_has_percentiles_but_no_standard_error(monkeypatch, retain):
     """The same in memory and, above RETAIN samples, from the float32 store."""
