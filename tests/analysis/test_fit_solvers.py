@@ -437,3 +437,31 @@ def test_an_unbounded_start_is_clipped_to_a_finite_point_and_tried_with_the_othe
     assert (more.restitution, more.impulse_ratio, more.ground_drag) == pytest.approx(
         (alone.restitution, alone.impulse_ratio, alone.ground_drag), abs=1e-9
     )
+
+
+def test_a_closed_form_within_a_quarter_of_the_exact_residual_is_the_fit(monkeypatch):
+    """fit_throw returns the closed form itself (one start) when its residual sum of squares
+    is below EXACT_SSQ / 4; just above that it searches from every start. The closed form is
+    moved off the exact answer by a small δ in e to put its residual on either side."""
+    import dataclasses
+
+    from pedthrow.analysis import fit
+    from tests.cases import SUV, forward, targets
+
+    goal = targets(forward(0.3, 0.5, 0.3))
+    exact = fit._closed_form
+
+    def moved(d):
+        return lambda t, fx: dataclasses.replace(
+            exact(t, fx), restitution=exact(t, fx).restitution + d
+        )
+
+    monkeypatch.setattr(fit, "_closed_form", moved(1e-6))
+    probe = fit_throw(*goal, **SUV)
+    per_d2 = float(np.sum(np.square(probe.residuals))) / 1e-12  # ssq = k δ² near the answer
+    for share, starts in ((0.9, 1), (1.1, 9)):
+        d = np.sqrt(share * fit.EXACT_SSQ / 4 / per_d2)
+        monkeypatch.setattr(fit, "_closed_form", moved(d))
+        got = fit_throw(*goal, **SUV)
+        assert got.starts == starts
+        assert got.restitution == pytest.approx(0.3 + d if starts == 1 else 0.3, abs=1e-12)
