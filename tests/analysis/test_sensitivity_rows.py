@@ -81,3 +81,13 @@ def test_launch_angle_percentiles_in_one_call_are_the_separate_ones(onebox):
     assert onebox.launch_angle_percentiles_deg((25, 75)) == {
         q: float(np.percentile(a, q)) for q in (25, 75)
     }
+
+
+def test_rows_by_default_carry_the_tables_rank_correlations():
+    small = reconstruct(18.76, **CASE, samples=400, seed=0)
+    rows = sensitivity_rows(small)
+    table = sensitivity(small)
+    assert [r["input"] for r in rows] == list(table["input"])
+    got = np.array([r["spearman"] for r in rows], dtype=float)
+    assert np.isfinite(got).any()
+    assert np.array_equal(got, table["spearman"].to_numpy(dtype=float), equal_nan=True)
