@@ -136,6 +136,21 @@ def test_rejected_samples_are_counted_by_reason_and_the_conditioning_said():
         "μ above the critical impulse ratio μ_c (tangential sliding reverses; "
         "--allow-sliding-reversal keeps these)": 60
     }
+    unknown = "projection unknown: no bonnet leading-edge height b; give --bonnet-edge-height"
+    plastic = "e range reaches a bound: 0 (perfectly plastic)"
+    assert r.warnings == [
+        unknown,
+        plastic,
+        "60 of 200 samples (30.0 %) rejected: μ above the critical impulse ratio μ_c (the "
+        "paper's regime is μ <= μ_c; --allow-sliding-reversal keeps them)",
+        r.acceptance(),
+    ]
+    kept = reconstruct(18.76, **APPENDIX_B_RANGES, allow_sliding_reversal=True, samples=200, seed=1)
+    assert kept.warnings == [
+        unknown,
+        plastic,
+        "sliding reversal allowed: samples with μ > μ_c are kept",
+    ]
 
 
 @pytest.mark.parametrize(
