@@ -219,3 +219,79 @@ def test_a_run_table_s_header_and_short_rows_are_refused_in_full(tmp_path, text,
     with pytest.raises(RunTableError) as exc:
         read_runs(path)
     assert str(exc.value) == f"{path.name}: {message}"
+
+
+GOOD = "r1,MADYMO,SUV,male50,40,9.4,17.5,12.4"
+ANGLE_HEADER = HEADER.replace("speed_kmh,", "speed_kmh,bonnet_angle_deg,bonnet_angle_from,")
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        (HEADER + "\n", "no data rows"),
+        (
+            f"{HEADER}\n{GOOD}\nr2,MADYMO,SUV,male50,40,9.4,17.5,1240\n",
+            "row 2 (run_id 'r2'), column throw_distance_m: 1240 is outside the allowed range "
+            "(0, 300] m (check the unit)",
+        ),
+        (
+            f"{HEADER}\nr1,MADYMO,SUV,male50,nan,9.4,17.5,12.4\n",
+            "row 1 (run_id 'r1'), column speed_kmh: nan is outside the allowed range (0, 200] "
+            "km/h (check the unit)",
+        ),
+        (
+            f"{HEADER}\nr1,,SUV,male50,40,9.4,17.5,12.4\n",
+            "row 1 (run_id 'r1'), column source_tool: a value is required",
+        ),
+        (
+            f"{HEADER}\n{GOOD}\nr3,MADYMO,SUV,male50,30,9,17,12\nr1,MADYMO,SUV,male50,30,9,17,12\n",
+            "row 3 (run_id 'r1'), column run_id: repeats row 1",
+        ),
+        (
+            f"{ANGLE_HEADER}\nr1,MADYMO,SUV,male50,40,70,,9.4,17.5,12.4\n",
+            "row 1 (run_id 'r1'), column bonnet_angle_from: required with bonnet_angle_deg "
+            '("vertical" or "horizontal")',
+        ),
+        (
+            f"{ANGLE_HEADER}\nr1,MADYMO,SUV,male50,40,70,up,9.4,17.5,12.4\n",
+            "row 1 (run_id 'r1'), column bonnet_angle_from: 'up' is not \"vertical\" or "
+            '"horizontal"',
+        ),
+        (
+            "run_id,source_tool,speed_mph,colour,launch_speed_m_per_s,launch_angle_deg,"
+            "throw_distance_m\n",
+            "header: unknown columns 'speed_mph' (did you mean 'speed_kmh' (km/h)?), 'colour'; "
+            "the columns and their units are listed in data/README.md",
+        ),
+    ],
+    ids=[
+        "no rows",
+        "out of range",
+        "nan",
+        "empty required",
+        "repeated run_id",
+        "angle without side",
+        "unknown side",
+        "two unknown columns",
+    ],
+)
+def test_each_column_check_refuses_in_full(tmp_path, text, message):
+    assert _refusal(lambda: _read(tmp_path, text)) == f"runs.csv: {message}"
+
+
+def test_a_run_table_that_cannot_be_read_is_named_with_the_reason(tmp_path):
+    missing = tmp_path / "none.csv"
+    assert _refusal(lambda: runs.read_runs(missing)) == (
+        f"{missing}: cannot read the run table (No such file or directory)"
+    )
+
+
+def test_update_readme_by_default_rewrites_the_data_folders_readme(tmp_path, monkeypatch):
+    monkeypatch.setattr("pedthrow.paths.DATA", tmp_path)
+    readme = tmp_path / "README.md"
+    readme.write_text(f"# Data\n{runs.SCHEMA_BEGIN}\nold\n{runs.SCHEMA_END}\n", "utf-8")
+    assert runs.update_readme() is True
+    assert readme.read_text(encoding="utf-8") == (
+        f"# Data\n{runs.SCHEMA_BEGIN}\n{runs.schema_markdown()}{runs.SCHEMA_END}\n"
+    )
+    assert runs.update_readme() is False
