@@ -245,3 +245,12 @@ def test_the_rank_correlation_of_a_constant_input_is_nan_without_a_warning():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         assert np.isnan(_spearman(np.ones(4), np.arange(4.0)))
+
+
+def test_a_launch_angle_replaces_the_impulse_ratio_which_may_be_left_none():
+    kw = dict(FIXED, impact_angle=0.3, launch_angle=uniform(0.2, 0.4), samples=6, seed=1)
+    given = reconstruct(20.0, **kw)
+    kw["impulse_ratio"] = None
+    left_out = reconstruct(20.0, **kw)
+    assert np.array_equal(left_out.speed_kmh, given.speed_kmh, equal_nan=True)
+    assert left_out.reasons == given.reasons

@@ -974,7 +974,7 @@ def _given_inputs(given: dict) -> dict:
         raise ValueError("give launch_angle or impulse_ratio_fraction, not both")
     out = {k: v for k, v in given.items() if v is not None}
     if given["launch_angle"] is not None or given["impulse_ratio_fraction"] is not None:
-        out.pop("impulse_ratio")  # set per sample by the launch angle or the fraction of μ_c
+        out.pop("impulse_ratio", None)  # set per sample by the launch angle or the fraction of μ_c
     return out
 
 
