@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import pedthrow.analysis.reconstruct as rec
-from pedthrow.analysis.reconstruct import percentile_standard_error, reconstruct
+from pedthrow.analysis.reconstruct import percentile_standard_error, reconstruct, uniform
 from tests.cases import APPENDIX_B_RANGES
 
 FIXED = dict(
@@ -26,6 +26,13 @@ def test_the_standard_error_of_a_percentile_needs_two_finite_samples():
     assert percentile_standard_error(np.array([1.0, 2.0, 4.0, 8.0]), 50) == 3.0
     assert np.isnan(percentile_standard_error(np.array([1.0]), 50))
     assert np.isnan(percentile_standard_error(np.array([1.0, np.inf]), 50))
+
+
+def test_the_standard_error_near_an_end_stops_at_the_first_or_last_sample():
+    """The order statistics one sd either side are clipped to the samples: at the 95th of 5
+    both are the largest (0); at the 5th the first and second (half their gap)."""
+    x = np.array([1.0, 2.0, 4.0, 8.0, 16.0])
+    assert [percentile_standard_error(x, q) for q in (5, 50, 95)] == [0.5, 7.0, 0.0]
 
 
 @pytest.mark.parametrize("retain", [1_000_000, 0])
@@ -129,6 +136,21 @@ def test_rejected_samples_are_counted_by_reason_and_the_conditioning_said():
         "μ above the critical impulse ratio μ_c (tangential sliding reverses; "
         "--allow-sliding-reversal keeps these)": 60
     }
+    unknown = "projection unknown: no bonnet leading-edge height b; give --bonnet-edge-height"
+    plastic = "e range reaches a bound: 0 (perfectly plastic)"
+    assert r.warnings == [
+        unknown,
+        plastic,
+        "60 of 200 samples (30.0 %) rejected: μ above the critical impulse ratio μ_c (the "
+        "paper's regime is μ <= μ_c; --allow-sliding-reversal keeps them)",
+        r.acceptance(),
+    ]
+    kept = reconstruct(18.76, **APPENDIX_B_RANGES, allow_sliding_reversal=True, samples=200, seed=1)
+    assert kept.warnings == [
+        unknown,
+        plastic,
+        "sliding reversal allowed: samples with μ > μ_c are kept",
+    ]
 
 
 @pytest.mark.parametrize(
@@ -175,3 +197,60 @@ def test_a_distribution_that_cannot_be_is_refused_in_one_line(kind, params, mess
     with pytest.raises(ValueError) as err:
         Distribution(kind, params)
     assert str(err.value) == message
+
+
+@pytest.mark.parametrize(
+    ("name", "message"),
+    [
+        (
+            "impact_angle",
+            "impact_angle=1.5707963267948966 is outside the allowed range [0, 1.5708) rad",
+        ),
+        (
+            "launch_angle",
+            "launch_angle=1.5707963267948966 is outside the allowed range (-1.5708, 1.5708) rad",
+        ),
+    ],
+)
+def test_an_angle_of_90_degrees_given_as_a_number_is_refused_with_its_open_end(name, message):
+    with pytest.raises(ValueError) as exc:
+        reconstruct(20.0, **{**FIXED, "impact_angle": 0.3, name: np.pi / 2}, samples=3)
+    assert str(exc.value) == message
+
+
+def test_a_launch_angle_equal_to_the_surface_angle_is_mu_zero_not_steep():
+    r = reconstruct(20.0, **{**FIXED, "impact_angle": 0.3}, launch_angle=0.3, samples=4)
+    assert (r.accepted, r.reasons) == (4, {})
+    assert r.fixed_inputs["impulse_ratio"] == 0.0
+
+
+def test_a_launch_angle_above_the_surface_angle_keeps_mu_zero_in_the_draws():
+    """μ = tan(γ - θ) of each sample, 0 (not negative) for the rejected θ > γ."""
+    r = reconstruct(
+        20.0, **{**FIXED, "impact_angle": 0.3}, launch_angle=uniform(0.2, 0.4), samples=6, seed=1
+    )
+    steep = r.draws["launch_angle"] > 0.3
+    assert r.reasons == {"the launch angle is above the surface angle (μ would be < 0)": 3}
+    assert steep.sum() == 3 and (r.draws["impulse_ratio"][steep] == 0.0).all()
+    assert r.draws["impulse_ratio"][~steep] == pytest.approx(
+        np.tan(0.3 - r.draws["launch_angle"][~steep]), rel=1e-12
+    )
+
+
+def test_the_rank_correlation_of_a_constant_input_is_nan_without_a_warning():
+    import warnings
+
+    from pedthrow.analysis.reconstruct import _spearman
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert np.isnan(_spearman(np.ones(4), np.arange(4.0)))
+
+
+def test_a_launch_angle_replaces_the_impulse_ratio_which_may_be_left_none():
+    kw = dict(FIXED, impact_angle=0.3, launch_angle=uniform(0.2, 0.4), samples=6, seed=1)
+    given = reconstruct(20.0, **kw)
+    kw["impulse_ratio"] = None
+    left_out = reconstruct(20.0, **kw)
+    assert np.array_equal(left_out.speed_kmh, given.speed_kmh, equal_nan=True)
+    assert left_out.reasons == given.reasons
