@@ -420,3 +420,43 @@ def test_bounds_that_fix_every_input_have_no_ridge_note(forward):
     ctx = _context(forward, bounds=_bounds(not_unique=[(), ()]))["bounds"]
     assert ctx["ridge_note"] == ""
     assert ctx["table"]["rows"][2][2] == "5.00"
+
+
+def test_the_rendered_page_carries_every_table_and_sentence_of_the_context(forward, sens):
+    import lxml.html
+
+    ctx = _context(forward, sens=sens, bounds=_bounds())
+    page = casereport.render_html(ctx, [], medium="html")
+    tree = lxml.html.fromstring(page)
+    text = " ".join(tree.text_content().split())
+    assert tree.findtext(".//title") == "test case" and tree.findtext(".//h1") == "test case"
+    css = (casereport.TEMPLATES / "case_report.css").read_text(encoding="utf-8")
+    assert css.strip() and css in page  # embedded: no external style sheet
+    tables = [
+        ctx["inputs"],
+        ctx["projection"]["table"],
+        ctx["mc"]["table"],
+        ctx["mc"]["rejected"],
+        ctx["mc"]["accepted_inputs"],
+        ctx["bounds"]["table"],
+        ctx["bounds"]["status"],
+        ctx["type1"],
+        ctx["sensitivity"],
+        ctx["median_sample"]["table"],
+    ]
+    for t in tables:
+        (shown,) = tree.xpath(f"//table[@id='{t['id']}']")
+        cells = [[" ".join(c.text_content().split()) for c in tr] for tr in shown.iter("tr")]
+        assert cells == [t["columns"], *t["rows"]], t["id"]
+    for sentence in [
+        *ctx["mc"]["meaning"],
+        ctx["mc"]["launch_angle"],
+        ctx["wrap_searle"],
+        ctx["bounds"]["ridge_note"],
+        *ctx["type1"]["notes"],
+        f"Accepted samples: 140 of 200 ({ctx['mc']['accepted_share']} %).",
+        f"Sample {ctx['median_sample']['index']}, the accepted sample nearest the median: "
+        f"{ctx['median_sample']['speed']} km/h.",
+    ]:
+        assert " ".join(sentence.split()) in text
+    assert "@font-face" not in page  # the fonts are the PDF's only
