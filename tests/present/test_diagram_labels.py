@@ -102,3 +102,21 @@ def test_the_pedestrian_s_velocity_arrow_starts_at_the_origin_labelled_above_its
     assert tuple(arrow.xy) == pytest.approx((vpx, vpy))
     (label,) = [t for t in _plain(ax) if t.get_text().startswith("pedestrian after")]
     assert label.get_position() == pytest.approx((vpx, vpy + 0.02 * v))
+
+
+def test_each_energy_curve_s_peak_and_zero_are_marked_on_the_curve():
+    from pedthrow.model.impact import ke_loss
+
+    ax = _ax()
+    gamma, args = np.radians(70.0), (12.0, 1500.0, 70.0)
+    frame = diagrams.plot_ke_loss_vs_mu(ax, *args, gamma, [0.2, 0.8], n=11)
+    relative_ke = 0.5 * (1500.0 * 70.0 / 1570.0) * 12.0**2
+    for i, e in enumerate((0.2, 0.8)):
+        curve, peak, zero = ax.lines[3 * i : 3 * i + 3]
+        mu_c = np.tan(gamma) / (1 + e)
+        assert peak.get_xdata()[0] == pytest.approx(mu_c)
+        expected = 100.0 * ke_loss(*args, gamma, e, mu_c) / relative_ke
+        assert peak.get_ydata()[0] == pytest.approx(expected, rel=1e-12)
+        assert peak.get_ydata()[0] >= frame[frame.restitution == e].percent_of_relative_ke.max()
+        assert zero.get_xdata()[0] == curve.get_xdata()[-1] and zero.get_ydata()[0] == 0.0
+        assert peak.get_color() == zero.get_color() == curve.get_color() == f"C{i}"
