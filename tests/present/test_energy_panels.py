@@ -139,3 +139,18 @@ def test_sources_come_first_and_every_term_of_a_complete_case_is_known():
     rows = plotting.energy_rows(account)
     assert rows.energy_J.notna().all()  # a complete case: nothing is "not known"
     assert list(rows.side).index("sink") == (rows.side == "source").sum()  # sources first
+
+
+@pytest.mark.parametrize(("grade", "right"), [(0.0, 1200.0), (-10.0, 12000.0)])
+def test_the_log_axis_ends_twelve_times_the_decade_above_the_largest_term(grade, right):
+    """On the level the largest term is the vehicle's 100 %; 10° downhill the braking work
+    exceeds it (the descent adds energy), so the axis runs a decade further."""
+    run = throw(**{**SHEET_A, "road_grade": np.radians(grade)})
+    from matplotlib.figure import Figure
+
+    ax = Figure().add_subplot()
+    table = plotting.plot_energy_split(ax, run, SHEET_A["vehicle_mass"], SHEET_A["pedestrian_mass"])
+    largest = table.percent_of_vehicle_ke.abs().max()
+    assert 10.0 ** np.ceil(np.log10(largest)) * 12.0 == right
+    assert ax.get_xlim()[1] == right
+    assert ax.xaxis.get_major_locator().tick_values(0, 1)[-1] == right / 12.0
