@@ -318,24 +318,88 @@ def test_the_trajectory_is_the_model_run_at_the_median_sample(forward):
     assert float(res.launch_speed) == pytest.approx(float(ref.launch_speed), rel=1e-12)
 
 
-def test_figures_labels_band_colours_and_two_trajectory_panels(forward, sens, monkeypatch):
+def test_figures_labels_band_colours_captions_and_two_trajectory_panels(forward, sens, monkeypatch):
+    from matplotlib.colors import to_rgb
+
     drawn = []
-    monkeypatch.setattr(casereport, "_png", lambda fig: drawn.append(fig) or "")
-    casereport.figures({"result": forward, "bounds": None, "omit": (), "sensitivity": sens})
+    monkeypatch.setattr(casereport, "_png", lambda fig: drawn.append(fig) or "png")
+    analysis = {
+        "result": forward,
+        "bounds": _bounds(speed_kmh_max=58.96),
+        "omit": ("vehicle_decel",),
+        "sensitivity": sens,
+    }
+    figs = casereport.figures(analysis)
     speed, tornado, trajectory = drawn
     (ax,) = speed.axes
     assert (ax.get_xlabel(), ax.get_ylabel()) == ("impact speed, km/h", "samples")
     handles, texts = ax.get_legend_handles_labels()
-    assert texts[:2] == ["accepted samples", "5th–95th percentile"]
-    band = handles[1]
     p = forward.percentiles
+    assert texts == [
+        "accepted samples",
+        "5th–95th percentile",
+        f"median {casereport.num(p[50])} km/h",
+        "bounds 40.0–59.0 km/h",
+        "Toor–Araszewski",
+        "Searle as impact speed",
+    ]
+    band = handles[1]
     assert (band.get_x(), band.get_x() + band.get_width()) == pytest.approx((p[5], p[95]))
     (ax,) = tornado.axes
     colours = {tuple(b.get_facecolor()[:3]) for b in ax.patches}
-    from matplotlib.colors import to_rgb
-
     assert colours == {to_rgb("C0"), to_rgb("C1")}
+    assert [t.get_text() for t in ax.get_yticklabels()] == [
+        casereport._LABEL[k][1] for k in sens.input
+    ]
     assert len(trajectory.axes) == 2
+    i = casereport.median_sample(forward)
+    assert [(f["id"], f["sample"], f["png"]) for f in figs] == [
+        ("fig-speed", "accepted", "png"),
+        ("fig-sensitivity", "sensitivity", "png"),
+        ("fig-trajectory", str(i), "png"),
+    ]
+    assert figs[0]["drawn_from"] == "all 140 accepted samples"
+    assert figs[2]["drawn_from"] == f"sample {i}, the accepted sample nearest the median"
+    assert figs[2]["caption"].endswith(
+        "and both against time. The vehicle's rest position uses a stand-in a_2 (not given)."
+    )
+
+
+def test_the_inputs_table_lists_derived_mu_the_bonnet_edge_and_the_scene_measurements(forward):
+    inputs = {k: v for k, v in forward.inputs.items() if k != "impulse_ratio"}
+    options = {
+        **forward.options,
+        "vehicle_travel": 21.5,
+        "vehicle_travel_tolerance": 0.5,
+        "rest_gap": 3.25,
+        "rest_gap_tolerance": 0.25,
+    }
+    r = dataclasses.replace(forward, inputs=inputs, options=options)
+    sources = {"impulse_ratio": "from θ", "bonnet_edge_height": "measured"}
+    t = _context(r, sources=sources)["inputs"]
+    assert t["rows"][-5:] == [
+        ["impulse ratio", "μ", "per sample", "", "from θ"],
+        ["bonnet leading-edge height", "b", "0.8", "m", "measured"],
+        ["gravity", "g", "9.81", "m/s²", ""],
+        [
+            "measured vehicle travel to rest",
+            "",
+            "21.5",
+            "m",
+            "user; samples kept within ± 0.5 m",
+        ],
+        [
+            "measured rest gap (vehicle minus pedestrian rest)",
+            "d",
+            "3.25",
+            "m",
+            "user; samples kept within ± 0.25 m",
+        ],
+    ]
+    assert t["notes"][1] == "The scene measurements below the inputs filter the samples."
+    no_b = dataclasses.replace(forward, options={**forward.options, "bonnet_edge_height": None})
+    rows = _context(no_b, sources={"bonnet_edge_height": "not measured"})["inputs"]["rows"]
+    assert ["bonnet leading-edge height", "b", "not given", "m", "not measured"] in rows
 
 
 @pytest.mark.parametrize(
