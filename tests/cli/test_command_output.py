@@ -284,3 +284,32 @@ def test_fit_text_says_when_the_sensitivity_is_not_defined_and_still_succeeds(ca
         "every parameter at this fit, e.g. no slide leaves f_p free)"
     )
     assert len(lines) == 11
+
+
+def test_fit_csv_passes_the_assumed_decel_and_contact_distance_on_as_row_defaults(
+    capsys, monkeypatch
+):
+    """--assume-vehicle-decel (default 0.8 g) and --assume-contact-distance (default 0 m) are
+    the defaults of the rows that state neither."""
+    import pandas as pd
+
+    import pedthrow.analysis.fit as analysis_fit
+
+    asked = []
+
+    def fit_table(runs, *, defaults):
+        asked.append(defaults)
+        return pd.DataFrame({"run_id": ["a", "b"], "status": ["fitted", "failed"]})
+
+    monkeypatch.setattr(analysis_fit, "fit_table", fit_table)
+    out = json.loads(answer(capsys, "fit", "--csv", str(TABLE), "--json"))
+    assert out["runs"] == [
+        {"run_id": "a", "status": "fitted"},
+        {"run_id": "b", "status": "failed"},
+    ]
+    argv = ["--assume-vehicle-decel", "0.3", "--assume-contact-distance", "0.25"]
+    answer(capsys, "fit", "--csv", str(TABLE), "--json", *argv)
+    assert asked == [
+        {"vehicle_decel_g": 0.8, "contact_distance_m": 0.0},
+        {"vehicle_decel_g": 0.3, "contact_distance_m": 0.25},
+    ]

@@ -310,6 +310,27 @@ def test_apply_scene_adds_the_grade_in_radians_and_the_contact_deceleration_in_g
     )
 
 
+def test_a_normal_road_grade_or_contact_decel_is_checked_at_its_mean_not_its_sd():
+    """normal:MEAN:SD: the mean must lie in the range; the sd (here 40 deg, 2 g) is not a
+    grade or a deceleration and is passed on as it is."""
+    import argparse
+    import math
+
+    from pedthrow.analysis.reconstruct import Distribution
+    from pedthrow.cli.scene import apply_scene
+
+    args = argparse.Namespace(
+        road_grade=Distribution("normal", (2.0, 40.0)),
+        contact_decel=Distribution("normal", (0.5, 2.0)),
+    )
+    kw = apply_scene(args, {})
+    assert (kw["road_grade"].kind, kw["road_grade"].params) == (
+        "normal",
+        pytest.approx((math.radians(2.0), math.radians(40.0))),
+    )
+    assert kw["contact_decel"] is args.contact_decel
+
+
 def test_the_projection_of_a_normal_input_is_that_of_its_mean():
     """h at its mean against b; γ at its mean for the surface rule (a bonnet at 70°, a front
     at 20°)."""
