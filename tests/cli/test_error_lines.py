@@ -367,3 +367,27 @@ def test_fit_whose_best_fit_creates_energy_is_refused_naming_the_parameter_and_i
         "= 0.8559, outside [0, 0.5774] (the best fit needs a contact that creates energy: these "
         "targets are outside the model)\n"
     )
+
+
+def test_of_several_options_that_each_alone_fix_an_overflow_the_most_extreme_is_blamed():
+    """The spread is measured in decades from the Appendix A value, also for an input whose
+    Appendix A value is below 1 (h = 0.959 m here, against g = 9.81 m/s²)."""
+    from pedthrow.cli.common import overflow_error
+    from pedthrow.data import sheet
+    from pedthrow.paper.sheet import inputs_from_sheet
+
+    def model(**kw):  # overflows while both h and g are huge; either one alone is fine
+        if kw["launch_height"] > 1e10 and kw["gravity"] > 1e10:
+            raise FloatingPointError("overflow")
+        return [1.0]
+
+    kw = {**inputs_from_sheet(sheet("appendix_a")), "launch_height": 1e100, "gravity": 1e120}
+    assert str(overflow_error(model, kw, "the model overflows")) == (
+        "pedthrow: error: --gravity=1e+120 m/s² is too large to compute (the model overflows); "
+        "with the other inputs as given it computes up to about 1e+10 m/s²"
+    )
+    kw = {**kw, "launch_height": 1e130}
+    assert str(overflow_error(model, kw, "the model overflows")) == (
+        "pedthrow: error: --launch-height=1e+130 m is too large to compute (the model "
+        "overflows); with the other inputs as given it computes up to about 1e+10 m"
+    )
