@@ -313,3 +313,21 @@ def test_fit_csv_passes_the_assumed_decel_and_contact_distance_on_as_row_default
         {"vehicle_decel_g": 0.8, "contact_distance_m": 0.0},
         {"vehicle_decel_g": 0.3, "contact_distance_m": 0.25},
     ]
+
+
+@pytest.mark.parametrize(
+    ("option", "key", "value"),
+    [("--impulse-ratio", "impulse_ratio", "1e-300"), ("--restitution", "restitution", "1e-320")],
+)
+def test_a_case_whose_arithmetic_underflows_answers_the_same_whatever_numpy_is_set_to(
+    capsys, option, key, value
+):
+    """Underflow to 0 is no failure: a caller that runs the command in process with numpy's
+    underflow set to raise gets the same answer, not an overflow refusal or a traceback."""
+    import numpy as np
+
+    argv = ["case", "--sheet", "A", option, value, "--json"]
+    expected = answer(capsys, *argv)
+    with np.errstate(under="raise"):
+        assert answer(capsys, *argv) == expected
+    assert json.loads(expected)["inputs"][key] == float(value)

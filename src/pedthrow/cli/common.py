@@ -576,7 +576,8 @@ def run_case(kw: dict, omit: Sequence[str] = (), **fixed):
         raise overflow_error(model, kw, "the arithmetic overflows") from None
     if not all(np.all(np.isfinite(v)) for v in values):
         raise overflow_error(model, kw, "a result is not a finite number")
-    return throw(**kw, **fixed)
+    with np.errstate(under="ignore"):  # as above: underflow to 0 is fine whatever the caller set
+        return throw(**kw, **fixed)
 
 
 def fit_probe(**kw):
