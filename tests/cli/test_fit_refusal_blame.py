@@ -103,18 +103,56 @@ def _text(capsys, argv):
     return capsys.readouterr().out.splitlines()
 
 
+HEAD = "Least-squares fit (unweighted) of the enhanced Han-Brach model to a multibody result"
+COLUMNS = "                    target     model  residual        sd"
+SENSITIVITY = "  sensitivity d(parameter)/d(target):  per m/s    per deg      per m"
+
+
 def test_a_fit_above_the_critical_impulse_ratio_says_so_in_capitals(capsys):
+    """Also: f_p not determined by the closed form, and both reasons it is outside the model."""
     lines = _text(capsys, _argv(SHEET_A, launch_speed="30", throw_distance="5"))
-    assert lines[2] == "  f_pc = 2.454   (impulse ratio μ; critical 2.022, ABOVE critical)"
+    assert lines[:11] == [
+        HEAD,
+        "  e    = 1.000   (bounds [0, 1])",
+        "  f_pc = 2.454   (impulse ratio μ; critical 2.022, ABOVE critical)",
+        "  f_p  = 2.626",
+        COLUMNS,
+        "  launch speed       30.00     12.61   -17.394         1  m/s",
+        "  launch angle       17.50      8.77    -8.733         1  deg",
+        "  throw distance      5.00      9.58    +4.576         1  m",
+        "  residual sum of squares 400; not an exact match; active bounds: restitution=1 (upper)",
+        "  closed-form inversion (exact, bounds ignored): e = 5.32, μ = 1.671, f_p not determined; "
+        "outside the model: launch speed 30 m/s above the model's 9.262 m/s at e = 1 "
+        "(μ = 1.671): it needs e = 5.32; throw distance 5 m below x_L + airborne range = 8.26 m, "
+        "the shortest throw (no slide)",
+        SENSITIVITY,
+    ]
+    assert [line.split()[0] for line in lines[11:]] == [
+        "restitution",
+        "impulse_ratio",
+        "ground_drag",
+    ]
 
 
 def test_a_fit_on_two_bounds_lists_both_separated_by_a_comma(capsys):
     lines = _text(capsys, _argv(SUV, launch_angle="80"))
-    assert lines[2] == "  f_pc = 0.000   (impulse ratio μ; critical 2.022, at or below critical)"
-    assert lines[8] == (
+    assert lines[:11] == [
+        HEAD,
+        "  e    = 1.000   (bounds [0, 1])",
+        "  f_pc = 0.000   (impulse ratio μ; critical 2.022, at or below critical)",
+        "  f_p  = 0.006",
+        COLUMNS,
+        "  launch speed        9.40      4.76    -4.644         1  m/s",
+        "  launch angle       80.00     76.60    -3.400         1  deg",
+        "  throw distance     12.40     12.40    +0.000         1  m",
         "  residual sum of squares 33.1; not an exact match; active bounds: restitution=1 "
-        "(upper), impulse_ratio=0 (lower)"
-    )
+        "(upper), impulse_ratio=0 (lower)",
+        "  closed-form inversion (exact, bounds ignored): e = 2.884, μ = -0.05941, "
+        "f_p = 0.005756; outside the model: launch angle 80 deg above γ = 76.6 deg: "
+        "θ = γ − atan μ ≤ γ for μ ≥ 0; launch speed 9.4 m/s above the model's 4.756 m/s at "
+        "e = 1 (μ = 0): it needs e = 2.884",
+        SENSITIVITY,
+    ]
 
 
 def test_standard_deviations_at_both_ends_of_their_range_are_taken_one_option_over_sigma():
