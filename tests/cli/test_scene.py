@@ -453,3 +453,23 @@ def test_preset_labels_name_the_parts_of_the_paper_their_values_are_printed_in()
         "male50-text": "preset male50-text (text)",
         "child6": "preset child6 (text, Appendix B)",
     }
+
+
+@pytest.mark.parametrize(
+    ("source", "label"),
+    [
+        ("Brach 2016, Table 1", "preset P (Table 1)"),
+        ("Appendix B and Table 1", "preset P (Appendix B, Table 1)"),
+        ("text before Table 1; Table 1", "preset P (text, Table 1)"),
+        ("Appendix B; contradicts Appendix A's 0.959 m", "preset P (Appendix B)"),
+        ("a measured vehicle", "preset P (text)"),
+    ],
+)
+def test_a_preset_label_lists_the_parts_of_its_source_note_in_the_paper_s_order(source, label):
+    """Text, Appendix A, Appendix B, Table 1; a part its note contradicts is left out, and a
+    note that names none of them is the text."""
+    from types import SimpleNamespace
+
+    from pedthrow.cli.scene import _preset_label
+
+    assert _preset_label("vehicle", SimpleNamespace(name="P", source=source)) == label
