@@ -456,6 +456,35 @@ def test_report_refuses_an_out_folder_it_cannot_create_naming_both(tmp_path, cap
     assert err == f"pedthrow: error: --out {out}: cannot create it in {ro}\n"
 
 
+def test_report_refuses_an_out_folder_under_a_folder_it_cannot_search(
+    tmp_path, capsys, monkeypatch
+):
+    """Creating a folder needs both write and search (x) permission on its parent: a parent
+    with rw- and no x is refused before the analysis."""
+    import pedthrow.cli.speed as speed
+
+    def never(args):
+        raise AssertionError("the analysis ran before the output was checked")
+
+    monkeypatch.setattr(speed, "analyse", never)
+    parent = tmp_path / "no-search"
+    parent.mkdir()
+    parent.chmod(0o600)
+    if os.access(parent, os.X_OK):  # root searches any folder: answer as for anyone else
+        real = os.access
+        monkeypatch.setattr(
+            os,
+            "access",
+            lambda p, mode, **kw: not mode & os.X_OK if Path(p) == parent else real(p, mode, **kw),
+        )
+    out = parent / "reports"
+    try:
+        err = one_line(capsys, "report", str(CASES / "base.toml"), "--out", str(out))
+    finally:
+        parent.chmod(0o700)
+    assert err == f"pedthrow: error: --out {out}: cannot create it in {parent}\n"
+
+
 # --- one line for every OS failure -----------------------------------------------------------
 
 
