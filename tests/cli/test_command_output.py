@@ -284,3 +284,50 @@ def test_fit_text_says_when_the_sensitivity_is_not_defined_and_still_succeeds(ca
         "every parameter at this fit, e.g. no slide leaves f_p free)"
     )
     assert len(lines) == 11
+
+
+def test_fit_csv_passes_the_assumed_decel_and_contact_distance_on_as_row_defaults(
+    capsys, monkeypatch
+):
+    """--assume-vehicle-decel (default 0.8 g) and --assume-contact-distance (default 0 m) are
+    the defaults of the rows that state neither."""
+    import pandas as pd
+
+    import pedthrow.analysis.fit as analysis_fit
+
+    asked = []
+
+    def fit_table(runs, *, defaults):
+        asked.append(defaults)
+        return pd.DataFrame({"run_id": ["a", "b"], "status": ["fitted", "failed"]})
+
+    monkeypatch.setattr(analysis_fit, "fit_table", fit_table)
+    out = json.loads(answer(capsys, "fit", "--csv", str(TABLE), "--json"))
+    assert out["runs"] == [
+        {"run_id": "a", "status": "fitted"},
+        {"run_id": "b", "status": "failed"},
+    ]
+    argv = ["--assume-vehicle-decel", "0.3", "--assume-contact-distance", "0.25"]
+    answer(capsys, "fit", "--csv", str(TABLE), "--json", *argv)
+    assert asked == [
+        {"vehicle_decel_g": 0.8, "contact_distance_m": 0.0},
+        {"vehicle_decel_g": 0.3, "contact_distance_m": 0.25},
+    ]
+
+
+@pytest.mark.parametrize(
+    ("option", "key", "value"),
+    [("--impulse-ratio", "impulse_ratio", "1e-300"), ("--restitution", "restitution", "1e-320")],
+)
+def test_a_case_whose_arithmetic_underflows_answers_the_same_whatever_numpy_is_set_to(
+    capsys, option, key, value
+):
+    """Underflow to 0 is no failure: a caller that runs the command in process with numpy's
+    underflow set to raise gets the same answer, not an overflow refusal or a traceback."""
+    import numpy as np
+
+    argv = ["case", "--sheet", "A", option, value, "--json"]
+    expected = answer(capsys, *argv)
+    with np.errstate(under="raise"):
+        assert answer(capsys, *argv) == expected
+    assert json.loads(expected)["inputs"][key] == float(value)

@@ -312,6 +312,27 @@ def test_apply_scene_adds_the_grade_in_radians_and_the_contact_deceleration_in_g
     )
 
 
+def test_a_normal_road_grade_or_contact_decel_is_checked_at_its_mean_not_its_sd():
+    """normal:MEAN:SD: the mean must lie in the range; the sd (here 40 deg, 2 g) is not a
+    grade or a deceleration and is passed on as it is."""
+    import argparse
+    import math
+
+    from pedthrow.analysis.reconstruct import Distribution
+    from pedthrow.cli.scene import apply_scene
+
+    args = argparse.Namespace(
+        road_grade=Distribution("normal", (2.0, 40.0)),
+        contact_decel=Distribution("normal", (0.5, 2.0)),
+    )
+    kw = apply_scene(args, {})
+    assert (kw["road_grade"].kind, kw["road_grade"].params) == (
+        "normal",
+        pytest.approx((math.radians(2.0), math.radians(40.0))),
+    )
+    assert kw["contact_decel"] is args.contact_decel
+
+
 def test_the_projection_of_a_normal_input_is_that_of_its_mean():
     """h at its mean against b; γ at its mean for the surface rule (a bonnet at 70°, a front
     at 20°)."""
@@ -434,3 +455,23 @@ def test_preset_labels_name_the_parts_of_the_paper_their_values_are_printed_in()
         "male50-text": "preset male50-text (text)",
         "child6": "preset child6 (text, Appendix B)",
     }
+
+
+@pytest.mark.parametrize(
+    ("source", "label"),
+    [
+        ("Brach 2016, Table 1", "preset P (Table 1)"),
+        ("Appendix B and Table 1", "preset P (Appendix B, Table 1)"),
+        ("text before Table 1; Table 1", "preset P (text, Table 1)"),
+        ("Appendix B; contradicts Appendix A's 0.959 m", "preset P (Appendix B)"),
+        ("a measured vehicle", "preset P (text)"),
+    ],
+)
+def test_a_preset_label_lists_the_parts_of_its_source_note_in_the_paper_s_order(source, label):
+    """Text, Appendix A, Appendix B, Table 1; a part its note contradicts is left out, and a
+    note that names none of them is the text."""
+    from types import SimpleNamespace
+
+    from pedthrow.cli.scene import _preset_label
+
+    assert _preset_label("vehicle", SimpleNamespace(name="P", source=source)) == label
