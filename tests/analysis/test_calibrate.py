@@ -308,3 +308,14 @@ def test_check_with_reconstruct_passes_its_seed_on_to_reconstruct():
     assert got.tolist() == [[r.percentiles[5], r.percentiles[50], r.percentiles[95]]]
     other = check_with_reconstruct(prior.dists, "average", "male50", [20.0], samples=300, seed=0)
     assert other.tolist() != got.tolist()
+
+
+def test_check_with_reconstruct_takes_mu_as_zero_when_the_prior_gives_none():
+    """A caller's own dists without ``impulse_ratio`` (and without a fraction) are checked with
+    μ = 0, the vertical front's fixed value: the same band as with μ given as 0."""
+    dists = read_priors()["calibrated-forward"].dists
+    assert dists["impulse_ratio"].params == (0.0,)
+    without = {k: d for k, d in dists.items() if k != "impulse_ratio"}
+    got = check_with_reconstruct(without, "average", "male50", [20.0], samples=300)
+    given = check_with_reconstruct(dists, "average", "male50", [20.0], samples=300)
+    assert got.tolist() == given.tolist()

@@ -237,3 +237,14 @@ def test_the_priors_files_are_written_in_utf8_whatever_the_locale(tmp_path):
         locale.setlocale(locale.LC_CTYPE, saved)
     assert "fixed, not calibrated (vertical front: μ_c = 0)" in path.read_bytes().decode("utf-8")
     assert fit_path.read_bytes().decode("utf-8").startswith("# Calibration fit of ")
+
+
+def test_a_result_with_more_numbers_than_free_parameters_is_refused_and_nothing_written(tmp_path):
+    """The provenance line names each free parameter with its fitted number: a result whose
+    ``x`` does not match ``calibration.free`` is refused, not written with the list cut."""
+    r = _result()
+    bad = CalibrationResult(FORWARD, (0.07, 0.5), r.dists, r.fit_range, r.table, r.settings)
+    assert FORWARD.free == ("e_max",)
+    with pytest.raises(ValueError, match=r"^zip\(\) argument 2 is longer than argument 1$"):
+        write_priors([bad], tmp_path / "p.csv", tmp_path / "f.csv")
+    assert list(tmp_path.iterdir()) == []
