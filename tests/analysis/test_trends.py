@@ -146,3 +146,14 @@ def test_a_bracket_end_that_gives_the_restitution_exactly_is_the_answer():
     e_at_low = restitution_for(s, v, "ground_drag", 0.6, **kw)
     got = parameter_for_restitution("ground_drag", e_at_low, s, v, (0.6, 2.0), **kw)
     assert got == 0.6
+
+
+@pytest.mark.parametrize("bracket", [(0.0, 1.0), (1.0, 3.0)], ids=["upper end", "lower end"])
+def test_a_bracket_end_that_gives_the_restitution_is_the_answer(bracket):
+    """x_L = 1 m gives e at 20 km/h: a bracket ending at 1 m returns exactly 1 m."""
+    kw = dict(ONEBOX, impact_angle=np.radians(10.0))
+    v = 20 / 3.6
+    s = float(toor_araszewski_distance(v))
+    e = restitution_for(s, v, "contact_distance", 1.0, **kw)
+    assert np.isfinite(e)
+    assert parameter_for_restitution("contact_distance", e, s, v, bracket, **kw) == 1.0
