@@ -127,3 +127,17 @@ def test_try_it_prompts_are_parsed_from_the_notebook_text(tmp_path):
         {"lst": [2.0, 3.0], "speed_kmh": 10},
         {"speed_kmh": 5},
     ]
+
+
+def test_an_indented_line_outside_a_bullet_is_not_read_as_one(tmp_path):
+    """An indented line after a plain paragraph of "Try it" continues that paragraph (as in
+    Markdown): it names no prompt, and the bullets after it are still read."""
+    src = tmp_path / "09_x.py"
+    src.write_text(
+        '# %% tags=["parameters"]\nspeed_kmh: float = 40.0  # speed\nname: str = "a"  # n\n\n'
+        "# %% [markdown]\n# ## Try it\n#\n"
+        '# Some ideas, e.g.\n#   `name` to `"b"` in a sentence.\n'
+        "# * Set `speed_kmh = 30.0`.\n",
+        encoding="utf-8",
+    )
+    assert params.try_it_prompts(src) == [{"speed_kmh": 30.0}]
