@@ -253,6 +253,30 @@ def test_hand_calculation_catches_a_wrong_step(monkeypatch):
     assert hand.loc["slide", "difference"] > 100 * hand.loc["slide", "error_bound"]
 
 
+def test_hand_calculation_without_gravity_uses_the_package_s_9_81(monkeypatch):
+    """``gravity`` is optional, as in throw: without it the braking impulse is worked with
+    g = 9.81 m/s², the value throw uses (the first three steps only, to be quick)."""
+    steps = symbolic._hand_steps()[:3]
+    monkeypatch.setattr(symbolic, "_hand_steps", lambda: steps)
+    inputs = {k: v for k, v in SHEET_A.items() if k != "gravity"}
+    hand = symbolic.hand_calculation(inputs, 40.0).set_index("step")
+    braking = hand.loc["braking impulse during contact (Eq 7)"]
+    assert braking["numbers"] == r"- 0.09991 \times 0.8 \times 9.81 \times 1700"
+    assert braking["value"] == -1333.0 and braking["unit"] == "N s"
+    assert braking["package"] == pytest.approx(-1.11 / (40 / 3.6) * 0.8 * 9.81 * 1700, rel=1e-12)
+
+
+def test_the_balance_equations_are_named_body_and_direction():
+    assert list(symbolic.balance_equations()) == [
+        "pedestrian, normal",
+        "pedestrian, tangential (P_t = μ P_n)",
+        "vehicle, normal",
+        "vehicle, tangential",
+        "restitution (normal)",
+    ]
+    assert symbolic.balance_equations()["pedestrian, normal"] == sp.Eq(S.m_p * S.V_pn, S.P_n)
+
+
 def test_hand_calculation_angles_in_degrees():
     hand = symbolic.hand_calculation(SHEET_A, 40.0).set_index("step")
     theta = float(throw(**SHEET_A).launch_angle_deg)
