@@ -579,3 +579,44 @@ def test_a_launch_angle_that_is_zero_up_to_round_off_is_captioned_0_0_not_minus_
         "atan μ = 45.0°  (P from the normal)",
         "θ = γ − atan μ = 0.0°  (the launch)",
     ]
+
+
+def test_the_impulse_caption_gives_the_magnitudes_and_the_three_angles_of_appendix_a():
+    """γ 76.6°, μ = 1.67: atan μ = 59.1° (γ − θ), θ = 17.5°; P_t = 1.67 P_n, P = |(P_n, P_t)|."""
+    _fig, ax = plt.subplots()
+    diagrams.draw_impulses(ax, throw(**SHEET_A).impact)
+    assert ax.texts[-1].get_text().splitlines() == [
+        "$P_n$ = 360 N s, $P_t$ = 601 N s, P = 701 N s",
+        "γ = 76.6°  (surface from the vertical)",
+        "atan μ = 59.1°  (P from the normal)",
+        "θ = γ − atan μ = 17.5°  (the launch)",
+    ]
+    assert f"{np.degrees(np.arctan(SHEET_A['impulse_ratio'])):.1f}" == "59.1"
+
+
+def test_the_vehicle_s_speeds_end_at_their_arrow_s_tip_below_it():
+    """Both vehicle labels are right-aligned at the tip's x (so they do not run past the
+    arrow) and hang below it; the pedestrian's starts at its tip and stands above it."""
+    run = throw(**SHEET_A)
+    _fig, ax = plt.subplots()
+    diagrams.draw_velocities(ax, run.impact, SHEET_A["vehicle_speed"])
+    aligned = [(t.get_text(), t.get_ha(), t.get_va()) for t in ax.texts if t.get_text()]
+    assert aligned == [
+        ("vehicle before: 11.11 m/s", "right", "top"),
+        ("vehicle after: 9.93 m/s", "right", "top"),
+        ("pedestrian after: 9.26 m/s", "left", "bottom"),
+    ]
+
+
+def test_the_explorer_names_the_reference_reference_by_default():
+    run, ref = throw(**SHEET_A), throw(**SHEET_B)
+    fig, _ = diagrams.explorer_figure(
+        run,
+        SHEET_A["vehicle_speed"],
+        SHEET_A["vehicle_mass"],
+        SHEET_A["pedestrian_mass"],
+        reference=ref,
+    )
+    ax_path, ax_time = fig.axes[:2]
+    for ax in (ax_path, ax_time):
+        assert [t.get_text() for t in ax.get_legend().texts][-1] == "reference"
