@@ -9,6 +9,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest
+from matplotlib.layout_engine import ConstrainedLayoutEngine
 
 from pedthrow import data
 from pedthrow.model.energy import energy_account
@@ -145,6 +146,8 @@ def test_the_case_figure_has_path_and_time_side_by_side_over_the_energy_account(
     assert path.height == pytest.approx(time.height, rel=0.05)  # the same two rows
     assert path.y1 == pytest.approx(time.y1, abs=0.02) and path.y0 > energy.y1
     assert ax_path.get_xlabel() == "x, m (from first contact)" and len(frame) and len(split)
+    # laid out by constrained layout: labels and titles kept apart, none cut at the edges
+    assert isinstance(fig.get_layout_engine(), ConstrainedLayoutEngine)
 
 
 def test_each_value_is_written_right_of_its_dot_and_an_exact_zero_at_the_axis_floor():

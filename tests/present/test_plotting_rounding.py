@@ -228,3 +228,43 @@ def test_every_kind_of_artist_in_data_coordinates_is_rounded_to_its_axes():
     assert note.xyann == pytest.approx((2.667, 0.0857), abs=1e-12)
     assert list(log.get_lines()[0].get_ydata()) == pytest.approx([0.33333, 666.67], rel=1e-12)
     plt.close(fig)
+
+
+def test_shown_of_an_array_or_a_list_is_the_array_rounded():
+    got = plotting.shown(np.array([1.23456, -0.0000004, 2.6e-3]), 3)
+    assert isinstance(got, np.ndarray) and got.dtype == np.float64
+    assert got.tolist() == [1.235, 0.0, 0.003]
+    assert plotting.shown([0.125, 10.0], 2).tolist() == [0.12, 10.0]
+
+
+def test_a_log_axis_line_with_a_gap_or_in_float32_is_rounded_like_float64_data():
+    """On a log axis each value is rounded to 5 significant digits of itself: a missing value
+    (None) is a gap (NaN) and the line is still rounded; float32 data gives the float64 values
+    of those digits, the same as the float64 data would."""
+    fig, ax = plt.subplots()
+    ax.set_yscale("log")
+    (gap,) = ax.plot([1.0, 2.0], [1.23456789123, None])
+    (single,) = ax.plot([1.0, 2.0], np.array([1.23456789, 3.33333333], dtype=np.float32))
+    as64 = np.array([1.23456789, 3.33333333], dtype=np.float32).astype(np.float64)
+    plotting.round_figure(fig)
+    plt.close(fig)
+    y = gap.get_data(orig=True)[1]
+    assert y.dtype == np.float64 and np.isnan(y[1])
+    assert y[0] == plotting._per_value([1.23456789123], 5)[0] == pytest.approx(1.2346, rel=1e-15)
+    y = single.get_data(orig=True)[1]
+    assert y.dtype == np.float64 and y.tolist() == plotting._per_value(as64, 5).tolist()
+    assert y.tolist() == pytest.approx([1.2346, 3.3333], rel=1e-15)
+
+
+def test_a_saved_figure_s_csv_has_unix_line_ends_on_every_system(tmp_path, monkeypatch):
+    """The CSV beside a figure ends its lines with "\\n" even where the system's line end is
+    "\\r\\n" (Windows), so it is the same file, byte for byte, everywhere."""
+    import os
+
+    monkeypatch.setattr(os, "linesep", "\r\n")
+    fig = plt.figure(figsize=(1.0, 1.0), dpi=20)
+    plotting.save_figure(
+        fig, "fig9_ends", pd.DataFrame({"x": [0.5, 1.0], "n": ["a", "b"]}), tmp_path
+    )
+    plt.close(fig)
+    assert (tmp_path / "fig9_ends.csv").read_bytes() == b"x,n\n0.5,a\n1,b\n"
