@@ -678,3 +678,97 @@ def test_claims_of_fits_with_no_clean_fitted_run_are_an_empty_table_with_its_col
         "verdict",
     ]
     assert (table.holds.dtype, table["of"].dtype) == ("Int64", "Int64")
+
+
+def _clean_fit(front, separation, speed_kmh):
+    """A fitted, unflagged run's row of a fits table (what :func:`analysis.claims` reads)."""
+    return dict(front=front, separation=separation, status="fitted", flags="", pedestrian="p") | {
+        "speed_kmh": speed_kmh,
+        "restitution": 0.3,
+        "impulse_ratio": 0.5,
+        "ke_loss_percent": 50.0,
+        "critical_impulse_ratio": 1.0,
+        "residual_ssq": 0.0,
+        "ground_drag": 0.4,
+    }
+
+
+def test_claims_rows_come_in_the_order_of_the_fits_separations_and_fronts():
+    """One block of rows per (separation, front), in the order they first appear in the fits
+    (the primary separation's before the alternative's, the low sedan before the SUV, as
+    given), each block the claims in CLAIMS' order and the mean f_p last."""
+    fits = pd.DataFrame(
+        [
+            _clean_fit(front, sep, v)
+            for sep in ("primary", "last_before_landing")
+            for front in ("low-sedan", "SUV")
+            for v in (20.0, 30.0)
+        ]
+    )
+    table = analysis.claims(fits)
+    blocks = [
+        ("primary", "low-sedan"),
+        ("primary", "SUV"),
+        ("last_before_landing", "low-sedan"),
+        ("last_before_landing", "SUV"),
+    ]
+    per_block = len(analysis.CLAIMS) + 1
+    assert list(zip(table.separation, table.front, strict=True)) == [
+        b for b in blocks for _ in range(per_block)
+    ]
+    assert list(table.claim[:per_block]) == [
+        *(name for name, _, _ in analysis.CLAIMS),
+        "mean fitted f_p (paper: 0.42 over the MADYMO fits; runs whose fit determines f_p)",
+    ]
+    assert list(table.index) == list(range(len(blocks) * per_block))
+
+
+def test_fit_runs_refuses_runs_without_a_run_id_by_that_name():
+    """A runs table without its ``run_id`` column is refused with KeyError 'run_id', whether
+    its launch columns are its own or would be read from the details table by run id."""
+    row = _fit_row()
+    details = row[["run_id", "launch_height", "launch_position"]]
+    without_id = row.drop(columns=["run_id"])
+    for runs, given in (
+        (without_id, None),
+        (without_id.drop(columns=["launch_height", "launch_position"]), details),
+    ):
+        with pytest.raises(KeyError) as err:
+            analysis.fit_runs(runs, given)
+        assert err.value.args == ("run_id",)
+
+
+def test_adopted_scale_counts_a_time_on_either_bound_as_inside():
+    """The range is closed, [t_min, t_max]: a head impact time exactly on a bound is inside
+    (the only one inside here, so adopted)."""
+    from pedthrow.multibody.calibration import adopted_scale
+
+    scan = pd.DataFrame({"stiffness_scale": [1.0, 2.0], "head_impact_time_s": [0.2, 0.11]})
+    assert adopted_scale(scan, 0.11, 0.16) == 2.0  # on the lower bound
+    assert adopted_scale(scan, 0.05, 0.11) == 2.0  # on the upper bound
+    assert adopted_scale(scan, 0.2, 0.3) == 1.0
+
+
+def test_adopted_scale_reads_head_impact_times_given_as_objects_or_text_as_seconds():
+    """A scan whose head impact times are not a float column (None for a run without a head
+    strike, or the numbers as text, as a CSV read with dtype=str gives them) is read as the
+    floats they stand for: None and an empty cell are no strike, never inside the range."""
+    from io import StringIO
+
+    from pedthrow.multibody.calibration import adopted_scale
+
+    scan = pd.DataFrame(
+        {
+            "stiffness_scale": [0.5, 1.0, 2.0],
+            "head_impact_time_s": pd.Series([None, 0.15, 0.115], dtype=object),
+        }
+    )
+    assert adopted_scale(scan, 0.11, 0.16) == 1.0
+    assert adopted_scale(scan, 0.105, 0.125) == 2.0
+    assert np.isnan(adopted_scale(scan, 0.3, 0.4))
+    text = pd.read_csv(
+        StringIO("stiffness_scale,head_impact_time_s\n0.5,\n1.0,0.15\n2.0,0.115\n"), dtype=str
+    ).assign(stiffness_scale=lambda t: t.stiffness_scale.astype(float))
+    assert not pd.api.types.is_numeric_dtype(text.head_impact_time_s)  # text, not numbers
+    assert adopted_scale(text, 0.11, 0.16) == 1.0
+    assert adopted_scale(text, 0.105, 0.125) == 2.0
