@@ -214,3 +214,28 @@ def test_convergence_table_has_the_committed_columns_and_names_case_and_flags(mo
     for steps in ([2e-4, 2e-4], [2e-4]):  # two different steps at least
         with pytest.raises(ValueError, match="give at least two different steps"):
             timestep_convergence(("OneBox", "child6", 20.0), steps)
+
+
+def test_convergence_differences_are_from_the_finest_of_the_clis_four_steps(monkeypatch):
+    """With the CLI's four steps (the committed table's), every ``<column>_minus_finest`` is
+    the row's value less that of the finest step, the last row (stand-in runs, no
+    simulation)."""
+    from types import SimpleNamespace
+
+    from pedthrow.cli.simulate import CONVERGENCE_STEPS_S
+    from pedthrow.multibody import convergence
+
+    def fake_grid(case_list, **kw):
+        return [
+            SimpleNamespace(
+                **{attr: 10.0 * i + j for j, (attr, _, _) in enumerate(MEASURES)}, flags=()
+            )
+            for i, _ in enumerate(case_list)
+        ]
+
+    monkeypatch.setattr(convergence, "run_grid", fake_grid)
+    tab = timestep_convergence(("OneBox", "child6", 20.0), CONVERGENCE_STEPS_S)
+    assert list(tab.timestep_s) == [4e-4, 2e-4, 1e-4, 5e-5]
+    for j, (_, col, _) in enumerate(MEASURES):
+        assert list(tab[col]) == [j, 10.0 + j, 20.0 + j, 30.0 + j]
+        assert list(tab[f"{col}_minus_finest"]) == [-30.0, -20.0, -10.0, 0.0]
