@@ -136,3 +136,75 @@ def test_stepping_stops_once_the_pedestrian_has_rested_for_the_hold_time():
     # never at rest: every step, and the last one is returned
     (last, at_rest), steps = _stepping(0.5)
     assert (last, at_rest, len(steps)) == (49, False, 100)
+
+
+ALTERNATIVE_SEPARATION = (
+    "alt_launch_speed",
+    "alt_launch_angle_deg",
+    "alt_separation_time",
+    "alt_vehicle_speed_at_separation",
+    "alt_launch_height",
+    "alt_launch_position",
+)
+
+
+def test_a_run_that_never_lands_has_float_nan_for_every_alternative_separation_value():
+    """No part but the feet reaches the ground: flagged ``no_landing``, and each value of the
+    alternative separation (the last contact before landing) is the float NaN, like the
+    other measures a run does not have."""
+    rec, veh_contact, ground_body = _records()
+    ground_body[:] = False
+    s = {"primary_gap_s": 0.005, "carry_speed_fraction": 0.1}
+    flags = []
+    out = run_module._analyse(rec, veh_contact, ground_body, 99, 0.001, s, 10.0, 1500.0, flags)
+    assert flags == ["no_landing"]
+    for name in ALTERNATIVE_SEPARATION:
+        assert type(out[name]) is float and math.isnan(out[name]), name
+    assert out["separation_time"] == pytest.approx(0.021)  # the primary one is still there
+
+
+def _run_with_a_windscreen_contact(monkeypatch, model):
+    """``simulate`` of the low sedan and the 50th male on its compiled model, the stand and
+    the stepping replaced (no simulation) by stand-in records in which, at step 15, the
+    lower trunk is 50 mm into the windscreen and 2 mm into the bonnet."""
+
+    def stepped(m, d, mujoco, b, run, s, dt, n_max, f_brake):
+        rec, veh_contact, ground_body = _records(n_max)
+        for key in run.RECORDS:
+            run.rec[key][:] = rec[key]
+        run.veh_contact[:], run.ground_body[:] = veh_contact, ground_body
+        part = {name: g for g, name in b.part_of_geom.items()}
+        body = b.geom_ids[b.seg_names.index("lower_trunk")]
+        contacts = [
+            SimpleNamespace(geom1=part[name], geom2=body, frame=np.eye(3).ravel(), dist=-depth)
+            for name, depth in (("windscreen", 0.05), ("bonnet", 0.002))
+        ]
+        d_stand_in = SimpleNamespace(ncon=len(contacts), contact=contacts)
+        no_force = SimpleNamespace(mj_contactForce=lambda m, d, i, f6: f6.fill(0.0))
+        run.contacts(15, m, d_stand_in, no_force, b, dt, 10.0)
+        return n_max - 1, True
+
+    monkeypatch.setattr(run_module, "_stand_and_release", lambda *args: True)
+    monkeypatch.setattr(run_module, "_step_until_rest", stepped)
+    return run_module.simulate(
+        "low-sedan", "male50", 40.0, timestep=1e-3, max_time=0.1, model=model
+    )
+
+
+@pytest.mark.parametrize(
+    ("model", "windscreen", "deepest", "flags"),
+    [("3d", 0.05, 0.002, ()), ("planar", 0.0, 0.05, ("penetration",))],
+)
+def test_only_the_3d_windscreen_gives_by_design_without_a_penetration_flag(
+    monkeypatch, model, windscreen, deepest, flags
+):
+    """3-D model: the compliant windscreen's contact depth is ``windscreen_penetration``, and
+    ``max_penetration`` is the other parts' (the bonnet's 2 mm): no ``penetration`` flag.
+    The planar model's windscreen is a part like the others: its 50 mm are the deepest, deeper
+    than ``penetration_flag_m`` (30 mm), and flagged."""
+    res = _run_with_a_windscreen_contact(monkeypatch, model)
+    assert (res.windscreen_penetration, res.max_penetration, res.flags) == (
+        windscreen,
+        deepest,
+        flags,
+    )
