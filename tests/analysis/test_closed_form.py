@@ -72,6 +72,18 @@ def test_launch_angle_at_or_below_gamma_minus_90_has_no_mu():
     assert cf.as_dict()["impulse_ratio"] is None
 
 
+def test_launch_angle_exactly_at_gamma_minus_90_has_no_mu():
+    """θ = γ − 90° itself (−13.4° for γ = 76.6°, equal in floating point): atan μ would be
+    90°, so there is no μ; μ is NaN (not tan(π/2) ≈ 1.6e16) and the one reason says why."""
+    cf = closed_form(4.0, -13.4, 12.4, **SUV)
+    assert np.isnan(cf.impulse_ratio) and not cf.inside
+    assert cf.reasons == (
+        "launch angle -13.4 deg at or below γ − 90° = -13.4 deg (θ = γ − atan μ)",
+    )
+    r = _forward(cf.restitution, 0.0, cf.ground_drag)
+    assert float(r.launch_speed) == pytest.approx(4.0, rel=1e-12)
+
+
 def test_launch_speed_above_the_model_at_e_one_needs_e_above_one():
     """A launch speed beyond e = 1: e > 1 returned with the reach at e = 1 in the reason; f_p
     is found at e clipped to 1."""

@@ -439,6 +439,23 @@ def test_an_unbounded_start_is_clipped_to_a_finite_point_and_tried_with_the_othe
     )
 
 
+def test_a_start_where_the_gradient_vanishes_stops_there_without_numpy_warnings():
+    """The search from a start of (0.5, inf, inf) (clipped to μ = f_p = 1e6) reaches a point
+    where the residual's gradient is zero: it stops there (gtol) instead of stepping on with
+    NaN arithmetic, so the fit prints no RuntimeWarning ("invalid value encountered in
+    divide") and still gives the exact e and μ of the targets."""
+    import warnings
+
+    from tests.cases import SUV, forward, targets
+
+    goal = targets(forward(0.3, 0.5, 0.6))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        fit = fit_throw(*goal, **SUV, start=(0.5, np.inf, np.inf))
+    assert (fit.restitution, fit.impulse_ratio) == pytest.approx((0.3, 0.5), abs=1e-9)
+    assert fit.exact and fit.starts == 10
+
+
 def test_a_closed_form_within_a_quarter_of_the_exact_residual_is_the_fit(monkeypatch):
     """fit_throw returns the closed form itself (one start) when its residual sum of squares
     is below EXACT_SSQ / 4; just above that it searches from every start. The closed form is
