@@ -57,6 +57,47 @@ def test_bonnet_angle_typed_from_the_horizontal_is_flagged(capsys):
     assert fixed["inputs"]["impact_angle_deg"] == pytest.approx(76.6)
 
 
+_WRAP = (
+    "wrap projection: e and μ are effective values that re-express the launch angle and speed "
+    "ratio, not a restitution and a friction"
+)
+_PRESET = "{} comes from preset SUV (text, Appendix A): the value of one published case, not "
+
+
+@pytest.mark.parametrize(
+    "argv, warnings",
+    [
+        (
+            ["case", "--sheet", "A", "--impulse-ratio", "0.1"],
+            [_WRAP, "e on a bound: 1 (perfectly elastic)"],
+        ),
+        (
+            [
+                *("fit", "--vehicle", "SUV", "--pedestrian", "male50", "--speed-kmh", "40"),
+                *("--launch-speed", "9.4", "--launch-angle", "20", "--throw-distance", "12.4"),
+            ],
+            [
+                _WRAP,
+                _PRESET.format("contact_distance") + "measured for this one",
+                _PRESET.format("vehicle_decel") + "measured for this one",
+            ],
+        ),
+    ],
+    ids=["case", "fit"],
+)
+def test_a_steep_bonnet_typed_from_the_horizontal_is_not_flagged_as_typed_from_it(
+    capsys, argv, warnings
+):
+    """--bonnet-angle-from-horizontal 60 on a wrap is 30° from the vertical, under 45°, yet it
+    was typed from the horizontal: neither case nor fit says it may have been."""
+    extra = ["--bonnet-edge-height", "0.8", "--bonnet-angle-from-horizontal", "60"]
+    code, out, err = _json(capsys, *argv, *extra)
+    assert code == 0 and out["projection"] == "wrap"
+    assert out["input_sources"]["bonnet_angle"] == "user (--bonnet-angle-from-horizontal)"
+    assert out["warnings"] == warnings
+    assert err == "".join(f"pedthrow: warning: {w}\n" for w in warnings)
+
+
 def test_fit_flags_an_unreachable_launch_angle(capsys):
     code, out, _ = _json(
         capsys,
