@@ -129,6 +129,21 @@ def test_make_run_splits_params_like_words_and_never_runs_them(monkeypatch, tmp_
     assert not marker.exists()
 
 
+def test_make_run_without_params_or_name_in_the_environment_runs_with_none(monkeypatch):
+    """``python -m pedthrow.notebook.build run --from-env`` with only PEDTHROW_NB set (no
+    PEDTHROW_PARAMS, no PEDTHROW_RUN_NAME: outside make) runs the notebook with no parameter
+    and the default name."""
+    from pedthrow.notebook import build
+
+    calls = []
+    monkeypatch.setattr(build, "run", lambda *a, **kw: calls.append((a, kw)) or 0)
+    monkeypatch.setenv("PEDTHROW_NB", "01")
+    monkeypatch.delenv("PEDTHROW_PARAMS", raising=False)
+    monkeypatch.delenv("PEDTHROW_RUN_NAME", raising=False)
+    assert build.main(["run", "--from-env"]) == 0
+    assert calls == [(("01", "pedthrow", 600, [], None), {"name": None, "page": True})]
+
+
 def test_make_run_refuses_shell_text_as_a_value_with_one_line(monkeypatch, tmp_path, capsys):
     from pedthrow.notebook.build import main
 
