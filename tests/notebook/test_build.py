@@ -652,6 +652,17 @@ def test_run_folder_names_in_full():
     assert long == "02_pedestrians=_male50,_male50,_male50,_male50,_mal-f520bf30"
 
 
+def test_a_run_name_with_nothing_usable_in_its_stem_is_run_not_a_dot_folder():
+    """A stem whose first two characters are all dots, underscores or not allowed, and no
+    parameter: nothing is left of the name, so it is "run" (never ".." or "é_", which a
+    run folder may not be called)."""
+    from pedthrow.notebook.build import _RUN_NAME, run_name
+
+    for stem in ("..x", "._x", "__init", "é_x", "  x"):
+        assert run_name(stem, {}) == "run"
+    assert _RUN_NAME.fullmatch(run_name("..x", {}))
+
+
 def test_a_notebook_is_found_by_number_or_name_and_refused_listing_them():
     from pedthrow.notebook.build import resolve_notebook
 

@@ -284,13 +284,14 @@ _RUN_MARK = ".pedthrow-run"  # in every folder a run writes, so that a rerun may
 def run_name(stem: str, values: dict) -> str:
     """The folder name of a run: the notebook's number and the parameters it sets, e.g.
     ``01_speed_kmh=30`` (characters other than letters, digits and ``._=+,-`` become ``_``;
-    long names are cut and given a hash of the whole, so two parameter sets never share one)."""
+    long names are cut and given a hash of the whole, so two parameter sets never share one;
+    "run" when nothing is left, e.g. a stem starting with ``..`` and no parameter)."""
     import hashlib
 
     from pedthrow.notebook.params import _show
 
     text = "_".join([stem[:2], *(f"{k}={_show(v)}" for k, v in values.items())])
-    name = re.sub(r"[^A-Za-z0-9._=+,-]+", "_", text).strip("._") or stem[:2]
+    name = re.sub(r"[^A-Za-z0-9._=+,-]+", "_", text).strip("._") or "run"
     if len(name) > 60:
         name = f"{name[:51]}-{hashlib.sha256(text.encode()).hexdigest()[:8]}"
     return name
