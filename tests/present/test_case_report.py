@@ -2,9 +2,11 @@
 byte-identical on rerun, that open in Chromium (issue 9 item 10, issue 18 item 8). The
 tables are read back in test_case_report_tables.py."""
 
+import base64
 import io
 import re
 import shutil
+import struct
 import sys
 import tomllib
 from html.parser import HTMLParser
@@ -96,6 +98,34 @@ def test_report_files_are_self_contained_and_reproducible(report):
     assert pdf.startswith(b"%PDF")
     meta = pypdf.PdfReader(io.BytesIO(pdf)).metadata
     assert meta["/CreationDate"] == _fixed_pdf_date()  # fixed: reruns are identical
+
+
+def _png_chunk_types(data: bytes) -> list[bytes]:
+    """The chunk types of a PNG file, in order."""
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    types, i = [], 8
+    while i < len(data):
+        (length,) = struct.unpack(">I", data[i : i + 4])
+        types.append(data[i + 4 : i + 8])
+        i += 12 + length
+    return types
+
+
+def test_embedded_pngs_carry_no_text_chunk():
+    """A figure as the report embeds it (``data:image/png;base64,`` + casereport._png) is a
+    PNG of image chunks only: no tEXt/iTXt/zTXt (matplotlib's "Software: Matplotlib version
+    ..." is left out), so the report's bytes do not depend on the matplotlib version."""
+    import matplotlib.figure
+
+    from pedthrow.present.casereport import _png
+
+    fig = matplotlib.figure.Figure(figsize=(1, 1))
+    fig.add_subplot().plot([0, 1])
+    png = base64.b64decode(_png(fig), validate=True)
+    types = _png_chunk_types(png)
+    assert types[:2] == [b"IHDR", b"pHYs"] and types[-1] == b"IEND"
+    assert set(types[2:-1]) == {b"IDAT"}  # image data only, in one or more chunks
+    assert b"Matplotlib" not in png
 
 
 def test_bad_case_file_is_one_line(tmp_path, capsys):
