@@ -206,6 +206,33 @@ def test_ke_loss_takes_any_real_number():
         assert got.dtype == np.float64 and got == expected
 
 
+def test_the_critical_impulse_ratio_takes_any_real_number():
+    """Its speed, mass, restitution and braking impulse are converted to floats: Decimals or
+    Fractions give the float's answer, tan γ (v_c + P_B/m_c) / [(1+e) v_c + P_B/m_c]."""
+    from decimal import Decimal
+    from fractions import Fraction
+
+    expected = critical_impulse_ratio(11.1, 1700.0, 1.2, 0.2, -1300.0)
+    for number in (Decimal, Fraction):
+        got = critical_impulse_ratio(
+            number("11.1"), number("1700"), 1.2, number("0.2"), number("-1300")
+        )
+        assert got.dtype == np.float64 and got == expected
+
+
+def test_the_largest_impulse_ratio_takes_any_real_number():
+    """Its impact angle and restitution are converted to floats: Decimals or Fractions give
+    the float's answer, [r + √(r² + 1 - e²)] / (1 + e)."""
+    from decimal import Decimal
+    from fractions import Fraction
+
+    expected = max_energy_impulse_ratio(1.1, 0.3)
+    for number in (Decimal, Fraction):
+        for gamma, e in ((number("1.1"), 0.3), (1.1, number("0.3"))):
+            got = max_energy_impulse_ratio(gamma, e)
+            assert got.dtype == np.float64 and got == expected, (gamma, e)
+
+
 def test_an_energy_creating_impulse_ratio_is_refused_in_one_line_with_the_bad_case_s_bound():
     """Over cases of different γ the bound [0, μ_max] is the first offending case's (γ = 0.2:
     [r + √(r² + 1 - e²)] / (1 + e) = 0.7281, not γ = 1's 2.226), with the reason."""
