@@ -233,6 +233,15 @@ def test_a_grid_writes_its_runs_details_and_sensitivity_with_the_options_given(
     assert list(tables["sensitivity"].table) == ["sensitivity"]
 
 
+def test_a_grid_on_one_worker_runs_with_workers_1(capsys, grid, tmp_path):
+    """--workers 1 is the least allowed (0 is refused): the grid runs and is handed 1."""
+    path = tmp_path / "grid.csv"
+    argv = ["simulate", "--grid", str(path), "--fronts", "SUV", "--pedestrians", "male50"]
+    assert main([*argv, "--speeds-kmh", "40", "--workers", "1"]) == 0
+    assert grid["kw"] == {"workers": 1, "scheduler": None, "timestep": None}
+    assert capsys.readouterr().err == "" and path.exists()
+
+
 def test_a_grid_without_details_or_sensitivity_writes_one_file(capsys, grid, tmp_path):
     path = tmp_path / "grid.csv"
     argv = ["simulate", "--grid", str(path), "--fronts", "SUV", "--pedestrians", "male50"]
