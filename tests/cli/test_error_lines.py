@@ -390,3 +390,28 @@ def test_of_several_options_that_each_alone_fix_an_overflow_the_most_extreme_is_
         "pedthrow: error: --launch-height=1e+130 m is too large to compute (the model "
         "overflows); with the other inputs as given it computes up to about 1e+10 m"
     )
+
+
+def test_a_case_whose_result_is_not_finite_without_an_overflow_is_refused_saying_so(monkeypatch):
+    """A model that returns ∞ without any floating-point error (no overflow to trap) is still
+    refused by run_case, blaming the input that alone makes it compute, with the reason."""
+    import math
+
+    import pedthrow.cli.common as common
+    from pedthrow.data import sheet
+    from pedthrow.paper.sheet import inputs_from_sheet
+
+    def case_model(omit=(), **fixed):
+        def model(**kw):  # a non-finite result while h is huge, computed without an error
+            return [math.inf if kw["launch_height"] > 1e10 else 1.0]
+
+        return model
+
+    monkeypatch.setattr(common, "case_model", case_model)
+    kw = {**inputs_from_sheet(sheet("appendix_a")), "launch_height": 1e100}
+    with pytest.raises(common.UsageError) as info:
+        common.run_case(kw)
+    assert str(info.value) == (
+        "pedthrow: error: --launch-height=1e+100 m is too large to compute (a result is not a "
+        "finite number); with the other inputs as given it computes up to about 1e+10 m"
+    )
