@@ -148,14 +148,11 @@ def test_the_documented_seed_2_estimate_is_computed_from_the_committed_verdicts(
 
 
 def test_the_documented_seed_3_estimate_is_computed_from_the_committed_verdicts(tmp_path):
-    """The latest estimate: the seed-3 table in docs/mutation-testing.md and the README's
-    figures are what the summary computes from the committed files."""
+    """The seed-3 table in docs/mutation-testing.md is what the summary computes from the
+    committed files; the four modules it found below 85 % with the equivalent left out."""
     table = _documented_table(tmp_path, "effc5f3")
     total = rows_of(table)["**all**"]
     assert total[:6] == ["870", "800", "44", "19", "7", "92.7 %"]
-    readme = (ROOT / "README.md").read_text(encoding="utf-8")
-    assert f"**{total[5]} killed (95 % interval {total[6]})**" in readme
-    assert f"{total[7]} with the {total[3]}\nequivalent mutants" in readme
     below = [m for m, row in rows_of(table).items() if m != "**all**" and int(row[7][:-2]) < 85]
     assert below == [
         "`pedthrow.analysis.runs`",
@@ -163,4 +160,19 @@ def test_the_documented_seed_3_estimate_is_computed_from_the_committed_verdicts(
         "`pedthrow.multibody.grid`",
         "`pedthrow.present.casereport`",
     ]
+
+
+def test_the_documented_seed_4_estimate_is_computed_from_the_committed_verdicts(tmp_path):
+    """The latest estimate: the seed-4 table in docs/mutation-testing.md and the README's
+    figures are what the summary computes from the committed files."""
+    table = _documented_table(tmp_path, "4dfc710")
+    total = rows_of(table)["**all**"]
+    assert total[:6] == ["870", "822", "31", "17", "0", "94.5 %"]
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    assert f"**{total[5]} killed (95 % interval {total[6]})**" in readme
+    assert f"{total[7]} with the {total[3]}\nequivalent mutants" in readme
+    assert f"mutmut's own verdicts: {total[9]}, {total[10]}" in readme
+    below = [m for m, row in rows_of(table).items() if m != "**all**" and int(row[7][:-2]) < 85]
+    assert below == ["`pedthrow.present.plotting`"]
     assert all(name.strip("`").removeprefix("pedthrow.") in readme for name in below)
+    assert "1 of the 44 modules is below it" in readme
