@@ -419,7 +419,7 @@ def test_a_grid_on_a_scheduler_runs_there_and_closes_the_client(capsys, grid, cl
     assert isinstance(used, _Client) and used.closed
     assert grid["kw"] == {"workers": None, "scheduler": used, "timestep": None}
     assert grid["sensitivity"]["scheduler"] is used
-    assert capsys.readouterr().out == f"1 open-model runs written to {files['grid']}\n"
+    assert capsys.readouterr().out == f"1 open-model run written to {files['grid']}\n"
 
 
 def _comments(path):

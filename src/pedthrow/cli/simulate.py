@@ -226,7 +226,8 @@ def _run_grid(args, model) -> int:
         if client is not None:
             client.close()
     write_all({path: (lambda tmp, df=df: write_csv(df, tmp)) for path, df in tables.items()})
-    print(f"{len(results)} open-model runs written to {args.grid}")
+    n = len(results)
+    print(f"{n} open-model run{'' if n == 1 else 's'} written to {args.grid}")
     return 0
 
 
