@@ -54,3 +54,30 @@ ROUND_TRIP_COLUMNS = [
     "max_abs_error",
     "residual_ssq",
 ]
+
+
+def stand_in_run(**given):
+    """An open-model ``RunResult`` with a distinct number in every numeric field, no simulation
+    (the grid-table tests); ``given`` fields replace the defaults."""
+    import dataclasses
+
+    from pedthrow.multibody.run import RunResult
+
+    text = {
+        "vehicle": "low-sedan",
+        "pedestrian": "female5",
+        "model": "3d",
+        "struck_side": "left",
+        "separation": "primary",
+        "head_impact_part": "bonnet",
+        "mujoco_version": "9.9.9",
+        "settings_digest": "digest0",
+    }
+    values = {}
+    for i, f in enumerate(dataclasses.fields(RunResult)):
+        if f.name in text:
+            values[f.name] = text[f.name]
+        elif f.name not in ("flags", "frames"):
+            values[f.name] = 0.25 * (i + 1)
+    values.update(speed_kmh=20.0, flags=("no_rest", "secondary_contact"))
+    return RunResult(**{**values, **given})

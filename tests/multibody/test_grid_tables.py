@@ -4,7 +4,6 @@ refusals, the Dask scheduler's options and the CSV's encoding. No simulation her
 
 from __future__ import annotations
 
-import dataclasses
 import sys
 import types
 
@@ -18,28 +17,12 @@ from pedthrow.multibody import grid
 from pedthrow.multibody.fronts import front
 from pedthrow.multibody.run import RunResult
 from pedthrow.paths import DATA
+from tests.cases import stand_in_run
 
 
 def _run(**given) -> RunResult:
-    """A RunResult with a distinct number in every numeric field."""
-    text = {
-        "vehicle": "low-sedan",
-        "pedestrian": "female5",
-        "model": "3d",
-        "struck_side": "left",
-        "separation": "primary",
-        "head_impact_part": "bonnet",
-        "mujoco_version": "9.9.9",
-        "settings_digest": "digest0",
-    }
-    values = {}
-    for i, f in enumerate(dataclasses.fields(RunResult)):
-        if f.name in text:
-            values[f.name] = text[f.name]
-        elif f.name not in ("flags", "frames"):
-            values[f.name] = 0.25 * (i + 1)
-    values.update(speed_kmh=20.0, flags=("no_rest",))
-    return RunResult(**{**values, **given})
+    """A RunResult with a distinct number in every numeric field and one flag."""
+    return stand_in_run(**{"flags": ("no_rest",), **given})
 
 
 def test_a_fresh_run_table_row_carries_each_field_of_its_run():

@@ -25,6 +25,7 @@ from pedthrow.multibody.fronts import _plate, front, front_names, settings  # no
 from pedthrow.multibody.mjcf import PED_ROOT, build_mjcf  # noqa: E402
 from pedthrow.multibody.run import _ids, _place_vehicle, as_json, simulate  # noqa: E402
 from pedthrow.paths import DATA, FIGURES  # noqa: E402
+from tests.cases import stand_in_run  # noqa: E402
 
 GENERATED = DATA / "generated"
 SHORT = ("low-sedan", "female5", 20.0)  # a cheap full case with a head strike (3-D model)
@@ -165,37 +166,11 @@ def test_run_and_details_tables_carry_each_run(short_runs):
     assert list(grid.details_table([]).columns) == list(grid.DETAIL_COLUMNS)
 
 
-def _stand_in_run(**given):
-    """A RunResult with a distinct number in every numeric field (no simulation)."""
-    import dataclasses
-
-    from pedthrow.multibody.run import RunResult
-
-    text = {
-        "vehicle": "low-sedan",
-        "pedestrian": "female5",
-        "model": "3d",
-        "struck_side": "left",
-        "separation": "primary",
-        "head_impact_part": "bonnet",
-        "mujoco_version": "(stand-in)",
-        "settings_digest": "digest0",
-    }
-    values = {}
-    for i, f in enumerate(dataclasses.fields(RunResult)):
-        if f.name in text:
-            values[f.name] = text[f.name]
-        elif f.name not in ("flags", "frames"):
-            values[f.name] = 0.25 * (i + 1)
-    values.update(speed_kmh=20.0, flags=("no_rest", "secondary_contact"))
-    return RunResult(**{**values, **given})
-
-
 def test_a_fresh_run_table_fills_every_row_and_names_planar_runs_apart():
     """run_table and details_table of new runs (not the committed CSV): contact distance,
     notes and source filled from the run; the planar and 3-D runs of one case have different
     ids in both tables."""
-    side_on, planar = _stand_in_run(), _stand_in_run(model="planar")
+    side_on, planar = stand_in_run(), stand_in_run(model="planar")
     tab, det = grid.run_table([side_on, planar]), grid.details_table([side_on, planar])
     ids = ["open-low-sedan-female5-20kmh", "open-planar-low-sedan-female5-20kmh"]
     assert list(tab.run_id) == list(det.run_id) == ids
@@ -209,7 +184,7 @@ def test_a_fresh_run_table_fills_every_row_and_names_planar_runs_apart():
     assert tab.vehicle[0] == front("low-sedan").preset
     assert tab["flags"][0] == det["flags"][0] == "no_rest;secondary_contact"
     assert (tab.throw_distance_m[0], det.head_wad[0]) == (side_on.throw_distance, side_on.head_wad)
-    right = grid.run_table([_stand_in_run(struck_side="right")])
+    right = grid.run_table([stand_in_run(struck_side="right")])
     assert right.run_id[0] == "open-low-sedan-female5-20kmh-right"
     assert "struck side-on on the right" in right.notes[0]
 
@@ -226,11 +201,11 @@ def test_frames_table_places_geoms_in_both_frames_and_refuses_frames_of_unequal_
         "points_t": [],
         "points": [],
     }
-    tab = grid.frames_table(_stand_in_run(frames=frames))
+    tab = grid.frames_table(stand_in_run(frames=frames))
     assert list(tab.geom) == ["head", "front_bonnet"] * 2
     assert list(tab.x0_vehicle) == [0.5, 1.5, -0.5, 0.5]
     with pytest.raises(ValueError):
-        grid.frames_table(_stand_in_run(frames={**frames, "vehicle_x": [0.5]}))
+        grid.frames_table(stand_in_run(frames={**frames, "vehicle_x": [0.5]}))
 
 
 def test_frames_table_rows_run_in_time_the_geoms_before_the_points_at_one_time():
@@ -246,7 +221,7 @@ def test_frames_table_rows_run_in_time_the_geoms_before_the_points_at_one_time()
         "points_t": [0.0, 0.05, 0.1],
         "points": [(0.5, (1.0, 1.5), (1.0, 1.3), (1.0, 0.9))] * 3,
     }
-    tab = grid.frames_table(_stand_in_run(frames=frames))
+    tab = grid.frames_table(stand_in_run(frames=frames))
     assert list(zip(tab.t, tab.geom, strict=True)) == [
         (0.0, "head"),
         *((0.0, name) for name in ("head_cg", "T1", "pelvis")),
@@ -257,7 +232,7 @@ def test_frames_table_rows_run_in_time_the_geoms_before_the_points_at_one_time()
     assert list(tab.z0[tab.geom == "T1"]) == [1.3] * 3
     assert list(tab.x0_vehicle[tab.geom == "pelvis"]) == [0.5] * 3
     with pytest.raises(ValueError):
-        grid.frames_table(_stand_in_run(frames={**frames, "points_t": [0.0, 0.05]}))
+        grid.frames_table(stand_in_run(frames={**frames, "points_t": [0.0, 0.05]}))
 
 
 def test_sensitivity_rows_name_their_variation(short_runs, monkeypatch, committed):
@@ -754,9 +729,7 @@ def test_the_default_sensitivity_runs_are_the_committed_ones(monkeypatch, commit
 
     def fake_grid(case_list, **kw):
         seen.append((list(case_list), kw))
-        return [
-            _stand_in_run(vehicle="SUV", pedestrian="male50", speed_kmh=40.0) for _ in case_list
-        ]
+        return [stand_in_run(vehicle="SUV", pedestrian="male50", speed_kmh=40.0) for _ in case_list]
 
     monkeypatch.setattr(grid, "run_grid", fake_grid)
     t = grid.sensitivity_table()
@@ -783,7 +756,7 @@ def test_the_default_stiffness_scan_is_the_calibration_case(monkeypatch):
 
     def fake_grid(case_list, **kw):
         seen.append((list(case_list), kw))
-        return [_stand_in_run() for _ in case_list]
+        return [stand_in_run() for _ in case_list]
 
     monkeypatch.setattr(calibration, "run_grid", fake_grid)
     scan = calibration.stiffness_scan()
