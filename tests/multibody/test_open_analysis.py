@@ -12,6 +12,8 @@ from pedthrow.multibody import analysis, validation
 from pedthrow.paths import DATA, FIGURES
 
 GENERATED = DATA / "generated"
+#: The claims table's columns, in the order a reader sees them.
+CLAIM_TABLE_COLUMNS = ["model", "separation", "front", "claim", "holds", "of", "verdict"]
 
 
 @pytest.fixture(scope="module")
@@ -445,15 +447,7 @@ def test_fresh_fits_claims_and_exclusions_are_notebook_07s_tables(all_fits):
     fits = all_fits
     assert list(fits.columns) == list(analysis.FIT_COLUMNS)
     table = analysis.claims(fits)
-    assert list(table.columns) == [
-        "model",
-        "separation",
-        "front",
-        "claim",
-        "holds",
-        "of",
-        "verdict",
-    ]
+    assert list(table.columns) == CLAIM_TABLE_COLUMNS
     assert (table.holds.dtype, table["of"].dtype) == ("Int64", "Int64")
     committed = pd.read_csv(FIGURES / "ext_open_claims.csv")
     _same_table(table, committed[committed.separation == "primary"])
@@ -668,15 +662,7 @@ def test_claims_of_fits_with_no_clean_fitted_run_are_an_empty_table_with_its_col
     )
     table = analysis.claims(fits)
     assert table.empty
-    assert list(table.columns) == [
-        "model",
-        "separation",
-        "front",
-        "claim",
-        "holds",
-        "of",
-        "verdict",
-    ]
+    assert list(table.columns) == CLAIM_TABLE_COLUMNS
     assert (table.holds.dtype, table["of"].dtype) == ("Int64", "Int64")
 
 
