@@ -19,7 +19,7 @@ from __future__ import annotations
 import argparse
 import shutil
 import sys
-from importlib.resources import files
+from importlib.util import find_spec
 from pathlib import Path
 
 DOCS = Path(__file__).resolve().parent
@@ -65,13 +65,12 @@ def stage(dest: Path) -> Path:
     _sync(FIGURES, dest / "figures", sorted(p.name for p in FIGURES.glob("*.png")))
     # MathJax 2.7 as jupyter-server-mathjax ships it; conf.py puts _mathjax on
     # html_static_path, so the book serves it from _static/mathjax/.
-    mathjax = Path(str(files("jupyter_server_mathjax") / "static"))
+    # found without importing the package (its import starts jupyter_server's: seconds)
+    mathjax = Path(find_spec("jupyter_server_mathjax").submodule_search_locations[0]) / "static"
     if not (dest / "_mathjax" / "mathjax" / "MathJax.js").exists():
         shutil.copytree(mathjax, dest / "_mathjax" / "mathjax", dirs_exist_ok=True)
     # autosummary writes api/MODULE.rst into the staging folder and leaves a page it wrote
     # alone while its text is the same; a module that no longer exists loses its page.
-    from importlib.util import find_spec
-
     for page in (dest / "api").glob("*.rst") if (dest / "api").is_dir() else ():
         try:
             gone = find_spec(page.stem) is None
