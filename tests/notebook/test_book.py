@@ -7,7 +7,8 @@ citation or a docstring docutils cannot read, fails the build) and served over H
 127.0.0.1. Every page must load without a
 console error or a failed request, show every image (``naturalWidth > 0``), and typeset its
 math (MathJax output in place of every formula, no MathJax error); every request that
-would leave 127.0.0.1 is recorded and aborted, and there must be none. A few screenshots go
+would leave 127.0.0.1 is recorded, and there must be none (the browser's proxy is a port where
+nothing listens, so such a request fails instead of leaving). A few screenshots go
 to ``build/screenshots/``. Without ``/usr/bin/chromium`` the test is skipped, with the
 reason (``.ci/run`` installs it on CI).
 """
@@ -17,6 +18,7 @@ from __future__ import annotations
 import functools
 import http.server
 import os
+import socket
 import subprocess
 import sys
 import threading
@@ -111,11 +113,23 @@ def server(book):
     httpd.server_close()
 
 
+def _closed_port() -> int:
+    """A port of 127.0.0.1 where nothing listens (bound, then released)."""
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        return sock.getsockname()[1]
+
+
+# Every request goes to this proxy, which refuses it, except those to the book's server on
+# 127.0.0.1: nothing can leave the machine.
+PROXY = {"server": f"http://127.0.0.1:{_closed_port()}", "bypass": "127.0.0.1"}
+
+
 @pytest.fixture(scope="module")
 def browser():
     sync_api = pytest.importorskip("playwright.sync_api", reason="playwright is not installed")
     with sync_api.sync_playwright() as p:
-        b = p.chromium.launch(executable_path=str(CHROMIUM), args=ARGS, headless=True)
+        b = p.chromium.launch(executable_path=str(CHROMIUM), args=ARGS, headless=True, proxy=PROXY)
         yield b
         b.close()
 
@@ -163,6 +177,12 @@ def _pages(book: Path) -> list[str]:
     )
 
 
+def _browser_favicon(url: str) -> bool:
+    """The browser's own request for ``/favicon.ico``, which no page of the book makes (the book
+    declares no icon): its 404 is not the book's."""
+    return urlsplit(url).path == "/favicon.ico"
+
+
 @pytest.mark.browser
 @needs_chromium
 def test_book_pages_load_show_every_image_and_typeset_offline(browser, book, server):
@@ -176,15 +196,6 @@ def test_book_pages_load_show_every_image_and_typeset_offline(browser, book, ser
     ctx = browser.new_context(viewport={"width": 1280, "height": 900})
     ctx.add_init_script(WATCH_MATHJAX)
 
-    def route(r):
-        url = r.request.url
-        if urlsplit(url).scheme in ("data", "blob") or urlsplit(url).netloc == host:
-            r.continue_()
-        else:
-            outside.append(url)
-            r.abort()
-
-    ctx.route("**/*", route)
     SHOTS.mkdir(parents=True, exist_ok=True)
     images = 0
     page = ctx.new_page()
@@ -193,11 +204,20 @@ def test_book_pages_load_show_every_image_and_typeset_offline(browser, book, ser
         "console",
         lambda m: (
             problems.append(f"{current[0]}: console {m.type}: {m.text}")
-            if m.type == "error"
+            if m.type == "error" and not _browser_favicon(m.location.get("url", ""))
             else None
         ),
     )
     page.on("pageerror", lambda e: problems.append(f"{current[0]}: script error: {e}"))
+    # recorded, not routed: a route would stop every request of every page for this process
+    page.on(
+        "request",
+        lambda r: (
+            outside.append(r.url)
+            if urlsplit(r.url).scheme not in ("data", "blob") and urlsplit(r.url).netloc != host
+            else None
+        ),
+    )
     page.on(
         "response",
         lambda r: (
