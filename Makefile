@@ -15,7 +15,7 @@ NOTEBOOKS := $(sort $(basename $(notdir $(wildcard notebooks/[0-9][0-9]_*.py))))
 NB_LONGEST := 07_open_multibody 00_impact_mechanics 08_real_world
 NB_ORDER := $(foreach n,$(NB_LONGEST),$(filter $(n),$(NOTEBOOKS))) $(filter-out $(NB_LONGEST),$(NOTEBOOKS))
 NB_TIMEOUT := 600
-# Notebooks executed at once by `make all` and nbval processes run at once by `make test`.
+# Notebooks executed at once by `make all`.
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 # pytest-xdist for the unit tests: JOBS processes; each test module stays on one process
 # (loadscope), so a module's shared fixtures (the notebook re-runs, the report) are built once;
@@ -31,6 +31,11 @@ export PEDTHROW_ROOT := $(CURDIR)
 export SOURCE_DATE_EPOCH := 0
 export PYTHONHASHSEED := 0
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
+# Python's bytecode cache stays on for what make runs, even where the environment turns it off
+# (PYTHONDONTWRITEBYTECODE=1): without it every process compiles pedthrow again, and pytest
+# rewrites every test module again in each of its workers. The caches are __pycache__/
+# folders beside the sources, which git ignores.
+export PYTHONDONTWRITEBYTECODE :=
 
 .DEFAULT_GOAL := help
 .PHONY: help venv all notebooks test test-install unit nbval sync lint format lab run report bench bench-readme lock clean simulate
@@ -38,7 +43,7 @@ export PYDEVD_DISABLE_FILE_VALIDATION := 1
 help: ## list every target
 	@grep -hE '^[a-zA-Z_-]+:.*## ' $(MAKEFILE_LIST) | awk 'BEGIN {FS = ":.*## "}; {printf "  make %-10s %s\n", $$1, $$2}'
 	@echo "  variables: NB=01 PARAMS='-p speed_kmh 30' (lists: PARAMS=\"-y 'speeds_kmh: [20, 40]'\") NAME=folder for 'make run';"
-	@echo "             JOBS=2 for 'make all' and 'make nbval'; NB_OUT=DIR for 'make all' into DIR (committed files untouched);"
+	@echo "             JOBS=2 for 'make all' and 'make unit'; NB_OUT=DIR for 'make all' into DIR (committed files untouched);"
 	@echo "             LAB_ARGS='--port 8890' for 'make lab'"
 
 $(STAMP): requirements.lock pyproject.toml
@@ -73,11 +78,11 @@ nb-%: $(STAMP)
 	@$(if $(NB_OUT),PEDTHROW_FIGURES=$(abspath $(NB_OUT))/figures) $(BIN)/python -m pedthrow.notebook.build \
 	  execute notebooks/$* --kernel $(KERNEL) --timeout $(NB_TIMEOUT) $(if $(NB_OUT),--out $(abspath $(NB_OUT)))
 
-# make test: the lint and the pairing check first (seconds), then the unit tests and nbval side by
-# side (the unit tests in one job slot, JOBS notebooks in the others), so that both cores stay
-# busy while either waits on a notebook.
+# make test: the lint and the pairing check first (seconds), then the unit tests (JOBS pytest-xdist
+# workers) and nbval (one process, one notebook's kernel at a time) side by side, so that the
+# cores stay busy while either waits on a kernel or a browser.
 test: lint sync ## lint, notebook pairing check, then unit tests and nbval over every notebook side by side
-	@$(MAKE) --no-print-directory --output-sync=target -j$$(( $(JOBS) + 1 )) unit $(addprefix nbval-,$(NB_ORDER))
+	@$(MAKE) --no-print-directory --output-sync=target -j2 unit nbval
 
 unit: $(STAMP) ## unit tests only (pytest tests/, JOBS processes; the wheel install test is make test-install)
 	$(BIN)/python -m pytest tests -q -m "not install" $(XDIST)
@@ -88,21 +93,20 @@ test-install: $(STAMP) ## build the wheel, install it in a fresh venv, run pedth
 sync: $(STAMP) ## check that each notebooks/*.py and its .ipynb hold the same cells
 	$(BIN)/python -m pedthrow.notebook.build check-sync $(addprefix notebooks/,$(NOTEBOOKS))
 
-nbval: $(STAMP) ## rerun every notebook and compare with its stored outputs (nbval; JOBS at once)
-	@if [ -n "$(NOTEBOOKS)" ]; then \
-	  $(MAKE) --no-print-directory --output-sync=target -j$(JOBS) $(addprefix nbval-,$(NB_ORDER)); \
-	else echo "no notebooks yet"; fi
-
 # nbval compares text outputs; image/png outputs are skipped by nbval's default (their
 # text/plain "<Figure size ...>" is compared), since PNG bytes are checked by make all.
-# The re-executed notebooks save their figures and checks into build/nbval/NAME (PEDTHROW_FIGURES),
-# never into the committed figures/.
-nbval-%: $(STAMP)
-	@rm -rf build/nbval/$* && mkdir -p build/nbval/$*
-	@PEDTHROW_FIGURES=$(CURDIR)/build/nbval/$* $(BIN)/python -m pytest -q -p no:cacheprovider \
-	  --nbval --nbval-current-env \
-	  --nbval-sanitize-with notebooks/nbval_sanitize.cfg --nbval-cell-timeout $(NB_TIMEOUT) \
-	  notebooks/$*.ipynb
+# The re-executed notebooks save their figures and checks into build/nbval/NAME (PEDTHROW_FIGURES,
+# set for each notebook by the plugin tests/nbval_figures.py), never into the committed figures/.
+NBVAL := $(BIN)/python -m pytest -q -p no:cacheprovider -p tests.nbval_figures \
+  --nbval --nbval-current-env \
+  --nbval-sanitize-with notebooks/nbval_sanitize.cfg --nbval-cell-timeout $(NB_TIMEOUT)
+
+nbval: $(STAMP) ## rerun every notebook and compare with its stored outputs (nbval; one pytest process, a kernel per notebook, one at a time)
+	@if [ -n "$(NOTEBOOKS)" ]; then $(NBVAL) $(addprefix notebooks/,$(addsuffix .ipynb,$(NB_ORDER))); \
+	else echo "no notebooks yet"; fi
+
+nbval-%: $(STAMP) ## one notebook: make nbval-01_single_suv_case
+	@$(NBVAL) notebooks/$*.ipynb
 
 lint: $(STAMP) ## ruff lint and format check, and the layers contract (import-linter)
 	$(BIN)/ruff check .
