@@ -78,11 +78,11 @@ nb-%: $(STAMP)
 	@$(if $(NB_OUT),PEDTHROW_FIGURES=$(abspath $(NB_OUT))/figures) $(BIN)/python -m pedthrow.notebook.build \
 	  execute notebooks/$* --kernel $(KERNEL) --timeout $(NB_TIMEOUT) $(if $(NB_OUT),--out $(abspath $(NB_OUT)))
 
-# make test: the lint and the pairing check first (seconds), then the unit tests (JOBS pytest-xdist
-# workers) and nbval (one process, one notebook's kernel at a time) side by side, so that the
-# cores stay busy while either waits on a kernel or a browser.
-test: lint sync ## lint, notebook pairing check, then unit tests and nbval over every notebook side by side
-	@$(MAKE) --no-print-directory --output-sync=target -j2 unit nbval
+# make test: the lint first (a second), then the unit tests (JOBS pytest-xdist workers), nbval (one
+# process, one notebook's kernel at a time) and the pairing check side by side, so that the
+# cores stay busy while one of them waits on a kernel or a browser.
+test: lint ## lint, then unit tests, nbval over every notebook and the notebook pairing check side by side
+	@$(MAKE) --no-print-directory --output-sync=target -j3 unit nbval sync
 
 unit: $(STAMP) ## unit tests only (pytest tests/, JOBS processes; the wheel install test is make test-install)
 	$(BIN)/python -m pytest tests -q -m "not install" $(XDIST)
