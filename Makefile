@@ -17,10 +17,12 @@ NB_ORDER := $(foreach n,$(NB_LONGEST),$(filter $(n),$(NOTEBOOKS))) $(filter-out 
 NB_TIMEOUT := 600
 # Notebooks executed at once by `make all`.
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
-# pytest-xdist for the unit tests: JOBS processes; each test module stays on one process
-# (loadscope), so a module's shared fixtures (the notebook re-runs, the report) are built once;
-# modules go out in collection order, the longest first (tests/conftest.py), not by test count.
-XDIST ?= -n $(JOBS) --dist loadscope --no-loadscope-reorder
+# pytest-xdist for the unit tests: JOBS + 1 processes (many tests wait on a kernel, a browser or a
+# subprocess, and one more worker than cores keeps the cores busy meanwhile: on 2 cores, 2 workers
+# took 200 s alone, 3 took 165 s); each test module stays on one process (loadscope), so a module's
+# shared fixtures (the notebook re-runs, the report) are built once; modules go out in collection
+# order, the longest first (tests/conftest.py), not by test count.
+XDIST ?= -n $(shell echo $$(( $(JOBS) + 1 ))) --dist loadscope --no-loadscope-reorder
 # Extra arguments for `make lab`, e.g. LAB_ARGS='--port 8890 --no-browser'.
 LAB_ARGS ?=
 ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
@@ -43,7 +45,7 @@ export PYTHONDONTWRITEBYTECODE :=
 help: ## list every target
 	@grep -hE '^[a-zA-Z_-]+:.*## ' $(MAKEFILE_LIST) | awk 'BEGIN {FS = ":.*## "}; {printf "  make %-10s %s\n", $$1, $$2}'
 	@echo "  variables: NB=01 PARAMS='-p speed_kmh 30' (lists: PARAMS=\"-y 'speeds_kmh: [20, 40]'\") NAME=folder for 'make run';"
-	@echo "             JOBS=2 for 'make all' and 'make unit'; NB_OUT=DIR for 'make all' into DIR (committed files untouched);"
+	@echo "             JOBS=2 for 'make all' and 'make unit' (JOBS + 1 workers); NB_OUT=DIR for 'make all' into DIR (committed files untouched);"
 	@echo "             LAB_ARGS='--port 8890' for 'make lab'"
 
 $(STAMP): requirements.lock pyproject.toml
@@ -78,13 +80,13 @@ nb-%: $(STAMP)
 	@$(if $(NB_OUT),PEDTHROW_FIGURES=$(abspath $(NB_OUT))/figures) $(BIN)/python -m pedthrow.notebook.build \
 	  execute notebooks/$* --kernel $(KERNEL) --timeout $(NB_TIMEOUT) $(if $(NB_OUT),--out $(abspath $(NB_OUT)))
 
-# make test: the lint first (a second), then the unit tests (JOBS pytest-xdist workers), nbval (one
+# make test: the lint first (a second), then the unit tests (JOBS + 1 pytest-xdist workers), nbval (one
 # process, one notebook's kernel at a time) and the pairing check side by side, so that the
 # cores stay busy while one of them waits on a kernel or a browser.
 test: lint ## lint, then unit tests, nbval over every notebook and the notebook pairing check side by side
 	@$(MAKE) --no-print-directory --output-sync=target -j3 unit nbval sync
 
-unit: $(STAMP) ## unit tests only (pytest tests/, JOBS processes; the wheel install test is make test-install)
+unit: $(STAMP) ## unit tests only (pytest tests/, JOBS + 1 processes; the wheel install test is make test-install)
 	$(BIN)/python -m pytest tests -q -m "not install" $(XDIST)
 
 test-install: $(STAMP) ## build the wheel, install it in a fresh venv, run pedthrow speed and report from an empty folder (about a minute)
