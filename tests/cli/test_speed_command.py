@@ -167,3 +167,20 @@ def test_keep_freed_memory_is_accepted_on_linux():
     if not sys.platform.startswith("linux"):
         pytest.skip("mallopt is glibc's")
     assert keep_freed_memory() is True
+
+
+def test_a_wrap_with_an_uncertain_vehicle_deceleration_names_the_launch_angles_it_would_reject(
+    capsys,
+):
+    """A wrap projection with a normal a_2: the no-sliding-reversal rule is not applied, and the
+    warning says which launch angles it would need (θ_min(e) at each end of the e range)."""
+    argv = [
+        "speed", "--vehicle", "SUV", "--pedestrian", "male50", "--throw-distance", "12.4",
+        "--restitution", "0.9:1", "--launch-angle", "5:10", "--ground-drag", "0.45:0.6",
+        "--vehicle-decel", "normal:0.7:0.05", "--samples", "2000", "--json",
+    ]  # fmt: skip
+    assert main(argv) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["projection"] == "wrap"
+    (rule,) = [w for w in out["warnings"] if "μ <= μ_c (no sliding reversal" in w]
+    assert "θ >= θ_min(e) = γ - atan μ_c(e): 12.1° at e = 0.9, 13.3° at e = 1" in rule

@@ -155,3 +155,11 @@ def test_preset_names_that_differ_only_in_case_are_refused(tmp_path, monkeypatch
     with pytest.raises(ValueError) as exc:
         data._presets("twins.csv")
     assert str(exc.value) == "twins.csv: preset names differ only in case: ['SUV', 'suv']"
+
+
+def test_truncate_printed_keeps_every_digit_of_the_largest_floats_and_many_decimals():
+    """Enough decimal precision for any finite float at any number of decimals (the context
+    grows with the decimals asked for)."""
+    assert truncate_printed(1e308, 11) == "1" + "0" * 308 + "." + "0" * 11
+    assert truncate_printed(-1.7976931348623157e308, 2) == "-17976931348623157" + "0" * 292 + ".00"
+    assert truncate_printed(0.5, 200) == "0.5" + "0" * 199

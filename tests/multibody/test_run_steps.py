@@ -60,6 +60,19 @@ def test_trajectory_points_are_kept_every_2_ms_up_to_and_at_0_5_s():
     assert run.frames["t"] == []  # no step a multiple of 3 here
 
 
+def test_after_0_5_s_trajectory_points_are_kept_at_the_frame_steps_only(monkeypatch):
+    """Past 0.5 s the trajectories thin out to the frames' steps (every 3rd here): 501, 504 and
+    507 are kept, 502 (a 2 ms step, but past 0.5 s) is not."""
+    monkeypatch.setattr(run_module, "_geom_ends", lambda m, d, ids, parts: [])  # no model here
+    run, b, d = _state()
+    b.geom_ids, b.part_geoms = [], {}
+    for n in (501, 502, 504, 507):
+        run.record(n, None, d, b, 0.001)
+    assert run.frames["t"] == pytest.approx([0.501, 0.504, 0.507])
+    assert run.frames["points_t"] == pytest.approx([0.501, 0.504, 0.507])
+    assert len(run.frames["points"]) == 3
+
+
 def test_the_head_strike_speed_is_relative_to_the_vehicle():
     run, b, d = _state()
     contact = SimpleNamespace(

@@ -24,6 +24,25 @@ def _close():
     plt.close("all")
 
 
+def test_the_impulse_arrows_close_p_n_then_p_t_dashed_onto_p():
+    """Appendix A has a tangential impulse: P_t is the one dashed arrow, drawn from the tip of
+    an arrow from the origin (P_n) to the tip of another (P)."""
+    _fig, ax = plt.subplots()
+    diagrams.draw_impulses(ax, throw(**SHEET_A).impact)
+    arrows = [
+        (np.asarray(a.xyann, float), np.asarray(a.xy, float), a.arrow_patch.get_linestyle())
+        for a in ax.texts
+        if getattr(a, "arrow_patch", None) is not None
+    ]
+    dashed = [(tail, tip) for tail, tip, ls in arrows if ls == "--"]
+    assert len(dashed) == 1
+    tail, tip = dashed[0]
+    assert np.isfinite(np.r_[tail, tip]).all() and not np.allclose(tail, tip)
+    from_origin = [h for t, h, ls in arrows if ls == "-" and np.allclose(t, 0)]
+    assert any(np.allclose(h, tail) for h in from_origin)  # P_n's tip
+    assert any(np.allclose(h, tip) for h in from_origin)  # P's tip
+
+
 @pytest.mark.parametrize("inputs", [SHEET_A, SHEET_B], ids=["Appendix A", "Appendix B"])
 def test_impulse_vectors_are_the_package_s(inputs):
     run = throw(**inputs)
