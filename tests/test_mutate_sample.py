@@ -115,9 +115,6 @@ def test_timeouts_that_pass_in_a_fresh_interpreter_count_as_survived(tmp_path):
     assert row[:6] == ["10", "9", "1", "0", "0", "90 %"] and row[9] == "100 %"
 
 
-SEED5_TOTALS = ["870", "830", "29", "11", "0", "95.4 %"]
-
-
 def _documented_table(tmp_path, commit: str) -> str:
     """The summary of a committed sample: mutmut's verdicts, overlaid by the rechecks."""
     import gzip
@@ -143,6 +140,11 @@ def _documented_table(tmp_path, commit: str) -> str:
     return table
 
 
+def _rates(table: str) -> dict[str, int]:
+    """Each module's kill rate with the equivalent mutants left out, in per cent."""
+    return {m: int(row[7][:-2]) for m, row in rows_of(table).items() if m != "**all**"}
+
+
 def test_the_documented_seed_2_estimate_is_computed_from_the_committed_verdicts(tmp_path):
     """The seed-2 table in docs/mutation-testing.md is what the summary computes from the
     committed sample, mutmut's verdicts and the rechecks (not typed in by hand)."""
@@ -156,7 +158,7 @@ def test_the_documented_seed_3_estimate_is_computed_from_the_committed_verdicts(
     table = _documented_table(tmp_path, "effc5f3")
     total = rows_of(table)["**all**"]
     assert total[:6] == ["870", "800", "44", "19", "7", "92.7 %"]
-    below = [m for m, row in rows_of(table).items() if m != "**all**" and int(row[7][:-2]) < 85]
+    below = [m for m, rate in _rates(table).items() if rate < 85]
     assert below == [
         "`pedthrow.analysis.runs`",
         "`pedthrow.cli.common`",
@@ -171,7 +173,7 @@ def test_the_documented_seed_4_estimate_is_computed_from_the_committed_verdicts(
     table = _documented_table(tmp_path, "4dfc710")
     total = rows_of(table)["**all**"]
     assert total[:6] == ["870", "822", "31", "17", "0", "94.5 %"]
-    below = [m for m, row in rows_of(table).items() if m != "**all**" and int(row[7][:-2]) < 85]
+    below = [m for m, rate in _rates(table).items() if rate < 85]
     assert below == ["`pedthrow.present.plotting`"]
 
 
@@ -180,12 +182,12 @@ def test_the_documented_seed_5_estimate_is_computed_from_the_committed_verdicts(
     figures are what the summary computes from the committed files; no module below 85 %."""
     table = _documented_table(tmp_path, "6e13e7d")
     total = rows_of(table)["**all**"]
-    assert total[:6] == SEED5_TOTALS
+    assert total[:6] == ["870", "830", "29", "11", "0", "95.4 %"]
     readme = (ROOT / "README.md").read_text(encoding="utf-8")
     assert f"**{total[5]} killed (95 % interval {total[6]})**" in readme
     assert f"{total[7]} with the {total[3]}\nequivalent mutants" in readme
     assert f"mutmut's own verdicts: {total[9]}, {total[10]}" in readme
-    rates = {m: int(row[7][:-2]) for m, row in rows_of(table).items() if m != "**all**"}
+    rates = _rates(table)
     assert len(rates) == 44 and min(rates.values()) == 85
     at_the_line = [m.strip("`").removeprefix("pedthrow.") for m, r in rates.items() if r == 85]
     assert f"none of the 44 modules is below it; {len(at_the_line)} are at 85 %" in readme
