@@ -123,6 +123,29 @@ def test_a_saved_figure_is_a_png_a_pdf_and_its_data(tmp_path):
     plt.close(fig)
 
 
+def test_a_saved_pdf_embeds_each_font_once_as_truetype_with_its_text(tmp_path):
+    # A minus sign and μ are beyond Latin-1: with ps.fonttype 3, matplotlib 3.11's PDF
+    # backend put them in a second subset of DejaVu Sans, embedded (and subset) twice.
+    from pypdf import PdfReader
+
+    with plotting.style():
+        fig, ax = plt.subplots()
+        ax.plot([-1.0, 1.0], [-2.0, 2.0])
+        ax.set_xlabel("speed (km/h)")
+        ax.set_ylabel("μ, γ −1")
+        plotting.save_figure(fig, "fig9_fonts", pd.DataFrame({"x": [0.0]}), tmp_path)
+        plt.close(fig)
+    reader = PdfReader(tmp_path / "fig9_fonts.pdf")
+    (page,) = reader.pages
+    fonts = [f.get_object() for f in page["/Resources"]["/Font"].values()]
+    names = [str(f["/BaseFont"]).split("+", 1)[1] for f in fonts]
+    assert names == ["DejaVuSans"]
+    (descendant,) = fonts[0]["/DescendantFonts"]
+    assert descendant.get_object()["/Subtype"] == "/CIDFontType2"  # TrueType, not Type 3
+    text = page.extract_text()
+    assert "speed (km/h)" in text and "μ, γ −1" in text and "−1.0" in text
+
+
 def test_a_percentage_is_written_to_three_significant_figures_without_an_exponent():
     assert [plotting._percent(v) for v in (100.0, 3.8712, 0.012345, 0, 250.4)] == [
         "100",

@@ -52,7 +52,13 @@ STYLE = {
     "legend.frameon": False,
     "lines.linewidth": 1.6,
     "lines.markersize": 5,
+    # TrueType (Type 42) fonts in vector files: text stays text that editors and publishers'
+    # checks accept. ps.fonttype too: besides PostScript, matplotlib 3.11's PDF backend sizes
+    # its font subsets by it (256 characters for Type 3), so without it every PDF with a
+    # character beyond Latin-1 (the minus sign, μ) embedded DejaVu Sans twice, each copy
+    # subset by fontTools on its own.
     "pdf.fonttype": 42,
+    "ps.fonttype": 42,
     "svg.hashsalt": "pedthrow",
 }
 
