@@ -96,7 +96,8 @@ sync: $(STAMP) ## check that each notebooks/*.py and its .ipynb hold the same ce
 	$(BIN)/python -m pedthrow.notebook.build check-sync $(addprefix notebooks/,$(NOTEBOOKS))
 
 # nbval compares text outputs; image/png outputs are skipped by nbval's default (their
-# text/plain "<Figure size ...>" is compared), since PNG bytes are checked by make all.
+# text/plain is compared), since PNG bytes are checked by make all: a shown figure is the saved
+# PNG itself (tests/notebook/test_stored_outputs.py).
 # The re-executed notebooks save their figures and checks into build/nbval/NAME (PEDTHROW_FIGURES,
 # set for each notebook by the plugin tests/nbval_figures.py), never into the committed figures/.
 NBVAL := $(BIN)/python -m pytest -q -p no:cacheprovider -p tests.nbval_figures \

@@ -71,6 +71,7 @@ from pedthrow.model.impact import (
 )
 from pedthrow.model.throw import throw
 from pedthrow.notebook import params
+from pedthrow.notebook.figure import saved_figure
 from pedthrow.paper import checks, symbolic
 from pedthrow.paper.sheet import inputs_from_sheet
 from pedthrow.paper.symbolic import M_BAR, S
@@ -148,16 +149,16 @@ with plotting.style():
         title=f"SUV, 50th-percentile male, {sheet_a['speed_kmh']:g} km/h "
         f"(Table 1 refitted: e = {fit.restitution:.2f}, μ = {fit.impulse_ratio:.3f})",
     )
-    plotting.save_figure(fig, "ext_primer_impulse_suv", frame, out_dir)
-    plt.show()
+    png = plotting.save_figure(fig, "ext_primer_impulse_suv", frame, out_dir)
+    display(saved_figure(fig, png))
     fig, frame = diagrams.impact_diagram(
         onebox.impact,
         inputs_b["vehicle_speed"],
         title=f"OneBox grille, 6-year-old child, {sheet_b['speed_kmh']:g} km/h "
         f"(Appendix B: e = {sheet_b['restitution']:g}, μ = {sheet_b['impulse_ratio']:g})",
     )
-    plotting.save_figure(fig, "ext_primer_impulse_onebox_child", frame, out_dir)
-    plt.show()
+    png = plotting.save_figure(fig, "ext_primer_impulse_onebox_child", frame, out_dir)
+    display(saved_figure(fig, png))
 
 # %%
 display(
@@ -440,8 +441,8 @@ with plotting.style():
         [0.0, 0.5, 1.0],
         mark=(fit.restitution, fit.impulse_ratio, "Table 1 refit"),
     )
-    plotting.save_figure(fig, "ext_primer_ke_loss_vs_mu", frame, out_dir)
-    plt.show()
+    png = plotting.save_figure(fig, "ext_primer_ke_loss_vs_mu", frame, out_dir)
+    display(saved_figure(fig, png))
 mu_c_a = float(critical_impulse_ratio(inputs_a["vehicle_speed"], 1.0, gamma_a, fit.restitution))
 mu_max_a = float(max_energy_impulse_ratio(gamma_a, fit.restitution))
 display(

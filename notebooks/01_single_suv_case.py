@@ -59,6 +59,7 @@ from pedthrow.model.throw import (
     vehicle_speed_after,
 )
 from pedthrow.notebook import params
+from pedthrow.notebook.figure import saved_figure
 from pedthrow.paper import checks
 from pedthrow.paper.sheet import comparison, inputs_from_sheet, sheet_values
 from pedthrow.present import plotting
@@ -401,8 +402,8 @@ with plotting.style():
         title=f"{computed} ({how}): "
         f"$s_p$ = {float(case.throw_distance):.2f} m, d = {float(case.rest_gap):.2f} m",
     )
-    plotting.save_figure(fig, "fig1_suv_trajectory", fig_data, out_dir)
-    plt.show()
+    png = plotting.save_figure(fig, "fig1_suv_trajectory", fig_data, out_dir)
+    display(saved_figure(fig, png))
 ped_path, veh_path = trajectory(case), vehicle_path(case)
 ahead = veh_path["x"] > np.interp(veh_path["t"], ped_path["t"], ped_path["x"]) + 1e-9
 if ahead.any():
@@ -445,8 +446,8 @@ with plotting.style():
     fig, ax = plt.subplots(figsize=(8.0, 4.4), constrained_layout=True)
     account_table = plotting.plot_energy_split(ax, case, veh.get("mass_kg"), ped.get("mass_kg"))
     fig.suptitle(f"{computed} ({how}): energy from first contact to rest")
-    plotting.save_figure(fig, "ext_suv_energy_account", account_table, out_dir)
-    plt.show()
+    png = plotting.save_figure(fig, "ext_suv_energy_account", account_table, out_dir)
+    display(saved_figure(fig, png))
 accounts = {"fitted case (momentum)": energy_account(case, veh.get("mass_kg"), ped.get("mass_kg"))}
 if paper_case and fit is not None:
     accounts["refit, x_L from P_B, sheet convention"] = energy_account(

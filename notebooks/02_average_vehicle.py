@@ -67,7 +67,6 @@ selfcheck_ground_drag: float = 0.42  # f_p used for the round-trip self-check
 figures_dir: str = ""  # output folder for figures and checks; empty means the project's figures/
 
 # %%
-import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display
 
@@ -75,6 +74,7 @@ from pedthrow import data
 from pedthrow.analysis.fit import round_trip
 from pedthrow.model.impact import impact
 from pedthrow.notebook import params
+from pedthrow.notebook.figure import saved_figure
 from pedthrow.paper import checks, section
 from pedthrow.present import plotting
 
@@ -141,7 +141,8 @@ results[
 
 # %%
 figs = section.draw(sec, figures, out_dir)
-plt.show()
+for fig, png in zip(figs, section.figure_files(figures, out_dir), strict=True):
+    display(saved_figure(fig, png))
 
 # %% [markdown]
 # ## Self-check: the method on a round trip (not a reproduction)

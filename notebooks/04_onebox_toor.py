@@ -70,6 +70,7 @@ from pedthrow.model.formulas import TOOR_B, toor_araszewski_distance
 from pedthrow.model.impact import ke_loss
 from pedthrow.model.throw import throw
 from pedthrow.notebook import params
+from pedthrow.notebook.figure import saved_figure
 from pedthrow.paper import checks
 from pedthrow.paper.sheet import comparison, inputs_from_sheet, sheet_values
 from pedthrow.present import plotting
@@ -598,8 +599,8 @@ with plotting.style():
         "Toor–Araszewski throw distance" + ("" if same_pair else f" (the paper's: {paper_pair})")
     )
     fig_data = pd.concat(series, names=["series"]).reset_index(level=0)
-    plotting.save_figure(fig, "fig8_onebox_toor", fig_data, out_dir)
-    plt.show()
+    png = plotting.save_figure(fig, "fig8_onebox_toor", fig_data, out_dir)
+    display(saved_figure(fig, png))
 
 # %% [markdown]
 # ## Appendix B, row by row

@@ -78,6 +78,7 @@ from pedthrow.analysis.reconstruct import (
 )
 from pedthrow.model import formulas
 from pedthrow.notebook import params
+from pedthrow.notebook.figure import saved_figure
 from pedthrow.paper import checks
 from pedthrow.present import plotting
 from pedthrow.present.casereport import bounds_input_rows, labels
@@ -309,8 +310,8 @@ with plotting.style():
             ],
         }
     )
-    plotting.save_figure(fig, "ext_speed_from_throw", pd.concat([hist, marks]), out_dir)
-    plt.show()
+    png = plotting.save_figure(fig, "ext_speed_from_throw", pd.concat([hist, marks]), out_dir)
+    display(saved_figure(fig, png))
 lo, hi = f["searle_friction"]
 display(
     Markdown(
@@ -412,8 +413,8 @@ with plotting.style():
         xlabel="impact speed, km/h (orange: input at its 5th percentile, blue: at its 95th)",
         title="Sensitivity of the impact speed (ranges partly illustrative)",
     )
-    plotting.save_figure(fig, "ext_speed_sensitivity", sens, out_dir)
-    plt.show()
+    png = plotting.save_figure(fig, "ext_speed_sensitivity", sens, out_dir)
+    display(saved_figure(fig, png))
 sens.round(3)
 
 # %% [markdown]

@@ -95,6 +95,7 @@ from pedthrow.multibody import analysis, validation
 from pedthrow.multibody.calibration import adopted_scale
 from pedthrow.multibody.fronts import front as open_front
 from pedthrow.multibody.fronts import profile
+from pedthrow.notebook.figure import saved_figure
 from pedthrow.paths import ROOT
 from pedthrow.present import plotting
 
@@ -160,8 +161,8 @@ with plotting.style():
         y=0.93,
     )
     fig.subplots_adjust(wspace=0.08)
-    plotting.save_figure(fig, "ext_open_frames", frames, out_dir)
-    plt.show()
+    png = plotting.save_figure(fig, "ext_open_frames", frames, out_dir)
+    display(saved_figure(fig, png))
 display(
     Markdown(
         f"Primary separation at {one.separation_time:.3f} s: launch "
@@ -231,8 +232,8 @@ with plotting.style():
     ax.set_aspect("equal")
     ax.legend(fontsize=8, loc="lower left")
     ax.set_title("Open model, SUV / 50th male / 40 km/h: first 0.5 s", fontsize=9)
-    plotting.save_figure(fig, "ext_open_trajectories", pts, out_dir)
-    plt.show()
+    png = plotting.save_figure(fig, "ext_open_trajectories", pts, out_dir)
+    display(saved_figure(fig, png))
 display(
     Markdown(
         f"Head strike {1e3 * one.head_impact_time:.0f} ms after first contact, on the "
@@ -281,8 +282,8 @@ with plotting.style():
         fontsize=10,
         y=1.04,
     )
-    plotting.save_figure(fig, "ext_open_timestep_convergence", convergence, out_dir)
-    plt.show()
+    png = plotting.save_figure(fig, "ext_open_timestep_convergence", convergence, out_dir)
+    display(saved_figure(fig, png))
 default_step = convergence[np.isclose(convergence.timestep_s, 2e-4)].iloc[0]
 display(
     Markdown(
@@ -332,10 +333,10 @@ with plotting.style():
         ax.set_ylabel(lab)
     axes[2].legend(fontsize=7, ncol=1)
     fig.suptitle("Open multibody model (MuJoCo): not MADYMO, not validated", fontsize=10)
-    plotting.save_figure(
+    png = plotting.save_figure(
         fig, "ext_open_grid", runs.merge(details[["run_id", "alt_launch_angle_deg"]]), out_dir
     )
-    plt.show()
+    display(saved_figure(fig, png))
 
 # %% [markdown]
 # ## Validation against published evidence, before any claim
@@ -411,8 +412,8 @@ with plotting.style():
         fontsize=9,
     )
     ax.legend(fontsize=6.5, ncol=2, loc="upper left", bbox_to_anchor=(1.01, 1.0))
-    plotting.save_figure(fig, "ext_open_head_strike", head_cmp, out_dir)
-    plt.show()
+    png = plotting.save_figure(fig, "ext_open_head_strike", head_cmp, out_dir)
+    display(saved_figure(fig, png))
 comparable = hc[hc.comparable]
 display(
     Markdown(
@@ -481,8 +482,8 @@ with plotting.style():
     fig.suptitle(
         "Open model's throws against Wood, Simms & Walsh (2005) Table 1 (× = outside)", fontsize=10
     )
-    plotting.save_figure(fig, "ext_open_throw_wood", throw_cmp, out_dir)
-    plt.show()
+    png = plotting.save_figure(fig, "ext_open_throw_wood", throw_cmp, out_dir)
+    display(saved_figure(fig, png))
 by_kind = throw_cmp.groupby("projection").inside.agg(["sum", "count"])
 display(
     Markdown(
@@ -561,8 +562,8 @@ with plotting.style():
         ax.set_ylabel(lab)
     axes[0].legend(fontsize=8)
     fig.suptitle(f"Calibration attempt, {calibration.case.iloc[0]}: the open model's", fontsize=10)
-    plotting.save_figure(fig, "ext_open_calibration", calibration, out_dir)
-    plt.show()
+    png = plotting.save_figure(fig, "ext_open_calibration", calibration, out_dir)
+    display(saved_figure(fig, png))
 display(
     Markdown(
         f"**Adopted: ×{scale:g}.**"
@@ -617,7 +618,7 @@ with plotting.style():
         ax.set_ylabel(f"3-D model: {lab}")
     axes[0].legend(fontsize=6.5, ncol=2)
     fig.suptitle("Open model: 3-D struck side-on against planar struck from behind", fontsize=10)
-    plotting.save_figure(
+    png = plotting.save_figure(
         fig,
         "ext_open_planar_vs_3d",
         td[
@@ -633,7 +634,7 @@ with plotting.style():
         ],
         out_dir,
     )
-    plt.show()
+    display(saved_figure(fig, png))
 ratio = td.throw_distance / td.throw_distance_planar
 both_hit = td.head_impact_time.notna() & td.head_impact_time_planar.notna()
 display(
@@ -743,8 +744,8 @@ with plotting.style():
     by_speed(ax, fits, "ke_loss", FRONTS, title="Open model: impact energy loss (Fig 4's quantity)")
     ax.set_ylabel("impact energy loss (J)")
     ax.legend(fontsize=7, ncol=2)
-    plotting.save_figure(fig4, "ext_open_fig4_energy_loss", fits, out_dir)
-    plt.show()
+    png = plotting.save_figure(fig4, "ext_open_fig4_energy_loss", fits, out_dir)
+    display(saved_figure(fig4, png))
 
 # %%
 with plotting.style():
@@ -760,8 +761,8 @@ with plotting.style():
         fontsize=8,
         bbox_to_anchor=(0.5, -0.1),
     )
-    plotting.save_figure(fig5, "ext_open_fig5_coefficients", fits, out_dir)
-    plt.show()
+    png = plotting.save_figure(fig5, "ext_open_fig5_coefficients", fits, out_dir)
+    display(saved_figure(fig5, png))
 
 # %%
 with plotting.style():
@@ -775,8 +776,10 @@ with plotting.style():
     )
     ax.set_ylabel("percentage kinetic energy loss (%)")
     ax.legend(fontsize=8)
-    plotting.save_figure(fig6, "ext_open_fig6_percent_loss", fits[fits.front == "average"], out_dir)
-    plt.show()
+    png = plotting.save_figure(
+        fig6, "ext_open_fig6_percent_loss", fits[fits.front == "average"], out_dir
+    )
+    display(saved_figure(fig6, png))
 
 # %%
 with plotting.style():
@@ -790,8 +793,8 @@ with plotting.style():
     )
     ax.set_ylabel("percentage kinetic energy loss (%)")
     ax.legend(fontsize=7, ncol=2)
-    plotting.save_figure(fig7, "ext_open_fig7_percent_loss", fits, out_dir)
-    plt.show()
+    png = plotting.save_figure(fig7, "ext_open_fig7_percent_loss", fits, out_dir)
+    display(saved_figure(fig7, png))
 
 # %% [markdown]
 # ### The paper's claims, evaluated on the open model
@@ -859,8 +862,8 @@ with plotting.style():
     ax.set_xticklabels(details.run_id.str.removeprefix("open-"), rotation=90, fontsize=6)
     ax.set_ylabel("momentum residual (% of transmitted impulse)")
     ax.set_title("Open model: momentum bookkeeping residual at separation, every run", fontsize=9)
-    plotting.save_figure(fig, "ext_open_momentum", details, out_dir)
-    plt.show()
+    png = plotting.save_figure(fig, "ext_open_momentum", details, out_dir)
+    display(saved_figure(fig, png))
 worst = details.relative_residual.abs().max()
 assert worst < 0.01, f"a run's momentum residual is {worst:.2%} of its transmitted impulse"
 display(Markdown(f"Largest residual: **{worst:.3%}** of the transmitted impulse."))
@@ -936,8 +939,8 @@ with plotting.style():
     fig.suptitle(
         "Open model, SUV / 50th male / 40 km/h: fitted e, μ, f_p vs model choices", fontsize=10
     )
-    plotting.save_figure(fig, "ext_open_sensitivity", sens_view, out_dir)
-    plt.show()
+    png = plotting.save_figure(fig, "ext_open_sensitivity", sens_view, out_dir)
+    display(saved_figure(fig, png))
 sens_view.round(3)
 
 # %%

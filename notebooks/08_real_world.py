@@ -72,6 +72,7 @@ from pedthrow.analysis.reconstruct import reconstruct, uniform
 from pedthrow.data import pedestrian as pedestrian_preset
 from pedthrow.data import vehicle as vehicle_preset
 from pedthrow.model.formulas import searle_speed_limits, toor_araszewski_speed, wood_speed
+from pedthrow.notebook.figure import saved_figure
 from pedthrow.paths import DATA
 from pedthrow.present import plotting
 
@@ -279,8 +280,8 @@ with plotting.style():
             "source": "Wood, Simms & Walsh (2005) Table 1; pedthrow Type II",
         }
     )
-    plotting.save_figure(fig, "ext_real_world_wrap", data_wrap, out_dir)
-    plt.show()
+    png = plotting.save_figure(fig, "ext_real_world_wrap", data_wrap, out_dir)
+    display(saved_figure(fig, png))
 
 # %%
 with plotting.style():
@@ -335,8 +336,8 @@ with plotting.style():
             "(2016) Eq 8; pedthrow Type II",
         }
     )
-    plotting.save_figure(fig, "ext_real_world_forward", data_fwd, out_dir)
-    plt.show()
+    png = plotting.save_figure(fig, "ext_real_world_forward", data_fwd, out_dir)
+    display(saved_figure(fig, png))
 
 # %% [markdown]
 # ## 4 · How often each band contains the real-world mean, and how far the median lies from it
@@ -513,8 +514,8 @@ with plotting.style():
     )
     ax.legend(fontsize=7, ncol=2)
     fig.tight_layout()
-    plotting.save_figure(fig, "ext_real_world_residuals", fit_table, out_dir)
-    plt.show()
+    png = plotting.save_figure(fig, "ext_real_world_residuals", fit_table, out_dir)
+    display(saved_figure(fig, png))
 
 # %% [markdown]
 # ## 6 · Checks (issue 18's target) and what the point-mass model cannot say

@@ -229,3 +229,18 @@ def test_unfitted_cases_are_named_with_the_file_they_come_from(saved):
     (fig,) = section.draw(paper, ["fig6"], "unused")
     assert _texts(fig)[0].endswith("\n(data/madymo_hamacher2012.csv)")
     plt.close("all")
+
+
+def test_figure_files_are_the_pngs_draw_saves_in_the_order_asked(tmp_path):
+    import matplotlib.pyplot as plt
+
+    keys = ["fig6", "fig5"]
+    figs = section.draw(_section([20, 30, 40]), keys, tmp_path)
+    files = section.figure_files(keys, tmp_path)
+    assert files == [
+        tmp_path / "fig6_percent_energy_loss.png",
+        tmp_path / "fig5_impact_coefficients.png",
+    ]
+    assert sorted(p.name for p in tmp_path.glob("*.png")) == sorted(p.name for p in files)
+    for fig in figs:
+        plt.close(fig)
