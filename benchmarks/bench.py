@@ -14,7 +14,8 @@
    reconstruction in chunks, its peak memory (target under 1 GB).
 6. ``make all`` (into a temporary folder, ``NB_OUT``: the committed files are not touched)
    against papermill executing as many empty notebooks with the same kernel: how close the
-   build is to its floor (target: at most 1.5 times it).
+   build is to its floor (target: at most 1.5 times it), the least of two alternating runs of
+   each.
 
 Targets on the project's 2-core machine: the reconstruction in under 2 s; the vectorised
 forward model at least 100 times faster than the loop. The script prints a table, writes it
@@ -301,14 +302,15 @@ def bench_fit_csv_large(n=100_000):
     return {"n": n, "seconds": seconds, "cpu_s": cpu, "peak_mb": peak_mb, "max_error": err}
 
 
-def bench_build():
-    """Seconds of ``make all`` (into a temporary folder: ``NB_OUT``, so the committed notebooks,
-    figures and README are not touched) and of its floor, papermill executing as many empty
-    notebooks with the same kernel one after another."""
-    stems = sorted(NOTEBOOKS.glob("[0-9][0-9]_*.py"))
-    env = dict(os.environ)
+BUILD_ROUNDS = 2
+"""Rounds of the build benchmark: each times ``make all`` and then its floor; the least time of
+each is kept. The machine's speed drifts over minutes (the floor has measured 15 to 34 s on the
+project's machine), so a ratio of one build and one floor taken a minute apart moves with the
+drift; the least of alternating runs is what each takes when the machine is at its fastest."""
+
+
+def _time_make_all(env) -> float:
     with tempfile.TemporaryDirectory() as out:
-        _step(f"make all: {len(stems)} notebooks into a temporary folder (about two minutes)")
         t = time.perf_counter()
         subprocess.run(
             ["make", "-s", "all", f"NB_OUT={out}"],
@@ -318,16 +320,18 @@ def bench_build():
             stdout=subprocess.DEVNULL,
             stderr=subprocess.DEVNULL,
         )
-        t_all = time.perf_counter() - t
+        return time.perf_counter() - t
+
+
+def _time_floor(n: int) -> float:
     with tempfile.TemporaryDirectory() as tmp:
         paths = []
-        for i in range(len(stems)):
+        for i in range(n):
             nb = nbformat.v4.new_notebook()
             nb.cells.append(nbformat.v4.new_code_cell("pass"))
             p = Path(tmp) / f"empty{i}.ipynb"
             nbformat.write(nb, p)
             paths.append(p)
-        _step(f"the floor: papermill on {len(stems)} empty notebooks, one after another")
         t = time.perf_counter()
         for p in paths:
             subprocess.run(
@@ -345,8 +349,29 @@ def bench_build():
                 stdout=subprocess.DEVNULL,
                 stderr=subprocess.DEVNULL,
             )
-        t_empty = time.perf_counter() - t
-    return {"notebooks": len(stems), "make_all_s": t_all, "empty_s": t_empty}
+        return time.perf_counter() - t
+
+
+def bench_build(rounds: int = BUILD_ROUNDS):
+    """Seconds of ``make all`` (into a temporary folder: ``NB_OUT``, so the committed notebooks,
+    figures and README are not touched) and of its floor, papermill executing as many empty
+    notebooks with the same kernel one after another: ``rounds`` of one build then one floor,
+    the least of each kept (:data:`BUILD_ROUNDS`), with every time measured."""
+    stems = sorted(NOTEBOOKS.glob("[0-9][0-9]_*.py"))
+    env = dict(os.environ)
+    builds, floors = [], []
+    for k in range(rounds):
+        _step(f"round {k + 1} of {rounds}: make all, {len(stems)} notebooks into a temporary dir")
+        builds.append(_time_make_all(env))
+        _step(f"round {k + 1} of {rounds}: the floor, papermill on {len(stems)} empty notebooks")
+        floors.append(_time_floor(len(stems)))
+    return {
+        "notebooks": len(stems),
+        "make_all_s": min(builds),
+        "empty_s": min(floors),
+        "make_all_runs": builds,
+        "empty_runs": floors,
+    }
 
 
 def _step(text: str) -> None:
@@ -411,7 +436,10 @@ def main(argv=None) -> int:
             f"{build['make_all_s']:.1f} s; papermill on {build['notebooks']} empty notebooks "
             f"with the same kernel, one after another: {build['empty_s']:.1f} s (the floor); "
             f"ratio {build['make_all_s'] / build['empty_s']:.2f}× (target ≤ 1.5×: "
-            f"{'met' if build['make_all_s'] <= 1.5 * build['empty_s'] else 'NOT met'}).",
+            f"{'met' if build['make_all_s'] <= 1.5 * build['empty_s'] else 'NOT met'}). "
+            f"The least of {len(build['make_all_runs'])} alternating runs of each: `make all` "
+            f"{', '.join(f'{t:.1f}' for t in build['make_all_runs'])} s, the floor "
+            f"{', '.join(f'{t:.1f}' for t in build['empty_runs'])} s.",
         ]
     text = "\n".join(lines)
     print(text)

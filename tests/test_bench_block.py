@@ -26,3 +26,18 @@ def test_the_readme_and_the_book_show_the_same_benchmark_block():
     readme, book = (_block(p, bench.BEGIN, bench.END) for p in bench.BLOCK_PAGES)
     assert "Measured by `make bench`" in readme
     assert book == readme
+
+
+def test_the_build_benchmark_keeps_the_least_of_alternating_runs(monkeypatch):
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    order, builds, floors = [], iter([30.0, 24.0, 26.0]), iter([15.0, 19.0, 16.0])
+    monkeypatch.setattr(bench, "_step", lambda *a, **k: None)
+    monkeypatch.setattr(bench, "_time_make_all", lambda env: order.append("all") or next(builds))
+    monkeypatch.setattr(bench, "_time_floor", lambda n: order.append("floor") or next(floors))
+    r = bench.bench_build(rounds=3)
+    assert order == ["all", "floor"] * 3
+    assert (r["make_all_s"], r["empty_s"]) == (24.0, 15.0)
+    assert r["make_all_runs"] == [30.0, 24.0, 26.0] and r["empty_runs"] == [15.0, 19.0, 16.0]
+    assert r["notebooks"] == len(list((ROOT / "notebooks").glob("[0-9][0-9]_*.py")))
+    assert bench.BUILD_ROUNDS == 2
