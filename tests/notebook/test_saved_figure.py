@@ -54,3 +54,16 @@ def test_a_file_that_is_not_a_png_is_refused_by_name(tmp_path):
     with pytest.raises(ValueError, match=r"png='.*fig9_shown\.pdf' is not a PNG file"):
         saved_figure(fig, pdf)
     plt.close(fig)
+
+
+def test_a_png_without_a_resolution_is_shown_at_its_own_width(tmp_path):
+    from PIL import Image
+
+    fig, png = _saved(tmp_path)
+    bare = tmp_path / "bare.png"
+    with Image.open(png) as img:
+        img.save(bare)  # no dpi given: Pillow writes no pHYs chunk
+        width = img.width
+    with Image.open(bare) as img:
+        assert "dpi" not in img.info
+    assert saved_figure(fig, bare).width == width
