@@ -15,6 +15,7 @@ import pytest
 from scipy.optimize import brentq
 from scipy.stats import spearmanr
 
+from pedthrow.analysis import reconstruct as reconstruct_module
 from pedthrow.analysis.reconstruct import (
     REASON_BRACKET,
     Distribution,
@@ -640,7 +641,7 @@ def test_bounds_as_dict_meaning_reads_whole():
     r = reconstruct(18.76, **dict(APPENDIX_B, restitution=uniform(0.0, 0.3)), samples=50)
     b = speed_bounds(r, starts=1)
     d = b.as_dict()
-    assert d["speed_kmh_min"] == b.speed_kmh_min and d["at_max"] == b.at_max
+    assert d["speed_kmh_min"] == float(f"{b.speed_kmh_min:.9g}")
     text = d["bounds_meaning"]
     assert text.startswith("deterministic minimum and maximum impact speed over the box of the ")
     for phrase in (
@@ -706,3 +707,41 @@ def test_the_case_report_says_what_a_ridge_input_means_and_only_then(ridge_bound
     assert "restitution" not in note
     unique = dataclasses.replace(b, not_unique=((), ()))
     assert _bounds({"bounds": unique, "result": r})["ridge_note"] == ""
+
+
+def test_the_json_bounds_are_shown_to_the_accuracy_of_the_search():
+    """Bounds.as_dict (the JSON of ``speed --bounds``): speeds to 9 significant digits, each
+    input to the power of ten at or below 1e-9 of its box, so an end of the box is that end;
+    an input the bound does not determine is None; the attributes keep the optimiser's
+    values."""
+    b = reconstruct_module.Bounds(
+        speed_kmh_min=117.32753158447309,
+        speed_kmh_max=187.9623917582821,
+        at_min={"pedestrian_mass": 60.00000000000001, "restitution": 0.1000000000000051},
+        at_max={"pedestrian_mass": 89.99999999999999, "ground_drag": 0.7824016316070024,
+                "impact_angle": 1.33571686379501},
+        box={"pedestrian_mass": (60.0, 90.0), "restitution": (0.1, 0.4),
+             "ground_drag": (0.5, 0.8), "impact_angle": (1.2217304763960306, 1.3962634015954636)},
+        converged=(True, True),
+        message=("", ""),
+        not_unique=((), ("ground_drag",)),
+    )  # fmt: skip
+    d = b.as_dict()
+    assert (d["speed_kmh_min"], d["speed_kmh_max"]) == (117.327532, 187.962392)
+    assert d["at_min"] == {"pedestrian_mass": 60.0, "restitution": 0.1}
+    # 30 kg box: to 1e-8 kg; 0.17 rad box: to 1e-10 rad; f_p on a ridge: not shown
+    assert d["at_max"] == {"pedestrian_mass": 90.0, "ground_drag": None,
+                           "impact_angle": 1.3357168638}  # fmt: skip
+    assert b.at_min["pedestrian_mass"] == 60.00000000000001  # the attribute is the optimiser's
+    assert reconstruct_module.BOUND_DIGITS == 9 and reconstruct_module.BOX_ACCURACY == 1e-9
+
+
+def test_a_value_without_a_box_keeps_nine_significant_digits():
+    f = reconstruct_module._to_box_accuracy
+    assert f(1.5165796048240374, None) == 1.5165796
+    assert f(-0.0, (1.0, 1.0)) == 0.0 and str(f(-0.0, (1.0, 1.0))) == "0.0"
+    assert f(123456.789123, (0.0, 1000.0)) == 123456.789123  # 1e-6 of a 1000-wide box
+    assert f(123456.7891234, (0.0, 1000.0)) == 123456.789123
+    g = reconstruct_module._significant
+    assert g(0.0, 9) == 0.0 and g(float("inf"), 9) == float("inf")
+    assert g(-0.000123456789012, 9) == -0.000123456789

@@ -3,6 +3,7 @@ line by line, the keys of their JSON, and exit status 0 (an int, not None)."""
 
 import json
 import math
+import re
 
 import pytest
 
@@ -131,6 +132,18 @@ def test_fit_csv_json_names_its_source_comments_and_runs(capsys):
     assert list(out) == ["source", "comments", "runs"]
     assert out["source"] == str(TABLE) and len(out["runs"]) == 7
     assert sum(r["status"] == "fitted" for r in out["runs"]) == 6
+
+
+def test_fit_csv_json_shows_no_round_off_nor_signed_zero(capsys, tmp_path):
+    """The open model's runs, whose exact fits leave residuals of round-off (-8.9e-16 m/s, an
+    ssq of 3e-30): the JSON carries 10 decimals, so those are 0.0, never -0.0."""
+    src = ROOT / "data" / "generated" / "open_multibody.csv"
+    text = answer(capsys, "fit", "--csv", str(src), "--json")
+    assert not re.search(r": -0\.0[,\n]", text)
+    runs = json.loads(text)["runs"]
+    residuals = [r[k] for r in runs for k in r if k.startswith("residual_") and r[k] is not None]
+    assert residuals and all(v == 0.0 or abs(v) >= 5e-11 for v in residuals)
+    assert any(v == 0.0 for v in residuals) and any(v != 0.0 for v in residuals)
 
 
 def test_case_json_ends_with_its_notes_and_the_vehicle_convention(capsys):

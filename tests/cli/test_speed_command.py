@@ -73,8 +73,8 @@ PINNED = {
                 "p95": 8.015816812219327,
                 "max": 9.980386981932718,
             },
-            "speed_kmh_min": 34.08945429110711,
-            "speed_kmh_max": 59.670088515233466,
+            "speed_kmh_min": 34.0894543,  # 9 significant digits (Bounds.as_dict)
+            "speed_kmh_max": 59.6700885,  # 9 significant digits (Bounds.as_dict)
         },
     ),
     "fraction": (
@@ -108,8 +108,8 @@ PINNED = {
                 "p95": 61.4586870182854,
                 "max": 65.22577287109307,
             },
-            "speed_kmh_min": 117.32753158447309,
-            "speed_kmh_max": 187.9623917582821,
+            "speed_kmh_min": 117.327532,  # 9 significant digits (Bounds.as_dict)
+            "speed_kmh_max": 187.962392,  # 9 significant digits (Bounds.as_dict)
         },
     ),
     "three-samples": (

@@ -1396,11 +1396,22 @@ class Bounds:
         return f"{v:.1f} km/h ({state})"
 
     def as_dict(self) -> dict:
+        """The bounds as the JSON of ``pedthrow speed --bounds`` shows them, to the accuracy of
+        the search, not to its round-off (which moves with the processor and the BLAS kernel):
+        each speed to :data:`BOUND_DIGITS` significant digits, each input at a bound to
+        :data:`BOX_ACCURACY` of its box's width (so an input on an end of its box is that end).
+        An input the bound does not determine (``not_unique``) is ``None``: its value is one
+        point of a ridge of equal speed, picked by the last bits of the optimiser's arithmetic,
+        not the input at the bound. The attributes keep the optimiser's own values."""
+        at_min, at_max = (
+            {k: None if k in ridge else _to_box_accuracy(v, self.box.get(k)) for k, v in at.items()}
+            for at, ridge in ((self.at_min, self.not_unique[0]), (self.at_max, self.not_unique[1]))
+        )
         return {
-            "speed_kmh_min": self.speed_kmh_min,
-            "speed_kmh_max": self.speed_kmh_max,
-            "at_min": self.at_min,
-            "at_max": self.at_max,
+            "speed_kmh_min": _significant(self.speed_kmh_min, BOUND_DIGITS),
+            "speed_kmh_max": _significant(self.speed_kmh_max, BOUND_DIGITS),
+            "at_min": at_min,
+            "at_max": at_max,
             "bounds_box": {k: list(v) for k, v in self.box.items()},
             "bounds_converged": list(self.converged),
             "bounds_at_search_limit": list(self.at_limit),
@@ -1414,6 +1425,35 @@ class Bounds:
                 "the samples; found by constrained optimisation (scipy SLSQP)"
             ),
         }
+
+
+BOUND_DIGITS = 9
+"""Significant digits of a bound's speed (:func:`speed_bounds`). The optimiser's answers from
+different starts count as the same optimum when they agree to 1e-9 of the speed, and each is
+polished to 1e-12 m/s; digits beyond the ninth are round-off, which moves with the processor
+and the BLAS kernel (43 units in the last place between two OpenBLAS kernels for one case)."""
+BOX_ACCURACY = 1e-9
+"""The inputs at a bound are kept to the power of ten at or below 1e-9 of their box's width:
+the optimiser finds them to about 1e-8 of it, and an input on an end of its box comes out as
+that end, not as ``60.00000000000001`` kg."""
+
+
+def _significant(value: float, digits: int) -> float:
+    """``value`` rounded to ``digits`` significant digits (0, NaN and inf kept; no ``-0.0``)."""
+    value = float(value)
+    if value == 0.0 or not math.isfinite(value):
+        return value + 0.0
+    return round(value, digits - 1 - math.floor(math.log10(abs(value)))) + 0.0
+
+
+def _to_box_accuracy(value: float, box) -> float:
+    """``value`` rounded to :data:`BOX_ACCURACY` of the width of ``box`` ``(low, high)``
+    (to :data:`BOUND_DIGITS` significant digits without a box or for a box of no width)."""
+    width = float(box[1]) - float(box[0]) if box is not None else 0.0
+    if not (width > 0.0 and math.isfinite(width)):
+        return _significant(value, BOUND_DIGITS)
+    decimals = -math.floor(math.log10(BOX_ACCURACY * width))
+    return round(float(value), decimals) + 0.0
 
 
 class _BoundProblem:

@@ -20,6 +20,7 @@ from pedthrow.cli.scene import (
 from pedthrow.files import SYMLINKS, check_outputs, write_all
 
 FITTED = ("restitution", "impulse_ratio", "ground_drag")
+JSON_DECIMALS = 10  # decimal places of the numbers of `fit --csv --json`
 TARGET_OPTIONS = ("--launch-speed", "--launch-angle", "--throw-distance")
 
 
@@ -147,7 +148,10 @@ def run_table(args) -> int:
     except RunTableError as exc:
         raise UsageError(f"pedthrow: error: {exc}") from None
     if args.json:
-        records = json.loads(table.to_json(orient="records", double_precision=10))
+        # rounded to the 10 decimals the JSON carries, then + 0.0: a residual of round-off
+        # (-3e-12) would otherwise be written as -0.0, its sign set by the processor
+        shown = table.apply(lambda c: c.round(JSON_DECIMALS) + 0.0 if c.dtype.kind == "f" else c)
+        records = json.loads(shown.to_json(orient="records", double_precision=JSON_DECIMALS))
         text = json.dumps(
             {"source": args.csv, "comments": runs.attrs.get("comments", []), "runs": records},
             indent=2,
