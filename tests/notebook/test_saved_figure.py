@@ -67,3 +67,12 @@ def test_a_png_without_a_resolution_is_shown_at_its_own_width(tmp_path):
     with Image.open(bare) as img:
         assert "dpi" not in img.info
     assert saved_figure(fig, bare).width == width
+
+
+def test_the_figure_given_is_closed_not_the_current_one(tmp_path):
+    fig, png = _saved(tmp_path)
+    other = plt.figure()  # now the current figure
+    shown = saved_figure(fig, png)
+    assert fig.number not in plt.get_fignums() and other.number in plt.get_fignums()
+    assert shown.format == "png"  # read from the bytes
+    plt.close(other)

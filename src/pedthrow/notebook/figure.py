@@ -46,4 +46,4 @@ def saved_figure(fig, png):
         dpi = img.info.get("dpi", (fig.dpi,))[0]
     width = round(width_px * fig.dpi / dpi)
     plt.close(fig)
-    return Image(data=data, format="png", width=width)
+    return Image(data=data, width=width)  # IPython reads the format from the bytes
