@@ -146,6 +146,35 @@ def test_fit_csv_json_shows_no_round_off_nor_signed_zero(capsys, tmp_path):
     assert any(v == 0.0 for v in residuals) and any(v != 0.0 for v in residuals)
 
 
+def test_fit_csv_writes_an_inexact_row_to_six_digits_and_an_exact_one_to_ten(capsys):
+    """An inexact fit's optimum is found to about 1e-9 of a value (it moved in the 9th digit
+    between two OpenBLAS kernels): its numbers are written to 6 significant digits, its
+    residuals to 6 digits of the model value (round-off is 0); exact rows keep 10 digits."""
+    import csv
+    import io
+
+    src = ROOT / "data" / "generated" / "open_multibody.csv"
+    rows = list(csv.DictReader(io.StringIO(answer(capsys, "fit", "--csv", str(src)))))
+    inexact = [r for r in rows if r["exact"] == "False" and r["restitution"]]
+    exact = [r for r in rows if r["exact"] == "True"]
+    assert inexact and exact
+
+    def digits(cell):
+        mantissa = cell.lstrip("-").split("e")[0].replace(".", "").lstrip("0")
+        return len(mantissa)
+
+    numbers = ("restitution", "impulse_ratio", "ground_drag", "ke_loss", "residual_ssq")
+    assert max(digits(r[k]) for r in inexact for k in numbers) == 6
+    assert max(digits(r[k]) for r in exact for k in ("ke_loss", "critical_impulse_ratio")) == 10
+    throws = [(float(r["residual_throw_distance_m"]), float(r["model_throw_distance_m"]))
+              for r in inexact]  # fmt: skip
+    assert all(res == 0.0 or abs(res) >= 1e-6 * model for res, model in throws)
+    assert any(res == 0.0 for res, _ in throws)
+    text = answer(capsys, "fit", "--csv", str(src), "--json")
+    run = next(r for r in json.loads(text)["runs"] if r["run_id"] == inexact[0]["run_id"])
+    assert run["restitution"] == float(inexact[0]["restitution"])
+
+
 def test_case_json_ends_with_its_notes_and_the_vehicle_convention(capsys):
     out = json.loads(
         answer(capsys, "case", "--vehicle", "SUV", "--pedestrian", "male50", "--speed-kmh", "40",

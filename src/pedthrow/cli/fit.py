@@ -21,6 +21,41 @@ from pedthrow.files import SYMLINKS, check_outputs, write_all
 
 FITTED = ("restitution", "impulse_ratio", "ground_drag")
 JSON_DECIMALS = 10  # decimal places of the numbers of `fit --csv --json`
+INEXACT_DIGITS = 6
+"""Significant digits of every number of a row whose fit is not exact (``exact`` False), in
+``fit --csv``'s CSV and JSON. Its optimum is a least-squares compromise in a flat valley, found
+only to about 1e-9 of a value (two OpenBLAS kernels moved it in the 9th and 10th digits); an
+exact row keeps the table's 10 digits."""
+
+
+def _to_accuracy(table):
+    """``table`` with each number of an inexact row rounded to :data:`INEXACT_DIGITS`
+    significant digits, and each residual (``residual_X``) to those of the model's value it
+    is the residual of (``model_X``): a residual of 1e-11 m on a 7 m throw is round-off, 0.
+    Exact rows, text and missing values are as they were; no ``-0.0``."""
+    out = table.copy()
+    if "exact" not in out.columns:
+        return out
+    inexact = ~out["exact"].fillna(False).astype(bool).to_numpy()
+    if not inexact.any():
+        return out
+    for name in out.columns:
+        v = out[name].to_numpy()
+        if v.dtype.kind != "f":
+            continue
+        scale = np.abs(v)
+        model = "model_" + name.removeprefix("residual_")
+        if name.startswith("residual_") and model in out.columns:
+            scale = np.abs(out[model].to_numpy(dtype=float))
+        pick = inexact & np.isfinite(v) & np.isfinite(scale) & (scale > 0.0)
+        if pick.any():
+            q = 10.0 ** (np.floor(np.log10(scale[pick])) - INEXACT_DIGITS + 1)
+            w = v.copy()
+            w[pick] = np.round(v[pick] / q) * q + 0.0
+            out[name] = w
+    return out
+
+
 TARGET_OPTIONS = ("--launch-speed", "--launch-angle", "--throw-distance")
 
 
@@ -147,6 +182,7 @@ def run_table(args) -> int:
             )
     except RunTableError as exc:
         raise UsageError(f"pedthrow: error: {exc}") from None
+    table = _to_accuracy(table)
     if args.json:
         # rounded to the 10 decimals the JSON carries, then + 0.0: a residual of round-off
         # (-3e-12) would otherwise be written as -0.0, its sign set by the processor
