@@ -717,7 +717,8 @@ def test_the_json_bounds_are_shown_to_the_accuracy_of_the_search():
     b = reconstruct_module.Bounds(
         speed_kmh_min=117.32753158447309,
         speed_kmh_max=187.9623917582821,
-        at_min={"pedestrian_mass": 60.00000000000001, "restitution": 0.1000000000000051},
+        at_min={"pedestrian_mass": 60.00000000000001, "restitution": 0.1000000000000051,
+                "ground_drag": 0.5000000000000001},
         at_max={"pedestrian_mass": 89.99999999999999, "ground_drag": 0.7824016316070024,
                 "impact_angle": 1.33571686379501},
         box={"pedestrian_mass": (60.0, 90.0), "restitution": (0.1, 0.4),
@@ -728,7 +729,8 @@ def test_the_json_bounds_are_shown_to_the_accuracy_of_the_search():
     )  # fmt: skip
     d = b.as_dict()
     assert (d["speed_kmh_min"], d["speed_kmh_max"]) == (117.327532, 187.962392)
-    assert d["at_min"] == {"pedestrian_mass": 60.0, "restitution": 0.1}
+    # f_p is on a ridge at the maximum only: shown at the minimum
+    assert d["at_min"] == {"pedestrian_mass": 60.0, "restitution": 0.1, "ground_drag": 0.5}
     # 30 kg box: to 1e-8 kg; 0.17 rad box: to 1e-10 rad; f_p on a ridge: not shown
     assert d["at_max"] == {"pedestrian_mass": 90.0, "ground_drag": None,
                            "impact_angle": 1.3357168638}  # fmt: skip

@@ -170,6 +170,8 @@ def test_fit_csv_writes_an_inexact_row_to_six_digits_and_an_exact_one_to_ten(cap
               for r in inexact]  # fmt: skip
     assert all(res == 0.0 or abs(res) >= 1e-6 * model for res, model in throws)
     assert any(res == 0.0 for res, _ in throws)
+    # a value on its bound (e = 0) stays 0, not an empty cell (no log of zero)
+    assert any(r["restitution"] == "0" for r in inexact)
     text = answer(capsys, "fit", "--csv", str(src), "--json")
     run = next(r for r in json.loads(text)["runs"] if r["run_id"] == inexact[0]["run_id"])
     assert run["restitution"] == float(inexact[0]["restitution"])

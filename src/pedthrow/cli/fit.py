@@ -36,7 +36,7 @@ def _to_accuracy(table):
     out = table.copy()
     if "exact" not in out.columns:
         return out
-    inexact = ~out["exact"].fillna(False).astype(bool).to_numpy()
+    inexact = ~out["exact"].to_numpy(dtype=bool)  # fit_table's exact: bool, never missing
     if not inexact.any():
         return out
     for name in out.columns:
@@ -46,12 +46,12 @@ def _to_accuracy(table):
         scale = np.abs(v)
         model = "model_" + name.removeprefix("residual_")
         if name.startswith("residual_") and model in out.columns:
-            scale = np.abs(out[model].to_numpy(dtype=float))
+            scale = np.abs(out[model].to_numpy())
         pick = inexact & np.isfinite(v) & np.isfinite(scale) & (scale > 0.0)
         if pick.any():
             q = 10.0 ** (np.floor(np.log10(scale[pick])) - INEXACT_DIGITS + 1)
             w = v.copy()
-            w[pick] = np.round(v[pick] / q) * q + 0.0
+            w[pick] = np.round(v[pick] / q) * q  # a -0.0 is written as 0 (and 0.0 in JSON)
             out[name] = w
     return out
 
