@@ -736,6 +736,7 @@ def test_the_json_bounds_are_shown_to_the_accuracy_of_the_search():
                            "impact_angle": 1.3357168638}  # fmt: skip
     assert b.at_min["pedestrian_mass"] == 60.00000000000001  # the attribute is the optimiser's
     assert reconstruct_module.BOUND_DIGITS == 9 and reconstruct_module.BOX_ACCURACY == 1e-9
+    assert d["search_limit_kmh"] == 1000.0
 
 
 def test_a_value_without_a_box_keeps_nine_significant_digits():
@@ -744,6 +745,7 @@ def test_a_value_without_a_box_keeps_nine_significant_digits():
     assert f(-0.0, (1.0, 1.0)) == 0.0 and str(f(-0.0, (1.0, 1.0))) == "0.0"
     assert f(123456.789123, (0.0, 1000.0)) == 123456.789123  # 1e-6 of a 1000-wide box
     assert f(123456.7891234, (0.0, 1000.0)) == 123456.789123
+    assert str(f(-1e-12, (0.0, 1.0))) == "0.0"  # round-off below the box's accuracy: no -0.0
     g = reconstruct_module._significant
     assert g(0.0, 9) == 0.0 and g(float("inf"), 9) == float("inf")
     assert g(-0.000123456789012, 9) == -0.000123456789

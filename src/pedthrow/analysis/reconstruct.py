@@ -1443,7 +1443,7 @@ def _significant(value: float, digits: int) -> float:
     value = float(value)
     if value == 0.0 or not math.isfinite(value):
         return value + 0.0
-    return round(value, digits - 1 - math.floor(math.log10(abs(value)))) + 0.0
+    return round(value, digits - 1 - math.floor(math.log10(abs(value))))  # never rounds to 0
 
 
 def _to_box_accuracy(value: float, box) -> float:
