@@ -68,6 +68,7 @@ from pedthrow.analysis.plausibility import (
     plausibility_warnings,
     sliding_rule_applies,
 )
+from pedthrow.data import round_printed
 from pedthrow.model._validate import check
 from pedthrow.model.formulas import (
     SEARLE_IS,
@@ -1439,21 +1440,22 @@ that end, not as ``60.00000000000001`` kg."""
 
 
 def _significant(value: float, digits: int) -> float:
-    """``value`` rounded to ``digits`` significant digits (0, NaN and inf kept; no ``-0.0``)."""
+    """``value`` rounded to ``digits`` significant digits, as it is printed
+    (:func:`pedthrow.data.round_printed`; 0, NaN and inf kept; no ``-0.0``)."""
     value = float(value)
     if value == 0.0 or not math.isfinite(value):
         return value + 0.0
-    return round(value, digits - 1 - math.floor(math.log10(abs(value))))  # never rounds to 0
+    return float(round_printed(value, digits - 1 - math.floor(math.log10(abs(value)))))
 
 
 def _to_box_accuracy(value: float, box) -> float:
-    """``value`` rounded to :data:`BOX_ACCURACY` of the width of ``box`` ``(low, high)``
-    (to :data:`BOUND_DIGITS` significant digits without a box or for a box of no width)."""
+    """``value`` rounded to :data:`BOX_ACCURACY` of the width of ``box`` ``(low, high)``, as it
+    is printed (to :data:`BOUND_DIGITS` significant digits without a box or for a box of no
+    width)."""
     width = float(box[1]) - float(box[0]) if box is not None else 0.0
     if not (width > 0.0 and math.isfinite(width)):
         return _significant(value, BOUND_DIGITS)
-    decimals = -math.floor(math.log10(BOX_ACCURACY * width))
-    return round(float(value), decimals) + 0.0
+    return float(round_printed(value, -math.floor(math.log10(BOX_ACCURACY * width))))
 
 
 class _BoundProblem:

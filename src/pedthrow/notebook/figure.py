@@ -9,6 +9,7 @@ inline backend would have given the figure: what the reader sees is the file in 
 
 from __future__ import annotations
 
+import io
 from pathlib import Path
 
 __all__ = ["saved_figure"]
@@ -41,7 +42,7 @@ def saved_figure(fig, png):
     data = path.read_bytes()
     if data[:8] != _PNG_SIGNATURE:
         raise ValueError(f"png={str(path)!r} is not a PNG file")
-    with PILImage.open(path) as img:
+    with PILImage.open(io.BytesIO(data)) as img:  # the bytes read once, for both
         width_px = img.width
         dpi = img.info.get("dpi", (fig.dpi,))[0]
     width = round(width_px * fig.dpi / dpi)

@@ -203,7 +203,8 @@ def draw(sec: Section, figures, out_dir):
 def figure_files(figures, out_dir) -> list[Path]:
     """The PNG :func:`draw` saves for each key of ``figures``, in the same order (``out_dir``
     empty: the project's ``figures/``, as :func:`pedthrow.present.plotting.figures_dir`)."""
-    return [plotting.figures_dir(out_dir) / f"{FIGURES[key][0]}.png" for key in figures]
+    folder = plotting.figures_dir(out_dir)
+    return [folder / f"{FIGURES[key][0]}.png" for key in figures]
 
 
 def _monotonic(results: pd.DataFrame, column: str, sign: int) -> bool | None:
