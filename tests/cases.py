@@ -51,6 +51,7 @@ ROUND_TRIP_COLUMNS = [
     "restitution_fitted",
     "impulse_ratio_fitted",
     "ground_drag_fitted",
+    "ground_drag_determined",
     "max_abs_error",
     "residual_ssq",
 ]

@@ -482,3 +482,31 @@ def test_a_closed_form_within_a_quarter_of_the_exact_residual_is_the_fit(monkeyp
         got = fit_throw(*goal, **SUV)
         assert got.starts == starts
         assert got.restitution == pytest.approx(0.3 + d if starts == 1 else 0.3, abs=1e-12)
+
+
+def test_round_trip_without_a_slide_reports_f_p_undetermined_and_not_as_an_error():
+    """SUV, 50th male, 30 km/h, e 0.3, μ 0.6, f_p 0.42: V_px / v_y = 0.410 < 0.42, so the
+    pedestrian does not slide and every f_p from 0.410 up gives the same throw. The fit
+    reports 0.410 (the smallest) as not determined; the round trip passes (notebook 03 rerun
+    with the SUV at 30 and 40 km/h stopped on it, the slide speed at 0.410 being +round-off)."""
+    fixed = dict(
+        vehicle_mass=1700.0,
+        pedestrian_mass=75.7,
+        impact_angle=np.radians(76.6),
+        launch_height=0.959,
+        vehicle_decel=0.7,
+        contact_distance=0.0,
+    )
+    df = round_trip(
+        np.array([30.0, 40.0]) / 3.6, restitution=0.3, impulse_ratio=0.6, ground_drag=0.42, **fixed
+    )
+    assert list(df.ground_drag_determined) == [False, True]
+    assert 0.40 < df.ground_drag_fitted[0] < 0.42 - 1e-3
+    assert df.ground_drag_fitted[1] == pytest.approx(0.42, abs=1e-8)
+    assert (df.max_abs_error < 1e-8).all()
+    # the fit itself says so: no slide at the reported f_p
+    fit = fit_throw(
+        df.launch_speed[0], df.launch_angle_deg[0], df.throw_distance[0],
+        vehicle_speed=30.0 / 3.6, **fixed,
+    )  # fmt: skip
+    assert fit.ground_drag_determined is False and fit.exact

@@ -556,13 +556,17 @@ def _sensitivity(x, fx, weights, free) -> np.ndarray:
 
 
 def _slides(x, fx) -> bool:
-    """True if the pedestrian slides at parameters ``x`` (the residual is not flat in f_p)."""
+    """True if the pedestrian slides at parameters ``x`` (the residual is not flat in f_p).
+
+    At ``f_p = V_px / v_y``, the closed form's answer where there is no slide, the slide speed
+    ``V_px - f_p v_y`` is zero but for round-off: a slide speed below 1e-9 of ``V_px`` is none.
+    """
     e, mu, f_p = x
     p_b = -fx["f_c"] * fx["m_c"] * fx["g"] * fx["x_l"] / fx["v_c"]
     _, vpx, vpy, _ = _launch(
         fx["v_c"], fx["m_c"], fx["m_p"], np.cos(fx["gamma"]), np.sin(fx["gamma"]), e, mu, p_b
     )
-    return bool(vpx - f_p * np.sqrt(vpy**2 + 2.0 * fx["g"] * fx["h"]) > 0)
+    return bool(vpx - f_p * np.sqrt(vpy**2 + 2.0 * fx["g"] * fx["h"]) > 1e-9 * abs(vpx))
 
 
 def _settle_drag(x, fx) -> tuple[np.ndarray, bool]:
@@ -832,6 +836,12 @@ def round_trip(speeds, *, restitution, impulse_ratio, ground_drag, **fixed):
     (without ``vehicle_speed``). Returns a DataFrame with the model's launch speed, angle
     and throw distance, the fitted parameters and their errors. This checks the method,
     not the paper.
+
+    Where the pedestrian does not slide, f_p is not determined (``ground_drag_determined``
+    False): every f_p from ``V_px / v_y`` up gives the same throw, and the fit reports that
+    smallest one (:class:`FitResult`). Its error then counts only by how far it lies above
+    the f_p the model was run with (which it cannot, where the round trip works): below it
+    is the same throw.
     """
     import pandas as pd
 
@@ -868,10 +878,13 @@ def round_trip(speeds, *, restitution, impulse_ratio, ground_drag, **fixed):
                 "restitution_fitted": fit.restitution,
                 "impulse_ratio_fitted": fit.impulse_ratio,
                 "ground_drag_fitted": fit.ground_drag,
+                "ground_drag_determined": fit.ground_drag_determined,
                 "max_abs_error": max(
                     abs(fit.restitution - restitution),
                     abs(fit.impulse_ratio - impulse_ratio),
-                    abs(fit.ground_drag - ground_drag),
+                    abs(fit.ground_drag - ground_drag)
+                    if fit.ground_drag_determined
+                    else max(fit.ground_drag - ground_drag, 0.0),
                 ),
                 "residual_ssq": fit.residual_ssq,
             }
