@@ -16,6 +16,8 @@ from decimal import ROUND_DOWN, ROUND_HALF_UP, Decimal, localcontext
 from functools import cache
 from pathlib import Path
 
+import numpy as np
+
 from pedthrow.paths import DATA, PUBLISHED
 
 __all__ = [
@@ -25,6 +27,7 @@ __all__ = [
     "pedestrians",
     "read_csv",
     "round_printed",
+    "round_significant_each",
     "sheet",
     "truncate_printed",
     "vehicle",
@@ -139,6 +142,26 @@ def round_printed(value: float, decimals: int) -> str:
     if text.startswith("-") and Decimal(text) == 0:
         text = text[1:]
     return text
+
+
+def round_significant_each(values, digits: int, scale=None) -> np.ndarray:
+    """Each of ``values`` rounded to ``digits`` significant digits of its own ``scale``
+    (default: its own magnitude), as floats; NaN, inf and a value whose scale is zero or not
+    finite are kept, and no ``-0.0`` is made. Vectorised (whole columns of a table). Each
+    result is the rounded quotient times a power of ten, within a unit in the last place of
+    the rounded decimal: printed to ``digits`` or more significant digits it reads as it.
+
+    ``scale`` (an array like ``values``) rounds a value to the digits of another: a residual
+    to those of the value it is the residual of, so that round-off comes out as 0.
+    """
+    a = np.asarray(values, dtype=float)
+    s = np.abs(a) if scale is None else np.abs(np.asarray(scale, dtype=float))
+    out = a + 0.0
+    ok = np.isfinite(a) & np.isfinite(s) & (s > 0.0)
+    if ok.any():
+        q = 10.0 ** (np.floor(np.log10(s[ok])) - digits + 1)
+        out[ok] = np.round(a[ok] / q) * q + 0.0
+    return out
 
 
 def truncate_printed(value: float, decimals: int) -> str:

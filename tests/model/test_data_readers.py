@@ -5,6 +5,7 @@
 
 import locale
 
+import numpy as np
 import pytest
 
 from pedthrow import data
@@ -163,3 +164,15 @@ def test_truncate_printed_keeps_every_digit_of_the_largest_floats_and_many_decim
     assert truncate_printed(1e308, 11) == "1" + "0" * 308 + "." + "0" * 11
     assert truncate_printed(-1.7976931348623157e308, 2) == "-17976931348623157" + "0" * 292 + ".00"
     assert truncate_printed(0.5, 200) == "0.5" + "0" * 199
+
+
+def test_round_significant_each_rounds_each_value_to_its_own_or_a_given_scale():
+    from pedthrow.data import round_significant_each
+
+    got = round_significant_each([5.6090923719, -0.072087328, 0.0, float("nan"), -1e-300], 6)
+    # floats within a unit in the last place of the rounded values: printed, they are them
+    assert [f"{v:.10g}" for v in got[:3]] == ["5.60909", "-0.0720873", "0"] and np.isnan(got[3])
+    assert got[4] == -1e-300  # its own scale: 6 digits of itself
+    # a residual to 6 digits of the value it is the residual of: round-off is 0, never -0.0
+    res = round_significant_each([-4.8e-12, 1.3925841952, 2.0], 6, scale=[7.09, 10.27, 0.0])
+    assert [f"{v:.10g}" for v in res] == ["0", "1.3926", "2"] and str(res[0]) == "0.0"

@@ -17,6 +17,7 @@ from pedthrow.cli.scene import (
     case_checks,
     prepare_scene,
 )
+from pedthrow.data import round_significant_each
 from pedthrow.files import SYMLINKS, check_outputs, write_all
 
 FITTED = ("restitution", "impulse_ratio", "ground_drag")
@@ -43,16 +44,9 @@ def _to_accuracy(table):
         v = out[name].to_numpy()
         if v.dtype.kind != "f":
             continue
-        scale = np.abs(v)
         model = "model_" + name.removeprefix("residual_")
-        if name.startswith("residual_") and model in out.columns:
-            scale = np.abs(out[model].to_numpy())
-        pick = inexact & np.isfinite(v) & np.isfinite(scale) & (scale > 0.0)
-        if pick.any():
-            q = 10.0 ** (np.floor(np.log10(scale[pick])) - INEXACT_DIGITS + 1)
-            w = v.copy()
-            w[pick] = np.round(v[pick] / q) * q  # a -0.0 is written as 0 (and 0.0 in JSON)
-            out[name] = w
+        scale = out[model] if name.startswith("residual_") and model in out.columns else None
+        out[name] = np.where(inexact, round_significant_each(v, INEXACT_DIGITS, scale), v)
     return out
 
 

@@ -15,6 +15,7 @@ import matplotlib as mpl
 import numpy as np
 import pandas as pd
 
+from pedthrow.data import round_significant_each
 from pedthrow.paths import FIGURES
 
 __all__ = [
@@ -134,14 +135,7 @@ def round_significant(values, digits: int, scale: float | None = None):
 
 def _per_value(values, digits: int):
     """Each value to ``digits`` significant digits of itself (log axes)."""
-    a = np.asarray(values, dtype=float)
-    out = a + 0.0
-    ok = np.isfinite(a) & (a != 0.0)
-    if ok.any():
-        exp = np.floor(np.log10(np.abs(a[ok])))
-        q = 10.0 ** (exp - digits + 1)
-        out[ok] = np.round(a[ok] / q) * q + 0.0
-    return out
+    return round_significant_each(values, digits)
 
 
 def _axis_rounder(ax, which: str, digits: int):
