@@ -111,6 +111,18 @@ def test_the_fit_self_check_holds_only_if_every_parameter_is_recovered_within_to
     )
 
 
+def test_the_fit_self_check_says_where_f_p_was_not_determined():
+    trip = pd.DataFrame({"max_abs_error": [1e-16, 1e-15], "ground_drag_determined": [False, True]})
+    held = checks.round_trip_check(trip)
+    assert held.quantity == (
+        "self-check: the fit recovers e, μ, f_p within 1e-06 (at 1 of 2 speeds no slide: f_p "
+        "not determined, the fitted lowest f_p not above the true one)"
+    )
+    assert held.outcome == "reproduced"
+    every = checks.round_trip_check(trip.assign(ground_drag_determined=True))
+    assert every.quantity == "self-check: the fit recovers e, μ, f_p within 1e-06"
+
+
 # --- every field of every kind of check, as the notebooks' final table shows it ---------------
 
 

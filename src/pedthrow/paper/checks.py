@@ -325,11 +325,18 @@ def waiting_for_data(results: pd.DataFrame) -> str:
 
 
 def round_trip_check(trip: pd.DataFrame, tolerance: float = 1e-6) -> Check:
-    """The fitting method's self-check: every parameter recovered within ``tolerance``."""
-    return agreement(
-        f"self-check: the fit recovers e, μ, f_p within {tolerance:g}",
-        bool((trip["max_abs_error"] < tolerance).all()),
-    )
+    """The fitting method's self-check: every parameter recovered within ``tolerance``; where
+    the pedestrian does not slide (``ground_drag_determined`` False) f_p is not determined,
+    and the label says at how many speeds only its lower end was checked."""
+    label = f"self-check: the fit recovers e, μ, f_p within {tolerance:g}"
+    if "ground_drag_determined" in trip:
+        free = int((~trip["ground_drag_determined"].astype(bool)).sum())
+        if free:
+            label += (
+                f" (at {free} of {len(trip)} speeds no slide: f_p not determined, "
+                "the fitted lowest f_p not above the true one)"
+            )
+    return agreement(label, bool((trip["max_abs_error"] < tolerance).all()))
 
 
 def madymo_claims(results: pd.DataFrame, what: str) -> list[Check]:
