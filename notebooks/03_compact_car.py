@@ -136,7 +136,11 @@ for fig, png in zip(figs, section.figure_files(figures, out_dir), strict=True):
 # The forward model is run from known $e$, $\mu$, $f_p$ at each speed; the fit is given only the
 # resulting launch speed, launch angle and throw distance and must find the three parameters
 # again. It always does, whenever they are inside the bounds: three targets fix three
-# parameters through the triangular system above. This tests the fitting method, not the paper.
+# parameters through the triangular system above, but for one case. Where the pedestrian does
+# not slide (at low speed), every $f_p$ from $V_{px}/v_y$ up gives the same throw: the fit
+# reports that smallest one as not determined (`ground_drag_determined`), and the check asks
+# only that it not lie above the $f_p$ the model was run with. This tests the fitting method,
+# not the paper.
 
 # %%
 trip_vehicle = selfcheck_vehicle if unprinted else vehicle
