@@ -484,24 +484,32 @@ def test_a_closed_form_within_a_quarter_of_the_exact_residual_is_the_fit(monkeyp
         assert got.restitution == pytest.approx(0.3 + d if starts == 1 else 0.3, abs=1e-12)
 
 
-def test_round_trip_without_a_slide_reports_f_p_undetermined_and_not_as_an_error():
+@pytest.mark.parametrize("contact_distance", [0.0, 0.3])
+def test_round_trip_without_a_slide_reports_f_p_undetermined_and_not_as_an_error(contact_distance):
     """SUV, 50th male, 30 km/h, e 0.3, μ 0.6, f_p 0.42: V_px / v_y = 0.410 < 0.42, so the
     pedestrian does not slide and every f_p from 0.410 up gives the same throw. The fit
     reports 0.410 (the smallest) as not determined; the round trip passes (notebook 03 rerun
-    with the SUV at 30 and 40 km/h stopped on it, the slide speed at 0.410 being +round-off)."""
+    with the SUV at 30 and 40 km/h stopped on it, the slide speed at 0.410 being +round-off).
+    With braking over a contact distance of 0.3 m, the braking impulse lowers V_px and the
+    smallest f_p to 0.402: the slide test must launch with that impulse too."""
     fixed = dict(
         vehicle_mass=1700.0,
         pedestrian_mass=75.7,
         impact_angle=np.radians(76.6),
         launch_height=0.959,
         vehicle_decel=0.7,
-        contact_distance=0.0,
+        contact_distance=contact_distance,
     )
     df = round_trip(
         np.array([30.0, 40.0]) / 3.6, restitution=0.3, impulse_ratio=0.6, ground_drag=0.42, **fixed
     )
     assert list(df.ground_drag_determined) == [False, True]
-    assert 0.40 < df.ground_drag_fitted[0] < 0.42 - 1e-3
+    # the smallest f_p that gives the throw: V_px / v_y of the forward run's launch
+    angle = np.radians(df.launch_angle_deg[0])
+    v_px, v_py = df.launch_speed[0] * np.cos(angle), df.launch_speed[0] * np.sin(angle)
+    lowest = v_px / np.sqrt(v_py**2 + 2.0 * 9.81 * 0.959)
+    assert 0.40 < lowest < 0.42 - 1e-3
+    assert df.ground_drag_fitted[0] == pytest.approx(lowest, abs=1e-9)
     assert df.ground_drag_fitted[1] == pytest.approx(0.42, abs=1e-8)
     assert (df.max_abs_error < 1e-8).all()
     # the fit itself says so: no slide at the reported f_p
@@ -510,3 +518,42 @@ def test_round_trip_without_a_slide_reports_f_p_undetermined_and_not_as_an_error
         vehicle_speed=30.0 / 3.6, **fixed,
     )  # fmt: skip
     assert fit.ground_drag_determined is False and fit.exact
+
+
+@pytest.mark.parametrize(
+    ("field", "moved_by", "error"),
+    [
+        ("restitution", 0.1, 0.1),
+        ("impulse_ratio", -0.05, 0.05),
+        ("ground_drag", -0.2, 0.2),  # f_p determined: below the true one is an error too
+    ],
+)
+def test_round_trip_counts_the_error_of_each_fitted_parameter(monkeypatch, field, moved_by, error):
+    """A fit that misses one parameter (moved by hand) makes the round trip's error that miss,
+    whichever parameter it is, and the self-check then fails."""
+    import dataclasses
+
+    from pedthrow.analysis import fit
+    from pedthrow.paper.checks import round_trip_check
+
+    exact = fit.fit_throw
+
+    def missed(*args, **kw):
+        got = exact(*args, **kw)
+        return dataclasses.replace(got, **{field: getattr(got, field) + moved_by})
+
+    monkeypatch.setattr(fit, "fit_throw", missed)
+    df = round_trip([12.0], restitution=0.5, impulse_ratio=0.3, ground_drag=0.6, **TRIP)
+    assert bool(df.ground_drag_determined[0]) is True
+    assert df.max_abs_error[0] == pytest.approx(error, abs=1e-8)
+    assert round_trip_check(df).outcome == "differs"
+
+
+def test_round_trip_speeds_in_float32_are_computed_in_float64():
+    """Speeds given as float32 (a column read as such) run and are reported in float64:
+    8 m/s is 28.8 km/h, not float32's 28.7999992."""
+    df = round_trip(
+        np.float32([8.0, 12.5]), restitution=0.5, impulse_ratio=0.8, ground_drag=0.6, **TRIP
+    )
+    assert list(df.speed_kmh) == [8.0 * 3.6, 12.5 * 3.6]
+    assert (df.max_abs_error < 1e-8).all()

@@ -176,3 +176,9 @@ def test_round_significant_each_rounds_each_value_to_its_own_or_a_given_scale():
     # a residual to 6 digits of the value it is the residual of: round-off is 0, never -0.0
     res = round_significant_each([-4.8e-12, 1.3925841952, 2.0], 6, scale=[7.09, 10.27, 0.0])
     assert [f"{v:.10g}" for v in res] == ["0", "1.3926", "2"] and str(res[0]) == "0.0"
+    # a zero kept as it is loses its sign too (it has no scale to round to)
+    assert str(round_significant_each([-0.0], 6)[0]) == "0.0"
+    assert str(round_significant_each([-0.0, 1.0], 6, scale=[0.0, 0.0])[0]) == "0.0"
+    # a scale in float32 rounds as the same scale in float64 (its power of ten is a float64)
+    assert round_significant_each([1.23456789], 3, scale=np.float32([1.0]))[0] == 1.23
+    assert round_significant_each([0.123456], 3, scale=[np.float32(0.5)])[0] == 0.123

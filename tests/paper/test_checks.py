@@ -1,5 +1,6 @@
 """pedthrow.paper.checks: a documented difference is pinned, so a changed result fails."""
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -109,6 +110,10 @@ def test_the_fit_self_check_holds_only_if_every_parameter_is_recovered_within_to
         "differs",
         "reproduced",
     )
+    # "within" is strictly below: an error of exactly the tolerance is not recovered
+    edge = checks.round_trip_check(trip, tolerance=5e-7)
+    assert (edge.reproduced, edge.outcome) == ("disagrees", "differs")
+    assert checks.round_trip_check(trip, tolerance=np.nextafter(5e-7, 1.0)).outcome == "reproduced"
 
 
 def test_the_fit_self_check_says_where_f_p_was_not_determined():
