@@ -39,7 +39,9 @@
 # (`data/generated/open_multibody.csv`, the open model's own runs, not validated).
 #
 # **Produces.** `data/priors/calibrated_priors.csv` and `calibration_fit.csv` (rewritten by the
-# calibration, byte-stable), `figures/ext_real_world_wrap`, `ext_real_world_forward`,
+# calibration, byte-stable, when `make all` runs it; a run into another folder, such as `make run`
+# or nbval, writes its own priors into that folder's `priors/` and leaves these alone),
+# `figures/ext_real_world_wrap`, `ext_real_world_forward`,
 # `ext_real_world_residuals` (PNG, PDF, CSV) and `figures/ext_real_world_table.csv`. Runs in
 # about half a minute (the calibration dominates).
 
@@ -55,7 +57,7 @@ done_when_m: list = [10.0, 20.0, 30.0]  # throws of issue 18's target (median wi
 samples: int = 5000  # Monte Carlo samples per throw distance (reconstruct)
 calibration_samples: int = 20000  # samples of the calibration objective
 seed: int = 0  # seed of every random draw
-recalibrate: bool = True  # rerun the calibration and rewrite data/priors/ (make all)
+recalibrate: bool = True  # rerun the calibration (make all: into data/priors/, others: own)
 second_hand_band: list = [20.0, 40.0, 60.0]  # throw m, low and high km/h (UAHH, second-hand)
 figures_dir: str = ""  # output folder for figures; empty means the project's figures/
 
@@ -72,10 +74,16 @@ from pedthrow.analysis.reconstruct import reconstruct, uniform
 from pedthrow.data import pedestrian as pedestrian_preset
 from pedthrow.data import vehicle as vehicle_preset
 from pedthrow.model.formulas import searle_speed_limits, toor_araszewski_speed, wood_speed
+from pedthrow.notebook import params
 from pedthrow.notebook.figure import saved_figure
 from pedthrow.paths import DATA
 from pedthrow.present import plotting
 
+# presets by their canonical names ("suv" is "SUV"), as the titles and the table name them
+vehicle_wrap, vehicle_forward = (
+    params.canonical("vehicle", v) for v in (vehicle_wrap, vehicle_forward)
+)
+pedestrian = params.canonical("pedestrian", pedestrian)
 out_dir = plotting.figures_dir(figures_dir)
 KMH = 3.6
 S = np.asarray(throws_m, dtype=float)
@@ -90,11 +98,13 @@ S = np.asarray(throws_m, dtype=float)
 # evidence**.
 
 # %%
+# make all rewrites the committed priors; a run into another folder writes its own there
+priors_file, fit_file = cal.prior_files(out_dir) if recalibrate else (cal.PRIORS_FILE, cal.FIT_FILE)
 if recalibrate:
     results = [cal.calibrate(n, samples=calibration_samples, seed=seed) for n in cal.PRIOR_NAMES]
-    cal.write_priors(results)
-fit_table = pd.read_csv(cal.FIT_FILE, comment="#")
-priors = cal.read_priors()
+    cal.write_priors(results, priors_file, fit_file)
+fit_table = pd.read_csv(fit_file, comment="#")
+priors = cal.read_priors(priors_file)
 rows = []
 for name, _prior in priors.items():
     for part in ("fit", "holdout"):
@@ -128,7 +138,8 @@ display(
 # ## 2 · Type II against Wood's curves, calibrated and generic priors
 #
 # Each S is solved by `reconstruct` (the `speed` command's path) with the prior; the generic
-# priors are issue 18's (e 0–0.6, μ 0–2, f_p 0.45–0.75).
+# priors are issue 18's (uniform e, μ and f_p over the ranges of the parameters cell: e 0–0.6,
+# μ 0–2, f_p 0.45–0.75 by default; the ranges used are printed below).
 
 
 # %%
@@ -165,6 +176,15 @@ generic = {
     "impulse_ratio": uniform(*generic_impulse_ratio),
     "ground_drag": uniform(*generic_ground_drag),
 }
+display(
+    Markdown(
+        f"Throws S = {S.min():g}–{S.max():g} m ({len(S)}); wrap vehicle {vehicle_wrap}, forward "
+        f"vehicle {vehicle_forward}, pedestrian {pedestrian}; generic priors e "
+        f"{generic_restitution[0]:g}–{generic_restitution[1]:g}, μ "
+        f"{generic_impulse_ratio[0]:g}–{generic_impulse_ratio[1]:g}, f_p "
+        f"{generic_ground_drag[0]:g}–{generic_ground_drag[1]:g}; {samples} samples per S."
+    )
+)
 tt = {
     "Type II, calibrated-wrap": type_two(vehicle_wrap, priors["calibrated-wrap"].dists),
     "Type II, generic priors": type_two(vehicle_wrap, generic),
@@ -188,14 +208,16 @@ wood = {
 # Searle bounds the pedestrian's **projection** speed; in a wrap V_p < v_c, so Searle's minimum
 # is a conservative lower bound on the impact speed, while in a forward projection it is not.
 # Searle is shown at the box ends of f_p (Wood's retardation mean ± 3 sd, 0.258–0.864) and
-# h = the male50 cg height. Toor–Araszewski (Eq 8) is a forward-projection relation. The open
-# multibody model's runs are its own (MuJoCo, not validated against real accidents).
+# h = the pedestrian's cg height (printed below). Toor–Araszewski (Eq 8) is a
+# forward-projection relation. The open multibody model's runs are its own (MuJoCo, not
+# validated against real accidents).
 
 # %%
 h = pedestrian_preset(pedestrian).get("cg_height_m")
 fp_lo, fp_hi = priors["calibrated-wrap"].dists["ground_drag"].box("ground_drag")
 searle_min = searle_speed_limits(S, fp_lo, 9.81, h)[0] * KMH
 searle_max = searle_speed_limits(S, fp_hi, 9.81, 0.0)[1] * KMH
+display(Markdown(f"Searle: f_p {fp_lo:.3f}–{fp_hi:.3f}, h = {h:g} m ({pedestrian}'s cg height)."))
 toor = toor_araszewski_speed(S) * KMH
 runs = pd.read_csv(DATA / "generated" / "open_multibody.csv", comment="#")
 runs = runs[runs.pedestrian == pedestrian]
@@ -240,7 +262,7 @@ with plotting.style():
                 ("Type II, generic priors", "C3"),
             )
         ],
-        [(searle_min, ":", "C2", "Searle minimum (projection speed, f_p 0.258)")],
+        [(searle_min, ":", "C2", f"Searle minimum (projection speed, f_p {fp_lo:.3f})")],
         [
             (wr[wr.vehicle == v], mk, f"open multibody model (its own runs): {v}")
             for v, mk in zip(sorted(wr.vehicle.unique()), "os^v", strict=False)
@@ -342,7 +364,7 @@ with plotting.style():
 # %% [markdown]
 # ## 4 · How often each band contains the real-world mean, and how far the median lies from it
 #
-# Over the throws S of the parameters cell (2.5–50 m). For a relation with no band
+# Over the throws S of the parameters cell (printed in section 2). For a relation with no band
 # (Toor–Araszewski, Searle) only the deviation is shown. The open model's runs have no band of
 # their own: for them the column gives the share of runs whose speed lies inside Wood's
 # 0.1–99.9 % band at the run's throw, and the deviation is from Wood's mean there.
@@ -364,6 +386,7 @@ def row(label, evidence, band_lo, band_hi, median, mean, independent):
 
 wm, fm = wood["wrap"]["mean"], wood["forward_projection"]["mean"]
 c, g_, cf, suv, wf = (tt[k] for k in tt)
+
 table = pd.DataFrame(
     [
         row(
@@ -373,7 +396,7 @@ table = pd.DataFrame(
             c.p95,
             c.p50,
             wm,
-            "yes for S ≤ 25 m; S > 25 m held out (same source)",
+            cal.calibrated_on("calibrated-wrap", vehicle_wrap, pedestrian),
         ),
         row("Type II, generic priors", "Wood wrap mean", g_.p05, g_.p95, g_.p50, wm, "no"),
         row(
@@ -392,7 +415,7 @@ table = pd.DataFrame(
             cf.p95,
             cf.p50,
             fm,
-            "yes for S ≤ 25 m; S > 25 m held out (same source)",
+            cal.calibrated_on("calibrated-forward", vehicle_forward, pedestrian),
         ),
         row(
             "Type II, wrap prior on the forward vehicle",
@@ -521,7 +544,8 @@ with plotting.style():
 # ## 6 · Checks (issue 18's target) and what the point-mass model cannot say
 #
 # The checks assert: with the calibrated wrap prior the median lies within 15 % of Wood's mean
-# at 10, 20 and 30 m, and the 5–95 % band is narrower than with the generic priors.
+# at the throws of `done_when_m` (10, 20 and 30 m by default; the table shows those used), and
+# the 5–95 % band is narrower than with the generic priors.
 
 # %%
 chk = cal.check_with_reconstruct(

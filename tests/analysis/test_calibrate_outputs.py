@@ -248,3 +248,47 @@ def test_a_result_with_more_numbers_than_free_parameters_is_refused_and_nothing_
     with pytest.raises(ValueError, match=r"^zip\(\) argument 2 is longer than argument 1$"):
         write_priors([bad], tmp_path / "p.csv", tmp_path / "f.csv")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_calibration_rerun_writes_its_priors_beside_its_figures_not_over_the_committed_ones(
+    tmp_path, monkeypatch
+):
+    """Notebook 08 recalibrates by default: only make all, which writes the checkout's own
+    figures/, rewrites data/priors/; make run, nbval and NB_OUT write into their figures
+    folder's priors/, so a rerun with other parameters leaves the committed priors alone."""
+    from pedthrow.analysis import calibrate as cal
+    from pedthrow.paths import CHECKOUT
+
+    assert cal.prior_files(CHECKOUT / "figures") == (cal.PRIORS_FILE, cal.FIT_FILE)
+    assert cal.prior_files(CHECKOUT / "figures" / ".." / "figures") == (
+        cal.PRIORS_FILE,
+        cal.FIT_FILE,
+    )
+    run = tmp_path / "run" / "figures"
+    assert cal.prior_files(run) == (
+        run / "priors" / "calibrated_priors.csv",
+        run / "priors" / "calibration_fit.csv",
+    )
+    assert cal.prior_files(CHECKOUT / "build" / "nbval" / "08_real_world")[0].is_relative_to(
+        CHECKOUT / "build"
+    )
+    monkeypatch.setattr(cal, "CHECKOUT", None)  # an installed package: never its own data
+    assert cal.prior_files(CHECKOUT / "figures")[0] == CHECKOUT / "figures" / "priors" / (
+        "calibrated_priors.csv"
+    )
+
+
+def test_a_prior_is_in_sample_only_on_the_case_it_was_calibrated_on():
+    """Notebook 08's table: "yes" (in sample up to 25 m) only for the calibration's own vehicle
+    and pedestrian; another vehicle or pedestrian is a transfer, and says from what to what."""
+    from pedthrow.analysis.calibrate import calibrated_on
+
+    own = "yes for S ≤ 25 m; S > 25 m held out (same source)"
+    assert calibrated_on("calibrated-wrap", "average", "male50") == own
+    assert calibrated_on("calibrated-forward", "OneBox", "male50") == own
+    assert calibrated_on("calibrated-wrap", "SUV", "male50") == (
+        "no: calibrated on average, male50; transferred to SUV, male50"
+    )
+    assert calibrated_on("calibrated-forward", "OneBox", "child6") == (
+        "no: calibrated on OneBox, male50; transferred to OneBox, child6"
+    )

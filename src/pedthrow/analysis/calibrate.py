@@ -57,7 +57,7 @@ from pedthrow.analysis.reconstruct import Distribution, fixed, normal, uniform
 from pedthrow.model.formulas import wood_speed
 from pedthrow.model.impact import GRAVITY
 from pedthrow.model.throw import _throw_distance
-from pedthrow.paths import DATA
+from pedthrow.paths import CHECKOUT, DATA
 
 __all__ = [
     "CALIBRATIONS",
@@ -69,8 +69,10 @@ __all__ = [
     "CalibrationResult",
     "Prior",
     "calibrate",
+    "calibrated_on",
     "check_with_reconstruct",
     "model_speed_percentiles",
+    "prior_files",
     "prior_for",
     "read_priors",
     "residuals",
@@ -530,6 +532,31 @@ def write_priors(
         fit_path, head + table.to_csv(index=False, float_format="%.4f", lineterminator="\n")
     )
     return path, fit_path
+
+
+def calibrated_on(name: str, vehicle: str, pedestrian: str) -> str:
+    """Whether prior ``name``'s calibration used Wood's curve on this case, as notebook 08's
+    table says it: in sample over the fit range (held out above it) only for the vehicle and
+    pedestrian it was calibrated on (:data:`CALIBRATIONS`); on any other case, transferred."""
+    case = CALIBRATIONS[name]
+    if (case.vehicle, case.pedestrian) == (vehicle, pedestrian):
+        return "yes for S ≤ 25 m; S > 25 m held out (same source)"
+    return (
+        f"no: calibrated on {case.vehicle}, {case.pedestrian}; transferred to {vehicle}, "
+        f"{pedestrian}"
+    )
+
+
+def prior_files(figures: Path) -> tuple[Path, Path]:
+    """Where a calibration run that writes its figures into ``figures`` writes its priors and
+    their fit table: the committed ``data/priors/`` files when ``figures`` is the checkout's
+    own ``figures/`` (``make all``), else a ``priors/`` folder inside ``figures`` (``make run``,
+    nbval, ``make all NB_OUT=...``, an installed package), so that a rerun with other
+    parameters never replaces the committed priors."""
+    figures = Path(figures).resolve()
+    if CHECKOUT is not None and figures == (CHECKOUT / "figures").resolve():
+        return PRIORS_FILE, FIT_FILE
+    return figures / "priors" / PRIORS_FILE.name, figures / "priors" / FIT_FILE.name
 
 
 def _write_whole(path: Path, text: str) -> None:
