@@ -96,6 +96,7 @@ __all__ = [
     "reconstruct",
     "sensitivity",
     "sensitivity_rows",
+    "speed_at_medians",
     "speed_bounds",
     "triangular",
     "uniform",
@@ -1262,7 +1263,8 @@ def sensitivity(result: Reconstruction, low: float = 5.0, high: float = 95.0):
     """How much each uncertain input moves the speed.
 
     For each uncertain input, one at a time: the speed with that input at its ``low`` and
-    ``high`` percentile and every other input at its median (a tornado chart's bars); and
+    ``high`` percentile and every other input at its median (a tornado chart's bars, which
+    swing about :func:`speed_at_medians`, the speed with every input at its median); and
     Spearman's rank correlation between the input's draws and the solved speeds. The
     percentiles and medians are those of the accepted samples (the admissible region), and
     the same admissibility applies: a bar whose end is inadmissible is NaN. Above
@@ -1298,9 +1300,10 @@ def _by_swing(rows: list[dict]) -> list[dict]:
     return [rows[i] for i in np.argsort(-swing, kind="stable")]  # numpy sorts NaN last
 
 
-def _sensitivity_table(result: Reconstruction, low, high, rank_correlation) -> list[dict]:
-    derived = "launch_angle" in result.draws or result.options.get("impulse_ratio_fraction")
-    names = [k for k in result.draws if k != "impulse_ratio" or not derived]
+def _median_inputs(result: Reconstruction) -> tuple[dict, dict]:
+    """Each input's accepted draws, sorted (every draw if none was accepted), and the inputs
+    at the centre of :func:`sensitivity`: the fixed ones at their values, the uncertain ones at
+    the medians of those draws."""
     accepted = result.valid
     if not accepted.any():
         accepted = np.ones_like(accepted)
@@ -1308,27 +1311,51 @@ def _sensitivity_table(result: Reconstruction, low, high, rank_correlation) -> l
     # order statistics as from the draws unsorted
     ordered = {k: np.sort(v[accepted]) for k, v in result.draws.items()}
     medians = {k: float(np.median(v)) for k, v in ordered.items()}
-    base = {**result.fixed_inputs, **medians}
+    return ordered, {**result.fixed_inputs, **medians}
+
+
+def _speeds_at(result: Reconstruction, base: dict, name=None, values=(np.nan,)) -> np.ndarray:
+    """The speeds (m/s; NaN: inadmissible) with every input at ``base`` except ``name`` at
+    each of ``values`` (none: one speed, at ``base``), under the run's admissibility rule."""
+    values = np.asarray(values, dtype=float)
+    case = {k: np.full(values.shape, base[k], dtype=float) for k in base if k != "gravity"}
+    if name is not None:
+        case[name] = values
+    steep = np.zeros(values.shape, dtype=bool)
+    if "launch_angle" in case:
+        diff = case["impact_angle"] - case["launch_angle"]
+        case["impulse_ratio"], steep = np.tan(np.clip(diff, 0, None)), diff < 0
+    case["gravity"] = base["gravity"]
+    case.setdefault("contact_decel", case["vehicle_decel"])
+    case["fraction_mode"] = bool(result.options.get("impulse_ratio_fraction"))
+    if case["fraction_mode"]:
+        case["impulse_ratio"] = case["impulse_ratio_fraction"]
+    rule = bool(result.options.get("sliding_rule", False))
+    v, _, _, _ = _solve(case, case["throw_distance"], rule)
+    return np.where(steep, np.nan, v)
+
+
+def speed_at_medians(result: Reconstruction) -> float:
+    """The impact speed, km/h, with every uncertain input at the median of its accepted draws
+    and the fixed inputs at their values: the speed that :func:`sensitivity`'s bars swing
+    about (each bar moves one input from it), under the run's admissibility rule (NaN if
+    inadmissible). It is not the Monte Carlo median of the speed: the model is not linear, so
+    the two differ, the more so the wider the ranges."""
+    _, base = _median_inputs(result)
+    return float(_speeds_at(result, base)[0] * KMH)
+
+
+def _sensitivity_table(result: Reconstruction, low, high, rank_correlation) -> list[dict]:
+    derived = "launch_angle" in result.draws or result.options.get("impulse_ratio_fraction")
+    names = [k for k in result.draws if k != "impulse_ratio" or not derived]
+    ordered, base = _median_inputs(result)
     rows = []
     ok = result.valid.copy()
     ok[200_000:] = False  # rank correlations from the first 200 000 samples: ample, and fast
     speed_ranks = _ranks(result.speed_kmh[ok]) if rank_correlation else None
-    rule = bool(result.options.get("sliding_rule", False))
     for name in names:
         lo, hi = np.percentile(ordered[name], [low, high])
-        case = {k: np.array([base[k]] * 2) for k in base if k != "gravity"}
-        case[name] = np.array([lo, hi])
-        steep = np.zeros(2, dtype=bool)
-        if "launch_angle" in case:
-            diff = case["impact_angle"] - case["launch_angle"]
-            case["impulse_ratio"], steep = np.tan(np.clip(diff, 0, None)), diff < 0
-        case["gravity"] = base["gravity"]
-        case.setdefault("contact_decel", case["vehicle_decel"])
-        case["fraction_mode"] = bool(result.options.get("impulse_ratio_fraction"))
-        if case["fraction_mode"]:
-            case["impulse_ratio"] = case["impulse_ratio_fraction"]
-        v, _, _, _ = _solve(case, case["throw_distance"], rule)
-        v = np.where(steep, np.nan, v)
+        v = _speeds_at(result, base, name, [lo, hi])
         rho = None
         if rank_correlation:
             rho = _spearman(result.draws[name][ok], speed_ranks) if ok.sum() > 2 else np.nan
