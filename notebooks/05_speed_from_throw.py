@@ -18,27 +18,32 @@
 # of how closely the model's parameters match the specific accident being reconstructed". This
 # notebook goes beyond the paper: it uses the Type II model the other way round.
 #
-# **Question.** A child was thrown 18.76 m by a OneBox vehicle (the throw of Appendix B). How
-# fast was the vehicle going, given what we do and do not know about the impact and the road?
+# **Question** (the default parameters, the paper's case). A child was thrown 18.76 m by a
+# OneBox vehicle (the throw of Appendix B). How fast was the vehicle going, given what we do and
+# do not know about the impact and the road? The case a run computes is stated under the next
+# cell; every number and sentence in the outputs is that case's.
 #
 # **Model.** The enhanced Han–Brach model solved for the impact speed
 # (`pedthrow.analysis.reconstruct.reconstruct`): every input may be a fixed value or a range; a
 # seeded
 # Monte Carlo draws the inputs and solves every sample at once. Samples with no admissible
-# solution are counted by reason. For a forward projection like this one, where μ is a
-# friction, that includes by default every sample whose impulse ratio μ exceeds the critical
-# ratio μ_c (tangential sliding would reverse; the paper's own regime is μ ≤ μ_c); for a wrap,
-# where μ is an effective value, pedthrow does not apply that rule by default and reports the
-# share it would reject (pedthrow's rule, stated in `pedthrow.analysis.plausibility.RULES`).
+# solution are counted by reason. For a forward projection (the paper's case is one), where μ
+# is a friction, pedthrow's default includes every sample whose impulse ratio μ exceeds the
+# critical ratio μ_c (tangential sliding would reverse; the paper's own regime is μ ≤ μ_c); for
+# a wrap, where μ is an effective value, pedthrow's default does not apply that rule and
+# reports the share it would reject (pedthrow's rule, stated in
+# `pedthrow.analysis.plausibility.RULES`). This notebook chooses with its parameter
+# `allow_sliding_reversal`: `False` (the default) applies the rule whatever the projection,
+# `True` lifts it; the run says which it did.
 # The 5th–95th percentiles are the stated input ranges propagated through the model (inputs
 # drawn independently, model assumed exact), conditional on admissibility: once samples are
 # rejected, the accepted inputs are neither independent nor distributed as stated. They are
 # **not a confidence interval**; the deterministic
 # bounds over the input box come from constrained optimisation
-# (`pedthrow.analysis.reconstruct.speed_bounds`). Searle's formula bounds the child's *projection*
-# speed;
-# for this forward projection it converts to an impact speed. The model covers wrap and forward
-# projection only (not fender vault, roof vault, somersault or carry).
+# (`pedthrow.analysis.reconstruct.speed_bounds`). Searle's formula bounds the pedestrian's
+# *projection* speed; for a forward projection (not for a wrap) it converts to an impact speed.
+# The model covers wrap and forward projection only (not fender vault, roof vault, somersault or
+# carry).
 #
 # **Produces.** `figures/ext_speed_from_throw.{png,pdf,csv}` (speed histogram with the
 # percentile band, the bounds and the Type I marks) and
@@ -74,6 +79,7 @@ from pedthrow.analysis.reconstruct import (
     parse_distribution,
     reconstruct,
     sensitivity,
+    speed_at_medians,
     speed_bounds,
 )
 from pedthrow.model import formulas
@@ -133,9 +139,17 @@ display(
         f"**Impact speed: median {p[50]:.1f} km/h, 5th to 95th percentile {p[5]:.1f} to "
         f"{p[95]:.1f} km/h** (Monte Carlo standard errors {se[5]:.2f}, {se[50]:.2f}, "
         f"{se[95]:.2f} km/h); **bounds over the input box {bounds.speed_kmh_min:.1f} to "
-        f"{bounds.speed_kmh_max:.1f} km/h**. Projection: {result.projection.kind} "
+        f"{bounds.speed_kmh_max:.1f} km/h** ({params.case_label(vehicle, pedestrian)}, throw "
+        f"distance {measured.describe('m')}). Projection: **{result.projection.kind}** "
         f"({result.projection.reason}). {result.samples} samples, seed {result.seed}.\n\n"
         f"*What the percentiles mean:* {INTERVAL_MEANING}."
+    )
+)
+display(
+    Markdown(
+        "**Warnings for this case:**\n\n" + "\n".join(f"* {w}" for w in result.warnings)
+        if result.warnings
+        else "No warnings for this case."
     )
 )
 
@@ -179,12 +193,25 @@ priors = pd.DataFrame(
     ],
     columns=["input", "range", "source"],
 )
-# a range set for this run is this run's, not the source's
+# a range set for this run is this run's, not the source's; a default range was chosen for the
+# paper's vehicle and pedestrian, not for another pair
 parameter_of = {"throw_distance": "throw_distance_m"}  # input -> parameter name
+pair = ("vehicle", "pedestrian")
+paper_pair = params.case_label(
+    *(run_case.changed.get(n, (v, v))[1] for n, v in zip(pair, (vehicle, pedestrian), strict=True))
+)
+other_pair = (
+    ""
+    if paper_pair == params.case_label(vehicle, pedestrian)
+    else (
+        f"the default, chosen for the paper's {paper_pair}, not for this run's "
+        f"{params.case_label(vehicle, pedestrian)}: "
+    )
+)
 priors["source"] = [
     f"set for this run; the default {run_case.changed[n][1]}: {src}"
     if (n := parameter_of.get(i, i)) in run_case.changed
-    else src
+    else other_pair + src
     for i, src in zip(priors.input, priors.source, strict=True)
 ]
 priors
@@ -192,22 +219,25 @@ priors
 # %% [markdown]
 # ## Which samples are rejected, and why
 #
-# With these ranges about a third of the samples have μ above the critical ratio
-# μ_c = tan γ / (1 + e) (no braking during contact here): the contact would reverse the
-# tangential sliding, and most of them would launch the child below the horizontal
-# (θ = γ − atan μ < 0 whenever μ > tan γ). Rejecting them moves the result; the run that keeps
-# them is shown for comparison.
+# A sample is rejected when no admissible speed gives its throw distance (the reasons are
+# counted below). One rule is a choice: with μ above the critical ratio
+# μ_c = tan γ (v_c + P_B/m_c) / [(1 + e) v_c + P_B/m_c] (tan γ / (1 + e) without braking during
+# contact) the contact would reverse the tangential sliding, and with μ > tan γ the pedestrian
+# would be launched below the horizontal (θ = γ − atan μ < 0). The run is repeated with the
+# other choice of `allow_sliding_reversal`, to show how much the rule moves the result; the
+# counts, shares and launch angles below are this case's.
 
 # %%
-loose = reconstruct(
+other = reconstruct(  # the same samples, with the other choice of the rule
     measured,
     **inputs,
-    allow_sliding_reversal=True,
+    allow_sliding_reversal=not allow_sliding_reversal,
     bonnet_edge_height=veh.get("ble_height_m"),
     samples=samples,
     seed=seed,
     progress=False,
 )
+strict, loose = (result, other) if result.options["sliding_rule"] else (other, result)
 rejected = pd.DataFrame(
     {
         "reason": list(result.reasons) or ["none"],
@@ -215,24 +245,53 @@ rejected = pd.DataFrame(
     }
 )
 rejected["share, %"] = (100 * rejected.samples / result.samples).round(1)
-loose_down = float(np.mean(np.degrees(loose.launch_angle[loose.valid]) < 0) * 100)
+runs = [result, other]
+
+
+def rule_used(r):
+    return "μ > μ_c rejected" if r.options["sliding_rule"] else "μ > μ_c kept"
+
+
+def downward(r):  # share of the accepted samples launched below the horizontal, %
+    return float(np.mean(np.degrees(r.launch_angle[r.valid]) < 0) * 100) if r.valid.any() else 0.0
+
+
+def lowest(r):  # lowest launch angle of the accepted samples, deg
+    return float(np.nanmin(np.degrees(r.launch_angle))) if r.valid.any() else np.nan
+
+
 display(rejected)
 display(
     pd.DataFrame(
         {
-            "run": ["admissible (μ ≤ μ_c), default", "sliding reversal kept"],
-            "p05_kmh": [result.percentiles[5], loose.percentiles[5]],
-            "p50_kmh": [result.percentiles[50], loose.percentiles[50]],
-            "p95_kmh": [result.percentiles[95], loose.percentiles[95]],
-            "accepted": [int(result.valid.sum()), int(loose.valid.sum())],
+            "run": [f"this run: {rule_used(result)}", f"comparison: {rule_used(other)}"],
+            "allow_sliding_reversal": [not r.options["sliding_rule"] for r in runs],
+            "p05_kmh": [r.percentiles[5] for r in runs],
+            "p50_kmh": [r.percentiles[50] for r in runs],
+            "p95_kmh": [r.percentiles[95] for r in runs],
+            "accepted": [int(r.valid.sum()) for r in runs],
+            "launched downwards, %": [downward(r) for r in runs],
+            "lowest launch angle, °": [lowest(r) for r in runs],
         }
     ).round(2)
 )
+above = loose.sliding_rule["would_reject"]  # accepted samples of the keeping run with μ > μ_c
+solved = loose.sliding_rule["accepted"]
+which = "rejects" if result.options["sliding_rule"] else "keeps"
+wrap_note = (
+    " (a wrap: μ is an effective value, and pedthrow's own default would not apply the rule; "
+    "allow_sliding_reversal = False applies it)"
+    if result.options["sliding_rule"] and result.projection.kind == "wrap"
+    else ""
+)
 display(
     Markdown(
-        f"Of the run that keeps them, {loose_down:.1f} % of the samples launch the pedestrian "
-        f"({pedestrian}) downwards; the admissible run has none below "
-        f"{np.nanmin(np.degrees(result.launch_angle)):.2f}°."
+        f"{above} of the {solved} samples accepted without the rule "
+        f"({100 * above / max(solved, 1):.1f} %) have μ above μ_c; this run {which} them"
+        f"{wrap_note}. Of the run that keeps them, {downward(loose):.1f} % of the samples "
+        f"launch the pedestrian ({pedestrian}) downwards (lowest launch angle "
+        f"{lowest(loose):.2f}°); of the run that rejects them, {downward(strict):.1f} % (lowest "
+        f"{lowest(strict):.2f}°)."
     )
 )
 
@@ -275,11 +334,17 @@ with plotting.style():
         title=f"{params.case_label(vehicle, pedestrian)}: throw distance {measured.describe('m')}",
     )
     ax.legend(loc="upper right", fontsize=7)
+    n_out = result.samples_without_solution
     fig.text(
         0.01,
         -0.04,
         "Ranges: e, μ, f_p and h partly illustrative (see the priors table); "
-        f"{result.samples_without_solution} of {result.samples} samples rejected (μ > μ_c).",
+        + (
+            f"{n_out} of {result.samples} samples rejected ({100 * n_out / result.samples:.1f} %; "
+            "by reason in notebook 05)."
+            if n_out
+            else f"none of the {result.samples} samples rejected."
+        ),
         fontsize=7,
     )
     hist = pd.DataFrame({"bin_low_kmh": edges[:-1], "bin_high_kmh": edges[1:], "samples": counts})
@@ -368,13 +433,23 @@ rows.append(
         "applies": formulas.SEARLE_AS_IMPACT.get(kind, "projection unknown"),
     }
 )
-pd.DataFrame(rows)
+display(pd.DataFrame(rows))
+display(
+    Markdown(
+        "Toor–Araszewski needs only the distance: "
+        + (
+            f"it applies here, this case being a {kind} projection."
+            if kind == "forward"
+            else f"not for this case ({f['toor_araszewski_applies']})."
+        )
+    )
+)
 
 # %% [markdown]
-# Toor–Araszewski needs only the distance and applies here because this is a forward
-# projection. Neither formula says anything about the vehicle's front, the impact, or the
-# child, which is what the Type II model adds. The bounds are the least and greatest speed any
-# combination of inputs in the box gives (at the inputs below); every sample lies inside them.
+# Neither Type I formula says anything about the vehicle's front, the impact, or the
+# pedestrian, which is what the Type II model adds. The bounds are the least and greatest speed any
+# combination of inputs in the box gives (at the inputs below); every accepted sample must lie
+# inside them (a check at the end).
 # An input marked "not unique (ridge)" is one the bound does not fix: optimiser runs from
 # different starts reached the same speed with it at different values (for example the grille
 # slope and μ where the throw depends on their difference γ − atan μ only).
@@ -389,15 +464,24 @@ pd.DataFrame(
 # ## Which input moves the speed most
 #
 # Each bar: the speed with one input at the 5th and 95th percentile of the accepted samples
-# and all others at their medians. Spearman's rank correlation over the Monte Carlo samples
-# gives the order over the whole admissible region. A missing bar end is inadmissible
-# (μ > μ_c there).
+# and all others at their medians, drawn from the speed with *every* input at its median
+# (`pedthrow.analysis.reconstruct.speed_at_medians`, the vertical line), which is what the bars
+# are a sensitivity of. It is not the Monte Carlo median of the speed: the model is not linear,
+# so the two differ, the more so the wider the ranges (both are stated under the chart).
+# Spearman's rank correlation over the Monte Carlo samples gives the order over the whole
+# admissible region. A missing bar end has no admissible solution there (under the run's rule).
 
 # %%
 sens = sensitivity(result)
+mid = speed_at_medians(result)  # the centre the bars swing about
+missing = [
+    f"{r.input} at its {end}"
+    for r in sens.itertuples()
+    for end, v in (("5th", r.speed_kmh_at_low), ("95th", r.speed_kmh_at_high))
+    if not np.isfinite(v)
+]
 with plotting.style():
     fig, ax = plt.subplots(figsize=(7.0, 3.6))
-    mid = p[50]
     for i, r in enumerate(sens.itertuples()):
         if np.isfinite(r.speed_kmh_at_low):
             ax.barh(i, r.speed_kmh_at_low - mid, left=mid, color="C1", alpha=0.8)
@@ -413,23 +497,45 @@ with plotting.style():
         xlabel="impact speed, km/h (orange: input at its 5th percentile, blue: at its 95th)",
         title="Sensitivity of the impact speed (ranges partly illustrative)",
     )
-    png = plotting.save_figure(fig, "ext_speed_sensitivity", sens, out_dir)
+    fig.text(
+        0.01,
+        -0.1,
+        f"Bars from {mid:.1f} km/h (line), the speed with every input at its median; the Monte "
+        f"Carlo median of the speed is {p[50]:.1f} km/h.\n"
+        f"{params.case_label(vehicle, pedestrian)}, throw distance {measured.describe('m')}.",
+        fontsize=7,
+    )
+    png = plotting.save_figure(
+        fig, "ext_speed_sensitivity", sens.assign(speed_kmh_at_medians=mid), out_dir
+    )
     display(saved_figure(fig, png))
+display(
+    Markdown(
+        f"The bars swing about {mid:.1f} km/h, the speed with every input at its median (the Monte "
+        f"Carlo median is {p[50]:.1f} km/h); "
+        + (
+            "no bar end is missing."
+            if not missing
+            else f"no admissible solution at: {', '.join(missing)}."
+        )
+    )
+)
 sens.round(3)
 
 # %% [markdown]
-# ## A wrap case: what the output warns
+# ## A demo, whatever the parameters: a wrap case and what the output warns
 #
-# The SUV of Table 1 with the 50th-percentile male, thrown 12.4 m (MADYMO: 40 km/h). The
-# launch surface is the bonnet (γ = 76.6°), so it is a wrap: e and μ are effective values that
-# re-express the launch angle and speed ratio. (Its cg, 0.959 m, is 6 mm below the leading
-# edge: the paper's height rule alone would say forward projection, so the output flags the
-# two rules as inconsistent.) With a "plausible" restitution 0.2–0.6 and μ 0–2 the interval
-# misses 40 km/h and the accepted samples imply launch angles far from MADYMO's 17.5°.
-# Given this run's own launch angle and the paper's e = 1, fitted to this same MADYMO run
-# (Table 1), the model gives back about 40 km/h: that is a **round trip**, a check that the
-# inversion undoes the forward model on its own multibody run, not a recovery of an unknown
-# speed and not evidence of accuracy on a case the coefficients were not fitted to.
+# This section does not use the parameters above (only their `seed`): it is a fixed
+# demonstration. The SUV of Table 1 with the 50th-percentile male, thrown 12.4 m (MADYMO:
+# 40 km/h). The launch surface is the bonnet (γ = 76.6°), so it is a wrap: e and μ are
+# effective values that re-express the launch angle and speed ratio. (Its cg, 0.959 m, is 6 mm
+# below the leading edge: the paper's height rule alone would say forward projection, so the
+# output flags the two rules as inconsistent.) It is run with a "plausible" restitution 0.2–0.6
+# and μ 0–2, then with MADYMO's own launch angle, 17.5°, and the paper's e = 1, fitted to this
+# same MADYMO run (Table 1): that second run is a *round trip*, a check that the inversion
+# undoes the forward model on its own multibody run, not a recovery of an unknown speed and not
+# evidence of accuracy on a case the coefficients were not fitted to. What each gives is
+# stated under the cell.
 
 # %%
 suv, male = data.vehicle("SUV"), data.pedestrian("male50")
@@ -451,15 +557,23 @@ wrap = reconstruct(
     impulse_ratio=parse_distribution("0:2"),
     **suv_case,
 )
-measured_angle = reconstruct(
+measured_angle = reconstruct(  # MADYMO's launch angle (Table 1)
     12.4, restitution=1.0, impulse_ratio=0.0, launch_angle=np.radians(17.5), **suv_case
 )
+madymo_kmh, madymo_deg = 40.0, 17.5  # the MADYMO run of Table 1 (SUV, male50, 12.4 m)
+wrap_theta = np.degrees(wrap.launch_angle[wrap.valid])
+inside_40 = wrap.percentiles[5] <= madymo_kmh <= wrap.percentiles[95]
+# no bold here: the run summary (make run) quotes the bold sentences, which are this run's case
 display(
     Markdown(
-        f"Projection: **{wrap.projection.kind}**. e 0.2–0.6, μ 0–2: {wrap.percentiles[5]:.1f} to "
-        f"{wrap.percentiles[95]:.1f} km/h. Round trip with this run's launch angle 17.5° and "
+        f"*Demo, fixed inputs (SUV, male50, 12.4 m), not this run's case.* Projection: "
+        f"{wrap.projection.kind}. e 0.2–0.6, μ 0–2: {wrap.percentiles[5]:.1f} to "
+        f"{wrap.percentiles[95]:.1f} km/h, which {'contains' if inside_40 else 'misses'} "
+        f"MADYMO's {madymo_kmh:.0f} km/h; the accepted samples imply launch angles "
+        f"{np.percentile(wrap_theta, 5):.1f}° to {np.percentile(wrap_theta, 95):.1f}° (5th to "
+        f"95th percentile), MADYMO's is {madymo_deg}°. Round trip with MADYMO's launch angle and "
         f"the e = 1 fitted to it: {measured_angle.percentiles[50]:.1f} km/h. Toor–Araszewski: "
-        f"{wrap.formulas['toor_araszewski_applies']}.\n\n**Warnings:**\n\n"
+        f"{wrap.formulas['toor_araszewski_applies']}.\n\n*The demo's warnings:*\n\n"
         + "\n".join(f"* {w}" for w in wrap.warnings)
     )
 )
@@ -468,10 +582,13 @@ display(
 # ## Checks
 #
 # Run with the paper's own point values (Appendix B: e = 0.069, μ = 0, f_p = 0.60, γ = 0,
-# h = 0.666 m), the reconstruction must return Appendix B's speed, 50 km/h, for its 18.76 m
-# throw; the ranges above must contain it; the bounds must contain every sample (to the root
-# finder's tolerance); the samples above μ_c must be rejected and counted; the wrap case must
-# be flagged and get no forward-projection formula.
+# h = 0.666 m), whatever the parameters, the reconstruction must return Appendix B's speed,
+# 50 km/h, for its 18.76 m throw. For the paper's case only (the default parameters), the
+# percentile interval must contain it; for any other case that comparison means nothing and is
+# "no data". For every case: each sample without a solution must be counted; in the run that
+# applies μ ≤ μ_c (this one or its comparison), the samples above μ_c must be rejected and
+# counted; the bounds must contain every accepted sample (to the root finder's tolerance).
+# The demo's wrap case must be flagged and get no forward-projection formula.
 
 # %%
 sheet_b = {r["key"]: r["printed"] for r in data.sheet("appendix_b")}
@@ -489,6 +606,14 @@ point = reconstruct(
     seed=0,
 )
 tol_kmh = XATOL * 3.6
+inside_label = run_case.tag(
+    "Appendix B speed (50 km/h) inside the 5th–95th percentile interval", "vehicle", "pedestrian"
+)
+reversal_label = "samples above the critical impulse ratio are rejected and counted" + (
+    ""
+    if strict is result
+    else " (in the comparison run, which applies μ ≤ μ_c; this run keeps them)"
+)
 rows = [
     checks.check_within(
         "Appendix B speed from its throw distance (point values), ±0.1 km/h",
@@ -497,15 +622,9 @@ rows = [
         point.percentiles[50],
         unit="km/h",
     ),
-    checks.claim(
-        run_case.tag(
-            "Appendix B speed (50 km/h) inside the 5th–95th percentile interval",
-            "vehicle",
-            "pedestrian",
-        ),
-        bool(p[5] <= float(sheet_b["speed_kmh"]) <= p[95]),
-        "",
-    ),
+    checks.claim(inside_label, bool(p[5] <= float(sheet_b["speed_kmh"]) <= p[95]), "")
+    if paper_case
+    else checks.no_data(inside_label, "stated", "not the paper's case"),
     checks.claim(
         "every sample without a solution is counted",
         result.samples_without_solution == int(np.isnan(result.speed_kmh).sum())
@@ -513,9 +632,9 @@ rows = [
         "",
     ),
     checks.claim(
-        "samples above the critical impulse ratio are rejected and counted",
-        allow_sliding_reversal or result.reasons.get(REASON_REVERSAL, 0) > 0,
-        "",
+        reversal_label,
+        strict.reasons.get(REASON_REVERSAL, 0) == above if above else None,
+        "no sample of this case has μ above μ_c",
     ),
     checks.claim(
         "the bounds contain every accepted sample",
@@ -526,7 +645,7 @@ rows = [
         "",
     ),
     checks.claim(
-        "the SUV case is a wrap, warned, without Toor–Araszewski",
+        "the demo's SUV case (fixed inputs) is a wrap, warned, without Toor–Araszewski",
         wrap.projection.kind == "wrap"
         and wrap.formulas["toor_araszewski_kmh"] is None
         and any("effective values" in w for w in wrap.warnings),
