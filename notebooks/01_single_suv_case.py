@@ -50,7 +50,7 @@ from IPython.display import Markdown, display
 from pedthrow import data, paths
 from pedthrow.analysis.fit import closed_form, fit_throw
 from pedthrow.model.energy import energy_account
-from pedthrow.model.impact import vehicle_speed_from_momentum
+from pedthrow.model.impact import max_energy_impulse_ratio, vehicle_speed_from_momentum
 from pedthrow.model.throw import (
     contact_distance_from_braking_impulse,
     throw,
@@ -141,6 +141,16 @@ else:
         k: inputs_from_sheet(data.sheet("appendix_a"))[k]
         for k in ("restitution", "impulse_ratio", "ground_drag")
     }
+    # Table 1's μ is the SUV's; at another vehicle's impact angle it may exceed Eq 5's limit
+    # (a contact that creates energy): the run then takes the largest μ that does not
+    mu_limit = float(
+        max_energy_impulse_ratio(fixed["impact_angle"], table1_coefficients["restitution"])
+    )
+    mu_table1 = table1_coefficients["impulse_ratio"]
+    forward_how = "forward model, Table 1's e, μ, f_p"
+    if mu_table1 > mu_limit:
+        table1_coefficients["impulse_ratio"] = mu_limit
+        forward_how = "forward model, Table 1's e and f_p, μ at Eq 5's limit"
     forward = throw(**fixed, **table1_coefficients)
     display(
         Markdown(
@@ -148,8 +158,15 @@ else:
             "`data/madymo_hamacher2012.csv`: nothing to fit. **This run is the forward model** "
             f"for {vehicle}, {pedestrian} at {speed_kmh:g} km/h with Table 1's fitted "
             f"coefficients (e = {table1_coefficients['restitution']:.2f}, "
-            f"μ = {table1_coefficients['impulse_ratio']:.2f}, "
-            f"f_p = {table1_coefficients['ground_drag']:.2f}): launch speed "
+            + (
+                f"μ = {table1_coefficients['impulse_ratio']:.2f}, "
+                if mu_table1 <= mu_limit
+                else f"μ = {mu_limit:.2f} instead of Table 1's {mu_table1:.2f}, which at this "
+                f"vehicle's impact angle of {veh.get('impact_angle_deg'):g}° exceeds Eq 5's limit "
+                f"{mu_limit:.2f} for e = {table1_coefficients['restitution']:.2f}, a contact that "
+                "would create energy; "
+            )
+            + f"f_p = {table1_coefficients['ground_drag']:.2f}): launch speed "
             f"{float(forward.launch_speed):.2f} m/s at {float(forward.launch_angle_deg):.2f}°, "
             f"throw distance {float(forward.throw_distance):.2f} m. Appendix A below is the "
             "paper's own case (SUV, male50, 40 km/h), whatever the parameters."
@@ -231,10 +248,11 @@ if have_madymo:
     assert round(deg.launch_angle_deg, 2) == 17.47
 
 # %% [markdown]
-# Weighted in radians, the angle residual counts 57 times less, so the fit gives up the angle
-# (17.0° against MADYMO's 17.5°) to get the launch speed right (9.40 m/s); μ rises from 1.673
-# to about 1.70. Table 1's μ = 1.67 is a consequence of the paper's choice of units, not of the
-# data alone.
+# In the paper's case (its MADYMO triple; a run without one fits nothing, and the cell above is
+# empty), weighted in radians, the angle residual counts 57 times less, so the fit gives up the
+# angle (17.0° against MADYMO's 17.5°) to get the launch speed right (9.40 m/s); μ rises from
+# 1.673 to about 1.70. Table 1's μ = 1.67 is a consequence of the paper's choice of units, not
+# of the data alone.
 #
 # ## Appendix A, row by row
 #
@@ -385,13 +403,14 @@ display(
 # ## The trajectory (the quantities of the paper's Figure 1)
 #
 # The pedestrian's path from first contact to rest and the vehicle's front, from the fitted case
+# (the forward model where there is nothing to fit; the title says which)
 # (`pedthrow.model.throw.trajectory`, `pedthrow.model.throw.vehicle_path`). The contact phase is
 # drawn as
 # the pedestrian carried at launch height over $x_L$: the point-mass model does not resolve it.
 
 # %%
 case = fit.result if fit is not None else forward
-how = "fit to MADYMO" if fit is not None else "forward model, Table 1's e, μ, f_p"
+how = "fit to MADYMO" if fit is not None else forward_how
 computed = params.case_label(vehicle, pedestrian, speed_kmh)  # e.g. "SUV, male50, 40 km/h"
 with plotting.style():
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7.0, 6.0), constrained_layout=True)
@@ -399,7 +418,7 @@ with plotting.style():
         ax1,
         ax2,
         case,
-        title=f"{computed} ({how}): "
+        title=f"{computed} ({how})\n"
         f"$s_p$ = {float(case.throw_distance):.2f} m, d = {float(case.rest_gap):.2f} m",
     )
     png = plotting.save_figure(fig, "fig1_suv_trajectory", fig_data, out_dir)
@@ -421,7 +440,8 @@ if ahead.any():
 # %% [markdown]
 # ## Where the energy goes (the paper's kinetic-energy accounting)
 #
-# `pedthrow.model.energy.energy_account` books the fitted case from first contact to rest: the
+# `pedthrow.model.energy.energy_account` books the case of the trajectory above (fitted, or the
+# forward model) from first contact to rest: the
 # vehicle's initial kinetic energy and the potential energy of the pedestrian's cg falling
 # from $h$, against the contact (the brake's work over the vehicle's speed during contact,
 # which falls from $v_c$ to $V_{cx}$: between $-P_B V_{cx}$ and $-P_B v_c$, booked at the mean
@@ -448,7 +468,11 @@ with plotting.style():
     fig.suptitle(f"{computed} ({how}): energy from first contact to rest")
     png = plotting.save_figure(fig, "ext_suv_energy_account", account_table, out_dir)
     display(saved_figure(fig, png))
-accounts = {"fitted case (momentum)": energy_account(case, veh.get("mass_kg"), ped.get("mass_kg"))}
+accounts = {
+    ("fitted case (momentum)" if fit is not None else how): (
+        energy_account(case, veh.get("mass_kg"), ped.get("mass_kg"))
+    )
+}
 if paper_case and fit is not None:
     accounts["refit, x_L from P_B, sheet convention"] = energy_account(
         throw(**refit_pb_inputs, vehicle_convention="sheet"), veh.get("mass_kg"), ped.get("mass_kg")

@@ -81,11 +81,11 @@ TRY_IT = [
 # the test_NN_... tests below read (issue 17.7); 02's and 03's are runs above.
 LABEL_RUNS = {
     "01-paper-lowercase": ("01_single_suv_case", {"vehicle": "suv"}),
-    # 01 runs Table 1's e, μ, f_p forward: with the OneBox's vertical grille that μ would
-    # create energy (it stops with one sentence), so its other case is another pedestrian
+    # 01 runs Table 1's e, μ, f_p forward: at the OneBox's vertical grille Table 1's μ would
+    # create energy, so the run takes Eq 5's limit instead and says so
     "01-other": (
         "01_single_suv_case",
-        {"vehicle": "Suv", "pedestrian": "Child6", "speed_kmh": 30.0},
+        {"vehicle": "onebox", "pedestrian": "Child6", "speed_kmh": 30.0},
     ),
     "04-other": ("04_onebox_toor", {"vehicle": "suv", "pedestrian": "Male50"}),
     "05-other": (
@@ -280,17 +280,23 @@ def test_01_a_lowercase_preset_is_the_paper_case_with_its_published_fit_and_chec
     assert (got.quantity == "Table 1: f_pc").any() and len(got) > 20
 
 
-def test_01_another_pedestrian_and_speed_are_named_in_its_titles_and_texts(runs):
+def test_01_another_vehicle_pedestrian_and_speed_are_named_in_its_titles_and_texts(runs):
     run = Run(runs, "01-other")
     shown = run.shown
-    assert "**No MADYMO values for SUV / child6 / 30 km/h**" in shown
-    assert "for SUV, child6 at 30 km/h with Table 1's fitted" in shown
+    assert "**No MADYMO values for OneBox / child6 / 30 km/h**" in shown
+    assert "for OneBox, child6 at 30 km/h with Table 1's fitted" in shown
+    assert "vehicle = OneBox (the paper's SUV)" in shown
     assert "pedestrian = child6 (the paper's male50), speed_kmh = 30 (the paper's 40)" in shown
-    assert "vehicle =" not in shown  # "Suv" is the paper's SUV
+    # Table 1's μ would create energy at the OneBox's 0° grille: Eq 5's limit, said so
+    assert (
+        "μ = 0.00 instead of Table 1's 1.67, which at this vehicle's impact angle of 0° exceeds "
+        "Eq 5's limit 0.00 for e = 1.00, a contact that would create energy" in shown
+    )
     for name in ("fig1_suv_trajectory", "ext_suv_energy_account"):
         title = run.figure_text(name)
-        assert "SUV, child6, 30 km/h (forward model, Table 1's e, μ, f_p)" in title, title
-        assert "male50" not in title and "40 km/h" not in title, title
+        what = "OneBox, child6, 30 km/h (forward model, Table 1's e and f_p, μ at Eq 5's limit)"
+        assert what in title, title
+        assert "male50" not in title and "40 km/h" not in title and "SUV" not in title, title
     assert (run.checks().status == "no data").all()
 
 

@@ -77,6 +77,21 @@ def test_no_label_of_the_energy_panel_overlaps_another(size, key):
     assert _overlaps(fig, texts) == []
 
 
+@pytest.mark.parametrize("size", ["notebook 01", "case report", "explorer"])
+def test_every_label_of_the_energy_panel_lies_inside_the_figure(size):
+    """The axis label (the closure bound after it) and the value labels are drawn whole: none
+    runs off an edge at the size each user sees the panel (its axis label ran to the right
+    edge of notebook 01's figure, cutting its last character)."""
+    fig, ax = _panel(size, *_run(next(iter(CASES))))
+    renderer = fig.canvas.get_renderer()
+    page = fig.bbox
+    for t in [*ax.texts, *ax.get_yticklabels(), ax.xaxis.label, fig._suptitle]:
+        if t is None or not t.get_text().strip():
+            continue
+        box = t.get_window_extent(renderer)
+        assert page.x0 <= box.x0 and box.x1 <= page.x1 - 1, (size, t.get_text(), box, page)
+
+
 @pytest.mark.parametrize("key", list(CASES))
 def test_the_axis_is_logarithmic_in_plain_percent(key):
     _fig, ax = _panel("notebook 01", *_run(key))

@@ -640,7 +640,7 @@ def plot_energy_split(ax, result, vehicle_mass, pedestrian_mass):
     ax.grid(axis="y", visible=False)
     residual = account.residual
     closes = residual_text(residual, account.vehicle_ke)
-    ax.set_xlabel(f"% of the vehicle's initial kinetic energy ½ m_c v_c² (log axis); {closes}")
+    ax.set_xlabel(f"% of the vehicle's initial kinetic energy ½ m_c v_c² (log axis)\n{closes}")
     ax.xaxis.label.set_fontsize(8)
     ax.tick_params(axis="x", labelsize=8)
     table.attrs["relative_residual"] = (
