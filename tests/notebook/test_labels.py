@@ -91,3 +91,26 @@ def test_a_trend_claim_on_one_fitted_speed_says_it_needs_two_speeds_not_that_dat
     assert (sec.results.status == "fitted").sum() == 1
     (trend,) = section.claims(sec, ["percentage KE loss"])
     assert "no MADYMO values" not in trend.why, trend.why
+
+
+@pytest.mark.parametrize(
+    ("values", "expected"),
+    [
+        ({"vehicle": "onebox", "subject": "the OneBox"}, "the OneBox, not the paper's compact car"),
+        (
+            {"vehicle": "suv", "subject": "my van"},
+            "my van (the SUV preset), not the paper's compact car",
+        ),
+        ({"vehicle": "suv"}, "the SUV preset, not the paper's compact car"),
+        ({"subject": "a small car"}, "a small car (the paper's compact car)"),
+        ({}, "the compact car"),
+    ],
+)
+def test_the_subject_names_the_papers_vehicle_not_the_runs_words_as_the_papers(values, expected):
+    """Review P6: with its own `subject` and another vehicle, 03 said "for the OneBox preset, not
+    the paper's OneBox"; the paper's words are the parameter's default, whatever the run gives."""
+    case = params.notebook_case("03_compact_car", **values)
+    got = case.subject(case.values.get("subject", "the compact car"))
+    assert got == expected
+    assert "the paper's the" not in got and "the paper's a " not in got
+    assert "the paper's the" not in case.changes

@@ -141,3 +141,61 @@ def test_an_indented_line_outside_a_bullet_is_not_read_as_one(tmp_path):
         encoding="utf-8",
     )
     assert params.try_it_prompts(src) == [{"speed_kmh": 30.0}]
+
+
+# --- the paper's case and the notebook's own settings (review P13, P4) ------------------------
+
+
+@pytest.mark.parametrize(
+    ("stem", "values", "expected"),
+    [
+        ("05_speed_from_throw", {"samples": 50000}, "samples = 50000 (default 200000)"),
+        ("06_explorer", {"reference": "none"}, "reference = none (default appendix_b)"),
+        ("08_real_world", {"recalibrate": False}, "recalibrate = False (default True)"),
+        (
+            "02_average_vehicle",
+            {"selfcheck_restitution": 0.9},
+            "selfcheck_restitution = 0.9 (default 0.4)",
+        ),
+        (
+            "03_compact_car",
+            {"subject": "the OneBox"},
+            'subject = "the OneBox" (default "the compact car")',
+        ),
+    ],
+)
+def test_a_notebook_setting_is_labelled_with_its_default_not_as_the_papers(stem, values, expected):
+    """The paper has no sample count, reference curve or recalibration: a changed setting is
+    "(default ...)"; the case computed is still the paper's (not asserted: not the default run)."""
+    case = params.notebook_case(stem, **values)
+    assert case.changes == expected
+    assert "the paper's" not in case.changes
+    assert case.same_case and not case.paper
+    assert case.note.startswith("**Not the paper's case with the notebook's default settings**: ")
+
+
+def test_a_parameter_of_the_papers_case_is_labelled_with_the_papers_value_beside_a_setting():
+    case = params.notebook_case("05_speed_from_throw", vehicle="suv", samples=50000)
+    assert case.changes == "vehicle = SUV (the paper's OneBox), samples = 50000 (default 200000)"
+    assert not case.same_case and case.note.startswith("**Not the paper's case**: ")
+
+
+def test_a_run_table_of_ones_own_says_the_selection_parameters_select_none_of_its_rows():
+    """With a results_csv other than the paper's file, vehicle, pedestrians and speeds_kmh select
+    no runs (the table is fitted whole): the header says so, not that they took effect."""
+    case = params.notebook_case(
+        "03_compact_car", results_csv="examples/multibody_runs.csv", speeds_kmh=[20, 30]
+    )
+    assert case.unused == dict.fromkeys(params.SELECTS_FROM["results_csv"], "results_csv")
+    assert case.changes == (
+        "results_csv = examples/multibody_runs.csv (the paper's data/madymo_hamacher2012.csv; "
+        "taken whole: vehicle, pedestrians and speeds_kmh select rows of the paper's file only), "
+        "speeds_kmh = [20, 30] (the paper's [20, 30, 35, 40]; selects no rows of results_csv)"
+    )
+    assert not case.same_case
+    # the paper's file, however it is spelt, is selected from
+    same = params.notebook_case(
+        "02_average_vehicle", results_csv="./data/madymo_hamacher2012.csv", speeds_kmh=[20]
+    )
+    assert same.unused == {} and "selects no rows" not in same.changes
+    assert params.notebook_case("02_average_vehicle", speeds_kmh=[20]).unused == {}

@@ -1,7 +1,8 @@
 """Notebook parameters: read, parsed, type-checked and range-checked before a run.
 
 Every notebook's parameters cell (tagged ``parameters``) holds one annotated literal a
-line, ``name: type = value  # help``. Its values are the paper's own case. This module
+line, ``name: type = value  # help``. Its values are the paper's own case, and the notebook's
+own settings (:data:`SETTINGS`: samples, seeds, self-check values, titles, ...). This module
 
 * reads those defaults from the notebook's jupytext source (:func:`defaults`);
 * parses papermill's command-line options (``-p``, ``-r``, ``-y``, ``-f``) the way
@@ -14,7 +15,8 @@ line, ``name: type = value  # help``. Its values are the paper's own case. This 
   preset finds the same published rows and is the same "paper's case";
 * tells a notebook whether it runs the paper's own case (:func:`notebook_case`), so that
   checks against the paper are asserted only then, and builds the labels that say what was
-  computed (:meth:`NotebookCase.subject`, :meth:`NotebookCase.tag`, :func:`case_label`).
+  computed (:meth:`NotebookCase.subject`, :meth:`NotebookCase.tag`, :func:`case_label`), and
+  which parameters a run gave that it does not apply (:attr:`NotebookCase.unused`).
 """
 
 from __future__ import annotations
@@ -30,6 +32,8 @@ from pedthrow.paths import NOTEBOOKS
 
 __all__ = [
     "PRESET_PARAMETERS",
+    "SELECTS_FROM",
+    "SETTINGS",
     "MissingPresetValue",
     "NotebookCase",
     "NotebookParameterError",
@@ -38,6 +42,7 @@ __all__ = [
     "case_of",
     "check",
     "defaults",
+    "is_setting",
     "notebook_case",
     "parse_papermill_args",
     "require",
@@ -374,6 +379,72 @@ def case_label(vehicle=None, pedestrian=None, speed_kmh=None) -> str:
     return ", ".join(parts)
 
 
+#: Notebook settings: parameters that choose how a notebook computes, draws or labels the
+#: paper's case (sample counts, seeds, tolerances, self-check values, assumptions the paper does
+#: not print, titles, output files), not the case itself. Their defaults are the notebook's,
+#: not the paper's (the paper has no such setting), and are named "default" in the labels. A
+#: name means the same in every notebook that has it.
+SETTINGS = frozenset(
+    {
+        "figures_dir",
+        "assert_against_paper",
+        "samples",
+        "calibration_samples",
+        "seed",
+        "tolerance",
+        "hand_digits",
+        "rubbing_ratio",
+        "clipping_drag",
+        "reference",
+        "recalibrate",
+        "figures",
+        "claims",
+        "notebook",
+        "subject",
+        "selfcheck_vehicle",
+        "selfcheck_restitution",
+        "selfcheck_impulse_ratio",
+        "selfcheck_ground_drag",
+        "assumed_vehicle_decel_g",
+        "assumed_contact_distance_m",
+        "frame_times_s",
+        "runs_csv",
+        "details_csv",
+        "sensitivity_csv",
+        "frames_csv",
+        "convergence_csv",
+        "calibration_csv",
+        "planar_csv",
+        "planar_details_csv",
+        "pmhs_csv",
+        "wood_csv",
+    }
+)
+#: Notebooks that reproduce no case of the paper: every parameter is a notebook setting.
+OWN_CASE_NOTEBOOKS = frozenset({"08_real_world"})
+#: ``{file parameter: parameters that select rows of its default file}``: with a file other
+#: than the default (a run table of one's own), these select nothing; the file is taken whole
+#: (:func:`pedthrow.paper.section.analyse`).
+SELECTS_FROM = {"results_csv": ("vehicle", "pedestrians", "speeds_kmh")}
+
+
+def is_setting(stem: str, name: str) -> bool:
+    """Whether parameter ``name`` of notebook ``stem`` is a notebook setting (:data:`SETTINGS`),
+    not part of the paper's case."""
+    return name in SETTINGS or _source(stem).stem in OWN_CASE_NOTEBOOKS
+
+
+_ARTICLES = ("the ", "a ", "an ")
+
+
+def _bare(words: str) -> str:
+    """``words`` without a leading article: "the compact car" is "compact car"."""
+    for article in _ARTICLES:
+        if words.lower().startswith(article):
+            return words[len(article) :]
+    return words
+
+
 @dataclass(frozen=True)
 class NotebookCase:
     """What a notebook run computes, against the paper's case.
@@ -381,18 +452,24 @@ class NotebookCase:
     Attributes
     ----------
     paper : bool
-        True when every physics parameter has the paper's value (the notebook's default).
+        True when every parameter has its default (the paper's case with the notebook's own
+        settings): only then are the checks against the paper asserted.
     changed : dict
-        ``{name: (value, paper's value)}`` of the parameters that differ.
+        ``{name: (value, default)}`` of the parameters that differ (the default of a
+        parameter of the paper's case is the paper's value).
     values : dict
         ``{name: value}`` of every parameter checked, presets resolved to their canonical
         names (:func:`canonical`): what the notebook computes with.
+    settings : frozenset
+        The names of ``values`` that are notebook settings (:func:`is_setting`), not the paper's
+        case.
     """
 
     notebook: str
     paper: bool
     changed: dict = field(default_factory=dict)
     values: dict = field(default_factory=dict)
+    settings: frozenset = frozenset()
 
     def resolved(self, *names: str):
         """The resolved values of ``names`` (one value for one name, else a tuple):
@@ -401,31 +478,80 @@ class NotebookCase:
         return out[0] if len(out) == 1 else out
 
     @property
+    def same_case(self) -> bool:
+        """True when every parameter of the paper's case has the paper's value (notebook
+        settings may differ): what is computed may be compared with the paper's printed
+        results."""
+        return all(n in self.settings for n in self.changed)
+
+    @property
+    def unused(self) -> dict:
+        """``{name: file parameter}`` of the parameters that select nothing in this run: they
+        select rows of a default file (:data:`SELECTS_FROM`) and the run gives another."""
+        files = [f for f in SELECTS_FROM if f in self.changed and not _same_file(*self.changed[f])]
+        if not files:
+            return {}
+        try:  # every such parameter of the notebook, given in this run or not
+            known = set(parameters(self.notebook)) | set(self.values)
+        except OSError:
+            known = set(self.values)
+        return {n: f for f in files for n in SELECTS_FROM[f] if n in known}
+
+    def _change(self, name: str) -> str:
+        value, default = self.changed[name]
+        whose = "default" if name in self.settings else "the paper's"
+        text = f"{name} = {_quoted(value)} ({whose} {_quoted(default)}"
+        unused = [n for n, f in self.unused.items() if f == name]
+        if unused:
+            verb = "selects" if len(unused) == 1 else "select"
+            text += f"; taken whole: {_and(unused)} {verb} rows of the paper's file only"
+        if name in self.unused:
+            text += f"; selects no rows of {self.unused[name]}"
+        return text + ")"
+
+    @property
     def changes(self) -> str:
-        """The parameters that differ, ``name = value (the paper's value)``, comma-separated."""
-        return ", ".join(
-            f"{k} = {_show(v)} (the paper's {_show(d)})" for k, (v, d) in self.changed.items()
-        )
+        """The parameters that differ, comma-separated: ``name = value (the paper's value)``
+        for the paper's case, ``name = value (default value)`` for a notebook setting, each
+        saying when it is not applied (:attr:`unused`)."""
+        return ", ".join(self._change(k) for k in self.changed)
 
     @property
     def note(self) -> str:
-        """One sentence: empty for the paper's case, else which parameters differ."""
+        """One sentence: empty for the default run, else which parameters differ."""
         if self.paper:
             return ""
-        parts = self.changes
-        return (
-            f"**Not the paper's case**: {parts}. The checks against the paper are shown, "
-            "not asserted."
+        head = (
+            "Not the paper's case"
+            if not self.same_case
+            else "Not the paper's case with the notebook's default settings"
         )
+        return f"**{head}**: {self.changes}. The checks against the paper are shown, not asserted."
 
-    def subject(self, paper: str, name: str = "vehicle") -> str:
-        """What a section's figures are about: the paper's words ``paper`` (e.g. "the compact
-        car") when parameter ``name`` has the paper's value, else the preset computed, e.g.
-        "the SUV preset, not the paper's compact car"."""
-        if name not in self.changed:
-            return paper
-        value, _ = self.changed[name]
-        return f"the {_show(value)} preset, not the paper's {paper.removeprefix('the ')}"
+    def subject(self, paper: str, name: str = "vehicle", words: str = "subject") -> str:
+        """What a section's figures are about, in words.
+
+        ``paper`` is the paper's words for it (e.g. "the compact car"); a run that gives its own
+        words in parameter ``words`` (the notebook's ``subject``) is named by them, and the
+        paper's words are then that parameter's default. When parameter ``name`` has the
+        paper's value, the paper's words are returned ("my van (the paper's compact car)" with
+        the run's own); else the words name the preset computed and the paper's vehicle it is
+        not: "the SUV preset, not the paper's compact car", or with the run's own words
+        "my van (the SUV preset), not the paper's compact car".
+        """
+        own = None
+        if words in self.changed:
+            own, paper = self.changed[words]
+        if name not in self.changed:  # the paper's vehicle, named by the run's words if any
+            return paper if own is None else f"{own} (the paper's {_bare(paper)})"
+        value = _show(self.changed[name][0])
+        if own is None:
+            computed = f"the {value} preset"
+        elif value.lower() in own.lower():
+            computed = own
+        else:
+            computed = f"{own} (the {value} preset)"
+        return f"{computed}, not the paper's {_bare(paper)}"
 
     def tag(self, label: str, *names: str) -> str:
         """``label`` (a check's quantity, a legend entry) as it is for the paper's values of
@@ -449,6 +575,22 @@ def _show(v) -> str:
     return str(v)
 
 
+def _same_file(a, b) -> bool:
+    """Whether two file parameters name one file (from the project root, as notebooks read
+    them)."""
+    from pedthrow.paths import ROOT
+
+    return (
+        isinstance(a, str) and isinstance(b, str) and (ROOT / a).resolve() == (ROOT / b).resolve()
+    )
+
+
+def _quoted(v) -> str:
+    """:func:`_show`, with text that has spaces in quotes: ``subject = "the OneBox"``."""
+    shown = _show(v)
+    return f'"{shown}"' if isinstance(v, str) and " " in shown else shown
+
+
 def notebook_case(stem: str, **values) -> NotebookCase:
     """Check the physics parameters ``values`` of notebook ``stem`` (raising ValueError with
     one sentence if one is unknown, of the wrong type or out of range), resolve its presets to
@@ -461,7 +603,8 @@ def notebook_case(stem: str, **values) -> NotebookCase:
     values = {k: canonical(k, v) for k, v in values.items()}
     paper_values = {k: canonical(k, v) for k, v in defaults(stem).items()}
     changed = {k: (v, paper_values[k]) for k, v in values.items() if not _same(v, paper_values[k])}
-    return NotebookCase(_source(stem).stem, not changed, changed, values)
+    settings = frozenset(k for k in values if is_setting(stem, k))
+    return NotebookCase(_source(stem).stem, not changed, changed, values, settings)
 
 
 #: Parameters that say where outputs go or whether to assert, not what is computed.
