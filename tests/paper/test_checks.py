@@ -303,3 +303,24 @@ def test_waiting_for_data_names_missing_and_unfitted_cases_apart():
     assert checks.waiting_for_data(res.iloc[1:]) == (
         "**1 of 2 cases have data but were not fitted:** male50 32.5 km/h (unfittable)."
     )
+
+
+def test_checks_not_compared_are_no_data_not_the_papers_case_keeping_what_was_printed():
+    """Review P5: a run that is not the paper's case is not judged against the paper's printed
+    results: each check becomes "no data: not the paper's case", naming what was computed."""
+    rows = [
+        checks.check("mean f_p over the fits", "0.42", 0.49),
+        checks.claim("μ at or below the critical impulse ratio", True, "no data"),
+        checks.check("launch speed", "9.4", 9.4, unit="m/s"),
+    ]
+    got = checks.not_compared(rows, "the SUV preset, not the paper's average vehicle")
+    assert [(c.quantity, c.unit, c.printed) for c in got] == [
+        (c.quantity, c.unit, c.printed) for c in rows
+    ]
+    assert {(c.outcome, c.expected, c.reproduced) for c in got} == {("no data", "no data", "")}
+    assert got[0].status == (
+        "no data: not the paper's case (computed for the SUV preset, not the paper's average "
+        "vehicle)"
+    )
+    assert checks.not_compared(rows)[0].status == "no data: not the paper's case"
+    checks.assert_expected(checks.table(got))

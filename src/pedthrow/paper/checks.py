@@ -27,6 +27,7 @@ __all__ = [
     "claim",
     "madymo_claims",
     "no_data",
+    "not_compared",
     "round_trip_check",
     "save_checks",
     "sheet_checks",
@@ -154,6 +155,15 @@ def check_within(quantity: str, low: str, high: str, value: float, *, unit: str 
 def no_data(quantity: str, printed: str, why: str, *, unit: str = "") -> Check:
     """A check that waits for data the project does not have."""
     return Check(quantity, unit, str(printed), "", "no data", "no data", why)
+
+
+def not_compared(checks: list[Check], what: str = "") -> list[Check]:
+    """The checks against the paper ``checks`` as "no data" for a run that is not the paper's
+    case: each keeps its quantity, unit and printed value; nothing computed is compared with
+    the paper's printed results. ``what`` names what was computed instead ("the SUV preset,
+    not the paper's compact car"), in the why."""
+    why = "not the paper's case" + (f" (computed for {what})" if what else "")
+    return [no_data(c.quantity, c.printed, why, unit=c.unit) for c in checks]
 
 
 def claim(quantity: str, holds: bool | None, why_if_no_data: str) -> Check:

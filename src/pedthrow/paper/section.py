@@ -26,6 +26,8 @@ from pedthrow.present import plotting
 __all__ = ["FIGURES", "Section", "analyse", "claims", "draw", "locate", "user_claims"]
 
 HAMACHER = DATA / "madymo_hamacher2012.csv"
+# the status of a case asked for that the paper's file does not list
+NOT_LISTED = "missing: not listed in the file"
 
 # figure key -> (file name, title, [(column, y label)])
 FIGURES = {
@@ -129,7 +131,7 @@ def analyse(
             columns=["vehicle", "pedestrian", "speed_kmh"],
         )
         fitted = wanted.merge(fitted, on=["vehicle", "pedestrian", "speed_kmh"], how="left")
-        fitted["status"] = fitted["status"].fillna("missing: not listed in the file")
+        fitted["status"] = fitted["status"].fillna(NOT_LISTED)
     else:
         veh = np.where(table.vehicle != "", table.vehicle, "explicit vehicle")
         ped = [
@@ -163,6 +165,9 @@ def draw(sec: Section, figures, out_dir):
     import matplotlib.pyplot as plt
 
     res = sec.results
+    # a case the paper's file does not list lacks its MADYMO values, as the plot's panel says
+    # of cases listed without them (a status item not about MADYMO is a value not printed)
+    plotted = res.assign(status=res.status.replace(NOT_LISTED, "missing: MADYMO row not listed"))
     fitted = res[res.status == "fitted"]
     if len(fitted):
         lo, hi = float(fitted.speed_kmh.min()), float(fitted.speed_kmh.max())
@@ -183,7 +188,7 @@ def draw(sec: Section, figures, out_dir):
             for k, (ax, (column, ylabel)) in enumerate(zip(axes[0], panels, strict=True)):
                 plotting.plot_vs_speed(
                     ax,
-                    res,
+                    plotted,
                     column,
                     marker="os"[k % 2],
                     source=f"data/{sec.file}" if sec.paper_data else sec.file,
@@ -228,9 +233,10 @@ CLAIMS = (
 )
 
 
-def user_claims(sec: Section) -> pd.DataFrame:
+def user_claims(sec: Section, which=("all",)) -> pd.DataFrame:
     """The paper's statements evaluated on runs that are not the paper's: a plain table
-    (``claim``, ``on these runs``, ``note``), not compared with the paper's values."""
+    (``claim``, ``on these runs``, ``note``), not compared with the paper's values; ``which``
+    selects them by the start of their claim, as :func:`claims` does ("all" for every one)."""
     res = sec.results
     fitted = res[res.status == "fitted"]
 
@@ -273,11 +279,14 @@ def user_claims(sec: Section) -> pd.DataFrame:
         "not compared with its values (the paper: e rises, f_pc falls, the loss falls, "
         "μ ≤ μ_c, every match exact, mean f_p 0.42)"
     )
+    if "all" not in which:
+        rows = [r for r in rows if r[0].startswith(tuple(which))]
     return pd.DataFrame(
         [
             {"claim": c, "on these runs": v, "note": note if i == 0 else ""}
             for i, (c, v) in enumerate(rows)
-        ]
+        ],
+        columns=["claim", "on these runs", "note"],
     )
 
 
