@@ -489,7 +489,10 @@ with plotting.style():
             ax.barh(i, r.speed_kmh_at_high - mid, left=mid, color="C0", alpha=0.8)
     ax.set_yticks(
         range(len(sens)),
-        [f"{n} (ρ = {r:+.2f})" for n, r in zip(sens.input, sens.spearman, strict=True)],
+        [
+            f"{n} (ρ = {data.signed_printed(r, 2)})"
+            for n, r in zip(sens.input, sens.spearman, strict=True)
+        ],
     )
     ax.invert_yaxis()
     ax.axvline(mid, color="k", lw=0.8)

@@ -29,6 +29,7 @@ __all__ = [
     "round_printed",
     "round_significant_each",
     "sheet",
+    "signed_printed",
     "truncate_printed",
     "vehicle",
     "vehicles",
@@ -142,6 +143,13 @@ def round_printed(value: float, decimals: int) -> str:
     if text.startswith("-") and Decimal(text) == 0:
         text = text[1:]
     return text
+
+
+def signed_printed(value: float, decimals: int) -> str:
+    """:func:`round_printed` with its sign always written (``+0.71``, ``-0.67``), except for a
+    value that rounds to zero, which has none (``0.00``, not ``-0.00`` or ``+0.00``)."""
+    text = round_printed(value, decimals)
+    return text if text.startswith("-") or Decimal(text) == 0 else "+" + text
 
 
 def round_significant_each(values, digits: int, scale=None) -> np.ndarray:

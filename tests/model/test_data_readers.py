@@ -182,3 +182,18 @@ def test_round_significant_each_rounds_each_value_to_its_own_or_a_given_scale():
     # a scale in float32 rounds as the same scale in float64 (its power of ten is a float64)
     assert round_significant_each([1.23456789], 3, scale=np.float32([1.0]))[0] == 1.23
     assert round_significant_each([0.123456], 3, scale=[np.float32(0.5)])[0] == 0.123
+
+
+def test_signed_printed_writes_every_sign_but_a_zero_has_none():
+    """The sensitivity chart's ρ labels: +0.71 and -0.67, but a ρ of -0.0045 is 0.00, not
+    -0.00 (a signed zero moves with the last bits of the arithmetic)."""
+    from pedthrow.data import signed_printed
+
+    assert [signed_printed(v, 2) for v in (0.713902, -0.66911, -0.0044889, 0.004, 0.0)] == [
+        "+0.71",
+        "-0.67",
+        "0.00",
+        "0.00",
+        "0.00",
+    ]
+    assert signed_printed(-0.005, 2) == "-0.01" and signed_printed(0.005, 2) == "+0.01"
