@@ -59,19 +59,12 @@ from IPython.display import Markdown, display
 
 from pedthrow import data, paths
 from pedthrow.analysis.fit import restitution_series, solve_restitution
-from pedthrow.analysis.trends import (
-    local_speed_exponent,
-    parameter_for_restitution,
-    restitution_for,
-)
-from pedthrow.model._validate import ParameterError
-from pedthrow.model.energy import ke_loss_percent_frictionless, normal_energy
+from pedthrow.analysis.trends import parameter_for_restitution, restitution_for
 from pedthrow.model.formulas import TOOR_B, toor_araszewski_distance
-from pedthrow.model.impact import ke_loss
 from pedthrow.model.throw import throw
 from pedthrow.notebook import params
 from pedthrow.notebook.figure import saved_figure
-from pedthrow.paper import checks
+from pedthrow.paper import checks, onebox
 from pedthrow.paper.sheet import comparison, inputs_from_sheet, sheet_values
 from pedthrow.present import plotting
 
@@ -87,6 +80,11 @@ run_case = params.notebook_case(
     scan_contact_times_s=scan_contact_times_s,
 )
 paper_case = run_case.paper
+# The paper printed this section's values for its vehicle, pedestrian, f_p and μ only: for
+# another case there are none to compare with ("" when they are this run's case).
+printed_case_of = onebox.printed_for(run_case.changed, params.defaults("04_onebox_toor"))
+has_printed = not printed_case_of
+no_printed = f"no printed value for this case (the paper's are for {printed_case_of})"
 # presets by their canonical names ("onebox" is "OneBox"), as the titles and checks name them
 vehicle, pedestrian = run_case.resolved("vehicle", "pedestrian")
 veh, ped = data.vehicle(vehicle), data.pedestrian(pedestrian)
@@ -129,11 +127,12 @@ pd.DataFrame({"speed, km/h": speeds_kmh, "Eq 8 throw distance, m": toor.round(3)
 # allowed to extrapolate below 0 (`lower=-0.5`) only to show how far below.
 
 # %%
-series = {}
+series, series_angle = {}, {}  # name -> results, name -> the grille angle computed, deg
 for angle in grille_angles_deg:
     series[f"{angle:g} deg, x_L = 0"] = restitution_series(
         speeds, toor, impact_angle=np.radians(angle), contact_distance=0.0, lower=-0.5, **fixed
     )
+    series_angle[f"{angle:g} deg, x_L = 0"] = float(angle)
 straight = pd.concat({k: v for k, v in series.items()}, names=["series"]).reset_index(level=0)
 straight[
     ["series", "speed_kmh", "restitution", "physical", "ke_loss_percent", "launch_angle_deg"]
@@ -145,47 +144,20 @@ straight[
 # **The exponent.** Eq 8 is a power law, $v_c = 2.29\,s_p^{0.6147}$, so its local exponent
 # $d\ln v_c / d\ln s_p$ is 0.6147 at every speed. The throw model's own exponent at a
 # *constant* $e$ (`pedthrow.analysis.trends.local_speed_exponent`, the model's throw distance
-# differentiated in $\ln v_c$) is smaller over 20–50 km/h, for every $e$: the model's throw
-# distance grows faster with speed than Eq 8's. A match to Eq 8 at every speed therefore needs
-# $e$ to fall as the speed rises. The paper's falling $e$ is a property of the two curves, not
-# a finding about the collisions.
+# differentiated in $\ln v_c$) is computed below at the run's speeds. Where it is smaller
+# than 0.6147 for every $e$, the model's throw distance grows faster with speed than Eq 8's,
+# and a match to Eq 8 at every speed needs $e$ to fall as the speed rises: a falling $e$ is
+# then a property of the two curves, not a finding about the collisions. The text below the
+# cell says whether that holds for this run.
 
 # %%
-exponent_speeds = np.linspace(20.0, 50.0, 7) / 3.6  # m/s
 exponent_restitutions = [0.0, 0.069, 0.22, 0.5, 1.0]
-exponent_columns, skipped = {}, []
-for angle in grille_angles_deg:
-    try:
-        for e in exponent_restitutions:
-            exponent_columns[f"e = {e:g}, {angle:g}°"] = local_speed_exponent(
-                exponent_speeds,
-                restitution=e,
-                impact_angle=np.radians(angle),
-                contact_distance=0.0,
-                **fixed,
-            )
-    except ParameterError as exc:  # e.g. μ > 0 at a vertical front creates energy
-        skipped.append(f"{angle:g}° (μ = {impulse_ratio:g}: {exc.reason or exc.allowed})")
-exponent = pd.DataFrame(
-    exponent_columns, index=pd.Index((exponent_speeds * 3.6).round(1), name="speed, km/h")
+exponent, skipped = onebox.exponent_table(  # at the run's speeds, each (angle, e) it allows
+    speeds, exponent_restitutions, grille_angles_deg, contact_distance=0.0, **fixed
 )
-below = bool((exponent.to_numpy() < TOOR_B).all()) if exponent_columns else False
-display(
-    Markdown(
-        (
-            f"Model exponent at constant e over {exponent.index.min():g}–"
-            f"{exponent.index.max():g} km/h: **{exponent.to_numpy().min():.3f} to "
-            f"{exponent.to_numpy().max():.3f}**, "
-            + ("all below" if below else "**not** all below")
-            + f" Eq 8's **{TOOR_B}**."
-            if exponent_columns
-            else "No exponent computed."
-        )
-        + (" Not computed for " + "; ".join(skipped) + "." if skipped else "")
-    )
-)
+display(Markdown(onebox.exponent_text(exponent, skipped, impulse_ratio)))
 if paper_case:
-    assert below
+    assert (exponent.to_numpy() < TOOR_B).all()
 exponent.round(4)
 
 # %% [markdown]
@@ -205,54 +177,20 @@ exponent.round(4)
 # what a frictionless impact could take.
 
 # %%
-loss_rows = []
-for name, s in series.items():
-    angle = 10.0 if name.startswith("10") else 0.0
-    gamma = np.radians(angle)
-    v = s.speed_kmh.to_numpy() / 3.6
-    e = s.restitution.to_numpy()
-    eq5 = ke_loss(v, fixed["vehicle_mass"], fixed["pedestrian_mass"], gamma, e, impulse_ratio)
-    closed = ke_loss_percent_frictionless(fixed["vehicle_mass"], fixed["pedestrian_mass"], gamma, e)
-    loss_rows.append(
-        pd.DataFrame(
-            {
-                "series": name,
-                "speed_kmh": s.speed_kmh,
-                "e": e,
-                "KE loss % (model)": s.ke_loss_percent,
-                "KE loss % (closed form)": closed,
-                "cap at e = 0, %": ke_loss_percent_frictionless(
-                    fixed["vehicle_mass"], fixed["pedestrian_mass"], gamma, 0.0
-                ),
-                "loss / ½ m̄ v_n²": eq5
-                / normal_energy(v, fixed["vehicle_mass"], fixed["pedestrian_mass"], gamma),
-                "1 - e²": 1.0 - e**2,
-            }
-        )
-    )
-loss = pd.concat(loss_rows, ignore_index=True)
-physical_rows = loss["e"] >= 0
-if impulse_ratio == 0.0:  # the closed form is for μ = 0
+# the closed form (and 1 - e²) holds for μ = 0 only: onebox.loss_table leaves it out otherwise
+loss = onebox.loss_table(
+    series, series_angle, fixed["vehicle_mass"], fixed["pedestrian_mass"], impulse_ratio
+)
+closed_form_asserted = impulse_ratio == 0.0
+if closed_form_asserted:
+    physical_rows = loss["e"] >= 0
     assert np.allclose(
         loss["KE loss % (model)"][physical_rows],
         loss["KE loss % (closed form)"][physical_rows],
         rtol=1e-12,
     )
     assert np.allclose(loss["loss / ½ m̄ v_n²"], loss["1 - e²"], rtol=1e-12)
-cap = {
-    angle: float(
-        ke_loss_percent_frictionless(
-            fixed["vehicle_mass"], fixed["pedestrian_mass"], np.radians(angle), 0.0
-        )
-    )
-    for angle in (0.0, 10.0)
-}
-display(
-    Markdown(
-        f"The closed form equals the model's Eq 5 percentage to 1e-12 (asserted). The cap at "
-        f"10° is **{cap[10.0]:.3f} %** (0°: {cap[0.0]:.3f} %)."
-    )
-)
+display(Markdown(onebox.loss_text(loss, series_angle, impulse_ratio, closed_form_asserted)))
 loss.round(4)
 
 # %% [markdown]
@@ -298,11 +236,20 @@ targets = {
     "ke_20": printed("ke_loss_percent", 20, 10),
     "ke_50": printed("ke_loss_percent", 50, 10),
 }
-for col, p in targets.items():
-    scan[f"{col} ok"] = [data.round_printed(x, data.decimals_of(p)) == p for x in scan[col]]
-scan["all four"] = scan[[f"{c} ok" for c in targets]].all(axis=1)
-window = scan[scan["all four"]]
-if len(window):
+if has_printed:  # the printed values are this run's case: compare
+    for col, p in targets.items():
+        scan[f"{col} ok"] = [data.round_printed(x, data.decimals_of(p)) == p for x in scan[col]]
+    scan["all four"] = scan[[f"{c} ok" for c in targets]].all(axis=1)
+window = scan[scan["all four"]] if has_printed else scan.iloc[:0]
+t_lo = t_hi = np.nan
+if not has_printed:
+    display(
+        Markdown(
+            "**No printed 10° values for this case** (the paper printed them for "
+            f"{printed_case_of}): the scan's e and KE loss are shown, not compared."
+        )
+    )
+elif len(window):
     t_lo, t_hi = window.t0_s.min(), window.t0_s.max()
     display(
         Markdown(
@@ -315,7 +262,6 @@ if len(window):
         )
     )
 else:
-    t_lo = t_hi = np.nan
     display(Markdown("**No t_0 in the scan reproduces all four printed 10° values.**"))
 scan.iloc[::10].round(4)
 
@@ -328,13 +274,12 @@ series[recon_label] = recon
 recon.round(4)
 
 # %% [markdown]
-# **Evidence and limits of the reconstruction.** The printed 0° values need $x_L = 0$ (as
-# Appendix B shows); the printed 10° values need braking during a contact whose duration lies
-# in the narrow window found above if they were rounded, or that includes $t_0 = 0.1$ s itself if
-# they were truncated (the hypothesis test below). No single convention gives both
-# series: with the same contact time, 0° would need a larger $e$ than printed (the table
-# below). That Brach's 10° runs braked during a contact of about 0.1 s is an inference from
-# his numbers, not something the paper states.
+# **Evidence and limits of the reconstruction.** Appendix B (0°) has $x_L = 0$. Which contact
+# durations reproduce the printed 10° values read as rounded is the scan's window above; other
+# readings of the printed values are tested below (the hypothesis test). The table below
+# solves 0° with the same contact time, to see whether one convention gives both series.
+# That Brach's 10° runs braked during a contact of about 0.1 s would be an inference from his
+# numbers, not something the paper states.
 
 # %%
 same_t0_for_0deg = restitution_series(
@@ -344,6 +289,26 @@ same_t0_for_0deg = restitution_series(
     contact_time=reconstruction_contact_time_s,
     **fixed,
 )
+same_t0 = same_t0_for_0deg.set_index("speed_kmh").restitution
+if has_printed:
+    printed_0 = {v: printed("restitution", v, 0) for v in (20, 50)}
+    larger = [v for v in (20, 50) if same_t0[float(v)] > float(printed_0[v])]
+    display(
+        Markdown(
+            f"With t_0 = {reconstruction_contact_time_s:g} s, 0° needs e = "
+            + " and ".join(f"{same_t0[float(v)]:.4f} at {v} km/h" for v in (20, 50))
+            + f" (printed, with x_L = 0: {printed_0[20]} and {printed_0[50]}): "
+            + (
+                "**larger than printed at both ends**: one contact time does not give both series."
+                if len(larger) == 2
+                else "larger than printed at "
+                + (" and ".join(f"{v} km/h" for v in larger) if larger else "neither end")
+                + "."
+            )
+        )
+    )
+else:
+    display(Markdown(f"0° with the same contact time, not compared: {no_printed}."))
 same_t0_for_0deg[["speed_kmh", "restitution", "ke_loss_percent"]].round(4)
 
 # %% [markdown]
@@ -351,12 +316,13 @@ same_t0_for_0deg[["speed_kmh", "restitution", "ke_loss_percent"]].round(4)
 #
 # The four printed 10° values are only two constraints: with $\mu = 0$ the KE percentage is a
 # function of $e$ alone (closed form above), so matching $e$ at 20 and 50 km/h matches the KE
-# values too. The straightforward reading ($x_L = 0$, no braking) gives too small an $e$ at
-# both ends; anything that shortens the model's throw raises the matched $e$. Each alternative
+# values too. Anything that shortens the model's throw raises the matched $e$ (the checks at
+# the end compare the straightforward reading's $e$ with the printed one). Each alternative
 # below changes one input; `pedthrow.analysis.trends.parameter_for_restitution` finds the value that
 # gives the printed $e$ at 20 km/h and, separately, at 50 km/h (Brent's method, NaN where no
 # value in the searched range does). A reading that is one convention must give both ends
 # with **one** value: the last columns use the midpoint of the two values at both speeds.
+# Without printed values for the case computed, the alternatives are listed, not tested.
 
 # %%
 printed_e = {20: printed("restitution", 20, 10), 50: printed("restitution", 50, 10)}
@@ -401,7 +367,7 @@ alternatives = [
     ),
 ]
 alt_rows = []
-for label, parameter, unit, bracket, note in alternatives:
+for label, parameter, unit, bracket, note in alternatives if has_printed else []:
     base = {**fixed, "impact_angle": angle10, "contact_distance": 0.0}
     if parameter in base:
         base.pop(parameter)
@@ -439,16 +405,57 @@ for label, parameter, unit, bracket, note in alternatives:
             "verdict": ("consistent" if both else "rejected") + (f"; {note}" if note else ""),
         }
     )
+if not has_printed:
+    display(Markdown(f"The alternatives are not tested: {no_printed}."))
+    alt_rows = [
+        {
+            "alternative": label,
+            "parameter": f"{parameter}, {unit}",
+            "would search": f"{bracket[0]:g} to {bracket[1]:g}",
+            "note": note,
+        }
+        for label, parameter, unit, bracket, note in alternatives
+    ]
 alternatives_table = pd.DataFrame(alt_rows)
 alternatives_table.round(4)
 
+# %%
+if has_printed:
+    one = alternatives_table[alternatives_table["one value gives both"]]
+    others = alternatives_table[~alternatives_table["one value gives both"]]
+    mu_row = alternatives_table[alternatives_table.parameter.str.startswith("impulse_ratio")]
+    mu_20 = float(mu_row[f"needed for e_20 = {printed_e[20]}"].iloc[0]) if len(mu_row) else np.nan
+    display(
+        Markdown(
+            "One value gives both printed e for: "
+            + (
+                "; ".join(
+                    f"**{r.alternative}** ({r.parameter.split(',')[0]} = "
+                    f"{r['one value (midpoint)']:.4g})"
+                    for _, r in one.iterrows()
+                )
+                or "**none**"
+            )
+            + ". "
+            + (
+                f"Each of the other {len(others)} single changes needs a different value at each "
+                "end, or none in its searched range (table above)."
+                if len(others)
+                else ""
+            )
+            + (
+                f" μ > 0 *raises* the matched e here (μ = {mu_20:.4f} gives e = "
+                f"{printed_e[20]} at 20 km/h), because it tilts the launch down, "
+                "θ = γ − arctan μ."
+                if np.isfinite(mu_20)
+                else ""
+            )
+            + " That the 10° runs braked during a contact is, in any case, an inference from "
+            "the numbers."
+        )
+    )
+
 # %% [markdown]
-# Only braking over a contact of about 0.1 s gives both printed $e$ with one value; every other
-# single change needs a different value at each end (or none in range), and each of them
-# also contradicts a value the paper prints. (μ > 0 *raises* the matched $e$ here, because it
-# tilts the launch down, $\theta = \gamma - \arctan\mu$.) That the 10° runs braked during a
-# contact of about 0.1 s remains an inference from the numbers.
-#
 # **Rounding or truncation?** With $t_0 = 0.1$ s exactly, are the eight printed endpoints
 # (0° and 10°, $e$ and KE loss, 20 and 50 km/h) the model's values rounded, truncated, or
 # truncated to three decimals and then rounded to the printed precision?
@@ -466,7 +473,7 @@ zero_ends = restitution_series(  # 0°, x_L = 0 at the printed endpoints
     **fixed,
 ).set_index("speed_kmh")
 reading_rows = []
-for slope, frame in ((0, zero_ends), (10, at_01)):
+for slope, frame in ((0, zero_ends), (10, at_01)) if has_printed else ():
     for quantity in ("restitution", "ke_loss_percent"):
         for speed in (20, 50):
             p = printed(quantity, speed, slope)
@@ -488,50 +495,81 @@ for slope, frame in ((0, zero_ends), (10, at_01)):
             )
 readings = pd.DataFrame(reading_rows)
 reading_names = ("rounded", "truncated", "truncated to 3, then rounded")
-matches = {name: int((readings[name] == readings["printed"]).sum()) for name in reading_names}
-display(
-    Markdown(
-        "Printed endpoints reproduced with t_0 = 0.1 s: "
-        + "; ".join(f"**{name}: {n} of {len(readings)}**" for name, n in matches.items())
-        + "."
+if has_printed:
+    matches = {name: int((readings[name] == readings["printed"]).sum()) for name in reading_names}
+    display(
+        Markdown(
+            "Printed endpoints reproduced with t_0 = 0.1 s: "
+            + "; ".join(f"**{name}: {n} of {len(readings)}**" for name, n in matches.items())
+            + "."
+        )
     )
-)
-readings
+else:
+    matches = {}
+    display(Markdown(f"The readings are not tested: {no_printed}."))
+readings if has_printed else None
 
 # %%
-missed = {
-    name: ", ".join(
-        f"{r.series} {r.quantity} at {r.speed_kmh} km/h ({r.model:.5f} → {r[name]}, printed "
-        f"{r.printed})"
-        for _, r in readings[readings[name] != readings["printed"]].iterrows()
+if has_printed:
+    missed = {
+        name: ", ".join(
+            f"{r.series} {r.quantity} at {r.speed_kmh} km/h ({r.model:.5f} → {r[name]}, printed "
+            f"{r.printed})"
+            for _, r in readings[readings[name] != readings["printed"]].iterrows()
+        )
+        or "none"
+        for name in reading_names
+    }
+    scan["all four, truncated to 3 then rounded"] = [
+        all(
+            data.round_printed(float(data.truncate_printed(x, 3)), data.decimals_of(p)) == p
+            for x, p in ((row[c], targets[c]) for c in targets)
+        )
+        for _, row in scan.iterrows()
+    ]
+    window_t3 = scan[scan["all four, truncated to 3 then rounded"]]
+    display(
+        Markdown(
+            "Missed: "
+            + "; ".join(f"*{name}*: {m}" for name, m in missed.items())
+            + ". Window of t_0 in the scan that reproduces all four 10° values: rounded "
+            + (f"{t_lo:.4f}–{t_hi:.4f} s" if len(window) else "none")
+            + "; truncated to 3 then rounded "
+            + (
+                f"{window_t3.t0_s.min():.4f}–{window_t3.t0_s.max():.4f} s"
+                if len(window_t3)
+                else "none"
+            )
+            + f" (scan {scan.t0_s.min():.4f}–{scan.t0_s.max():.4f} s)."
+        )
     )
-    or "none"
-    for name in reading_names
-}
-scan["all four, truncated to 3 then rounded"] = [
-    all(
-        data.round_printed(float(data.truncate_printed(x, 3)), data.decimals_of(p)) == p
-        for x, p in ((row[c], targets[c]) for c in targets)
+    third = reading_names[2]
+    spans = {
+        "read as rounded": (t_lo, t_hi) if len(window) else None,
+        "under the third reading": (window_t3.t0_s.min(), window_t3.t0_s.max())
+        if len(window_t3)
+        else None,
+    }
+    display(
+        Markdown(
+            f"Under the third reading t_0 = 0.1 s reproduces {matches[third]} of "
+            f"{len(readings)} endpoints. The scan's window is "
+            + ", against ".join(
+                (f"{lo:.4f}–{hi:.4f} s" if span else "empty")
+                + f" {name}"
+                + (" (it holds 0.1 s)" if span and lo <= 0.1 <= hi else "")
+                for name, span in list(spans.items())[::-1]
+                for lo, hi in [span or (np.nan, np.nan)]
+            )
+            + (
+                ": the window depends on how the printed values are read"
+                if spans["read as rounded"] != spans["under the third reading"]
+                else ""
+            )
+            + ". Which reading the paper used is not stated; this, too, is an inference from "
+            "the numbers."
+        )
     )
-    for _, row in scan.iterrows()
-]
-window_t3 = scan[scan["all four, truncated to 3 then rounded"]]
-display(
-    Markdown(
-        "Missed: "
-        + "; ".join(f"*{name}*: {m}" for name, m in missed.items())
-        + ". Window of t_0 in the scan that reproduces all four 10° values: rounded "
-        + (f"{t_lo:.4f}–{t_hi:.4f} s" if len(window) else "none")
-        + "; truncated to 3 then rounded "
-        + (f"{window_t3.t0_s.min():.4f}–{window_t3.t0_s.max():.4f} s" if len(window_t3) else "none")
-        + f" (scan {scan.t0_s.min():.4f}–{scan.t0_s.max():.4f} s)."
-    )
-)
-
-# %% [markdown]
-# Under the third reading $t_0 = 0.1$ s itself fits and the "narrow window" of the scan is
-# replaced by a wider one: the window is a property of reading the printed values as rounded.
-# Which reading the paper used is not stated; this, too, is an inference from the numbers.
 
 # %% [markdown]
 # ## Figure 8
@@ -542,15 +580,19 @@ paper_pair = params.case_label(
     *(params.defaults("04_onebox_toor")[k] for k in ("vehicle", "pedestrian"))
 )
 same_pair = {"vehicle", "pedestrian"}.isdisjoint(run_case.changed)
-styles = {0: ("C0", "-", "o"), 1: ("C1", "--", "s"), 2: ("C2", "-", "^")}
+# one style a series, in order (the paper's three series: 0°, 10° with x_L = 0, 10° braking)
+cycle = [("C0", "-", "o"), ("C1", "--", "s"), ("C2", "-", "^"), ("C3", "--", "v"), ("C4", "-", "P")]
+styles = {key: cycle[i % len(cycle)] for i, key in enumerate(series)}
 with plotting.style():
-    fig, (ax_s, ax_k, ax_e) = plt.subplots(1, 3, figsize=(13.0, 5.0), constrained_layout=True)
+    fig, (ax_s, ax_k, ax_e) = plt.subplots(
+        1, 3, figsize=(13.0, 5.0 if paper_case else 6.5), constrained_layout=True
+    )
     fine = np.linspace(speeds.min(), speeds.max(), 100)
     ax_s.plot(
         fine * 3.6, toor_araszewski_distance(fine), color="k", lw=1, label="Toor–Araszewski, Eq 8"
     )
-    for i, (key, s) in enumerate(series.items()):
-        colour, ls, marker = styles[i % 3]
+    for key, s in series.items():
+        colour, ls, marker = styles[key]
         name = key  # the braking series' name already says "(inferred)" (recon_label)
         ok = s.physical.to_numpy(bool)
         ax_s.plot(s.speed_kmh[ok], s.throw_distance[ok], marker, color=colour, label=name, ms=4)
@@ -559,17 +601,19 @@ with plotting.style():
         )
         ax_e.plot(s.speed_kmh, s.restitution, ls=ls, color=colour, lw=1)
         ax_e.plot(s.speed_kmh[ok], s.restitution[ok], marker, color=colour, label=name)
-        if (~ok).any():
+        below_zero = ~ok & np.isfinite(s.restitution.to_numpy(float))  # NaN: no e found
+        if below_zero.any():
             ax_e.plot(
-                s.speed_kmh[~ok],
-                s.restitution[~ok],
+                s.speed_kmh[below_zero],
+                s.restitution[below_zero],
                 marker,
                 mfc="white",
                 color=colour,
                 label=f"{name}: e < 0, unphysical",
             )
     # The paper's printed endpoints (text_values.csv), drawn beside the reproduced curves.
-    printed_colour = {0.0: styles[0][0], 10.0: styles[2][0]}
+    # each printed series in the colour of the series computed for it (0°: x_L = 0; 10°: braking)
+    printed_colour = {0.0: styles.get("0 deg, x_L = 0", cycle[0])[0], 10.0: styles[recon_label][0]}
     for slope in [a for a in grille_angles_deg if float(a) in printed_colour]:
         for ax, quantity in ((ax_e, "restitution"), (ax_k, "ke_loss_percent")):
             plotting.mark_printed(
@@ -577,7 +621,7 @@ with plotting.style():
                 [20, 50],
                 [float(printed(quantity, v, slope)) for v in (20, 50)],
                 label=f"printed in the paper, {slope:g}°"
-                + ("" if same_pair else f" (for {paper_pair})"),
+                + ("" if has_printed else f" (for {printed_case_of})"),
                 color=printed_colour[float(slope)],
             )
     ax_e.axhline(0.0, color="0.4", lw=0.8)
@@ -586,14 +630,18 @@ with plotting.style():
         ylabel="throw distance $s_p$, m",
         title="matches Eq 8 by construction\n(e is solved for it at each speed)",
     )
-    ax_k.set_title("impact KE loss: reproduced and printed")
-    ax_e.set_title("restitution: reproduced and printed")
-    # the paper's pair: legends where its curves leave room; another pair: wherever they fit
-    ax_k.legend(loc="upper left" if same_pair else "best", fontsize=7)
+    what = "reproduced and printed" if has_printed else "computed; printed: the paper's case"
+    ax_k.set_title(f"impact KE loss: {what}")
+    ax_e.set_title(f"restitution: {what}")
     ax_k.set(xlabel="vehicle speed, km/h", ylabel="impact KE loss, % of vehicle KE")
     ax_e.set(xlabel="vehicle speed, km/h", ylabel="coefficient of restitution e")
     ax_s.legend(loc="upper left", fontsize=7)
-    ax_e.legend(loc="upper right" if same_pair else "best", fontsize=7)
+    if paper_case:  # legends where the paper's curves leave room
+        ax_k.legend(loc="upper left", fontsize=7)
+        ax_e.legend(loc="upper right", fontsize=7)
+    else:  # any other case: below the axes, covering neither the curves nor printed values
+        for ax in (ax_k, ax_e):
+            ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.13), fontsize=7)
     fig.suptitle(
         f"Figure 8: {params.case_label(vehicle, pedestrian)} collision matched to the "
         "Toor–Araszewski throw distance" + ("" if same_pair else f" (the paper's: {paper_pair})")
@@ -685,7 +733,9 @@ endpoint_checks = [
     (t0_label, rec, 10, "ke_loss_percent", 50, None),
 ]
 rows = []
-if has_endpoints:
+if has_endpoints:  # the trends over the speeds where e is physical (found, and >= 0)
+    trend_frames = {"0°": zero, "10° reconstruction": rec}
+    e_falls, gaps = onebox.trend(trend_frames, "restitution", -1)
     for label, frame, slope, quantity, speed, documented in endpoint_checks:
         kw = (
             {"expect": "differs", "pinned": documented[0], "why": documented[1]}
@@ -693,45 +743,51 @@ if has_endpoints:
             else {}
         )
         name = "e" if quantity == "restitution" else "KE loss"
+        quantity_label = run_case.tag(f"{name} at {speed} km/h, {label}", "vehicle", "pedestrian")
+        unit = "%" if quantity == "ke_loss_percent" else ""
         rows.append(
             checks.check(
-                run_case.tag(f"{name} at {speed} km/h, {label}", "vehicle", "pedestrian"),
+                quantity_label,
                 printed(quantity, speed, slope),
                 frame[quantity][speed],
-                unit="%" if quantity == "ke_loss_percent" else "",
+                unit=unit,
                 **kw,
             )
+            if has_printed
+            else checks.no_data(quantity_label, "-", no_printed, unit=unit)
         )
+    some_t0 = run_case.tag(
+        "some t_0 reproduces all four printed 10° values", "vehicle", "pedestrian"
+    )
     rows += [
+        checks.claim(some_t0, bool(len(window)), "")
+        if has_printed
+        else checks.no_data(some_t0, "-", no_printed),
         checks.claim(
             run_case.tag(
-                "some t_0 reproduces all four printed 10° values", "vehicle", "pedestrian"
-            ),
-            bool(len(window)),
-            "",
-        ),
-        checks.claim(
-            run_case.tag(
-                "e decreases with speed (0° and 10° reconstruction)", "vehicle", "pedestrian"
-            ),
-            bool((np.diff(zero.restitution) < 0).all() and (np.diff(rec.restitution) < 0).all()),
-            "",
-        ),
-        checks.claim(
-            run_case.tag(
-                "KE loss % increases with speed (0° and 10° reconstruction)",
+                onebox.trend_label("e decreases with speed (0° and 10° reconstruction)", gaps),
                 "vehicle",
                 "pedestrian",
             ),
-            bool(
-                (np.diff(zero.ke_loss_percent) > 0).all()
-                and (np.diff(rec.ke_loss_percent) > 0).all()
+            e_falls,
+            "fewer than two speeds with a physical e",
+        ),
+        checks.claim(
+            run_case.tag(
+                onebox.trend_label(
+                    "KE loss % increases with speed (0° and 10° reconstruction)", gaps
+                ),
+                "vehicle",
+                "pedestrian",
             ),
-            "",
+            onebox.trend(trend_frames, "ke_loss_percent", 1)[0],
+            "fewer than two speeds with a physical e",
         ),
         checks.check_within(
             run_case.tag(
-                "launch angle at 10° (μ = 0) vs MADYMO's 9.7°–10.4°", "vehicle", "pedestrian"
+                f"launch angle at 10° (μ = {impulse_ratio:g}) vs MADYMO's 9.7°–10.4°",
+                "vehicle",
+                "pedestrian",
             ),
             "9.7",
             "10.4",
@@ -755,33 +811,23 @@ rows.append(
         sheet_b_values == runs["printed inputs"],
     )
 )
-rows.append(
-    checks.claim(
-        run_case.tag(
-            "t_0 = 0.1 s reproduces all eight endpoints, truncated to 3 decimals then rounded",
-            "vehicle",
-            "pedestrian",
-        ),
-        matches["truncated to 3, then rounded"] == len(readings),
-        "",
-    )
+eight = run_case.tag(
+    "t_0 = 0.1 s reproduces all eight endpoints, truncated to 3 decimals then rounded",
+    "vehicle",
+    "pedestrian",
 )
-if solved_50.result is not None:
-    rows.append(
-        checks.check(
-            run_case.tag("Appendix B e (solved at 50 km/h, 0°)", "vehicle", "pedestrian"),
-            "0.069",
-            solved_50.restitution,
-        )
-    )
+rows.append(
+    checks.claim(eight, matches["truncated to 3, then rounded"] == len(readings), "")
+    if has_printed
+    else checks.no_data(eight, "-", no_printed)
+)
+solved_label = run_case.tag("Appendix B e (solved at 50 km/h, 0°)", "vehicle", "pedestrian")
+if not has_printed:
+    rows.append(checks.no_data(solved_label, "-", no_printed))
+elif solved_50.result is not None:
+    rows.append(checks.check(solved_label, "0.069", solved_50.restitution))
 else:
-    rows.append(
-        checks.no_data(
-            run_case.tag("Appendix B e (solved at 50 km/h, 0°)", "vehicle", "pedestrian"),
-            "0.069",
-            "no e in [0, 1]",
-        )
-    )
+    rows.append(checks.no_data(solved_label, "0.069", "no e in [0, 1]"))
 check_table = checks.table(rows)
 checks.save_checks(check_table, "04_onebox_toor", out_dir)
 summary = check_table["status"].value_counts().to_dict()
@@ -801,12 +847,14 @@ else:
 # %% [markdown]
 # ## Try it
 #
-# (Any change makes this "not the paper's case": the checks are then shown, not asserted.
-# E.g. `make run NB=04 PARAMS='-p impulse_ratio 0.1'`.)
+# (Any change makes this "not the paper's case": the checks are then shown, not asserted;
+# with another vehicle, pedestrian, f_p or μ the paper printed no values for the case, and
+# its printed values are not compared (no data). E.g.
+# `make run NB=04 PARAMS='-p impulse_ratio 0.1'`.)
 #
 # * Raise `impulse_ratio` to 0.1: the launch angle at 10° drops to $10° - \arctan 0.1 = 4.3°$,
 #   outside MADYMO's 9.7°–10.4°. Which $e$ does Toor–Araszewski then need?
-# * Set `ground_drag` to 0.45: the throw distance needs more restitution. At which speeds can
-#   $e \le 1$ still match Eq 8?
+# * Set `ground_drag` to 0.45: less drag lengthens the slide, so matching Eq 8 needs a smaller
+#   $e$. At which speeds can $e \ge 0$ still match it?
 # * Change `scan_contact_times_s` to `[0.0, 0.2, 0.005]`: how quickly do the 20 and 50 km/h
 #   restitutions move with the contact time, and which printed value pins $t_0$ most tightly?
