@@ -43,7 +43,9 @@
 # Hamacher et al. values are not available to this project, nor the 95th-percentile male's mass
 # and cg height). Any table in the run-table schema (`data/README.md`) can be given instead:
 # `make run NB=02 PARAMS='-p results_csv examples/multibody_runs.csv'` draws the figures and
-# evaluates the paper's claims on those runs, saying that they are not the paper's.
+# evaluates the paper's claims on those runs, saying that they are not the paper's. Such a table
+# is fitted whole: `vehicle`, `pedestrians` and `speeds_kmh` select rows of the paper's file
+# only (with a table of one's own they set only the self-check).
 #
 # **Produces.** `figures/fig4_impact_energy_loss`, `fig5_impact_coefficients`,
 # `fig6_percent_energy_loss` (PNG, PDF and the plotted data as CSV); the checks table
@@ -109,9 +111,13 @@ if sec.paper_cases:
         else f"m_c = {veh.get('mass_kg')} kg, γ = {veh.get('impact_angle_deg')}°; {veh.source})."
     )
 else:
+    *others, last = (f"`{n}`" for n in params.SELECTS_FROM["results_csv"])
+    selecting = f"{', '.join(others)} and {last}"
     about = (
         "**These are not the paper's runs:** the paper's claims are evaluated on them below, "
-        "but nothing is compared with the paper's values."
+        f"but nothing is compared with the paper's values. All {len(results)} runs of "
+        f"`{sec.file}` are fitted: {selecting} select rows of the paper's file only, and here "
+        "set only the self-check and the constant-loss example below."
     )
 display(Markdown(f"**{n_fitted} of {len(results)} runs fitted.** Data: {sec.source}. {about}"))
 results[
@@ -216,31 +222,35 @@ assert np.ptp(constant.ke_loss_percent) < 1e-12 * constant.ke_loss_percent.max()
 # %% [markdown]
 # ## The paper's claims
 #
-# On the paper's own runs, each claim is a check against the paper ("no data" until the MADYMO
-# values are filled in). On any other table, the same claims are evaluated on its runs and
-# reported, not compared with the paper.
+# For the paper's case (its vehicle, pedestrians and speeds, on its MADYMO file), each claim
+# asked for (`claims`) is a check against the paper ("no data" until the MADYMO values are
+# filled in). For any other case (another vehicle, pedestrians or speeds, or a run table of
+# one's own), each of those checks is "no data: not the paper's case"; on a table of one's own
+# the same claims are then evaluated on its runs and reported, not compared with the paper.
+# The self-check of the method is a check in every case.
 
 # %%
-if sec.paper_cases:
-    rows = section.claims(sec, claims)
-    rows.append(checks.round_trip_check(trip))
-    check_table = checks.table(rows)
-    checks.save_checks(check_table, notebook, out_dir)
-    display(Markdown(checks.waiting_for_data(results)))
-    shown = check_table.drop(columns="expected")
-else:
-    check_table = None
-    assert checks.round_trip_check(trip).outcome == "reproduced"
-    shown = section.user_claims(sec)
+same_case = sec.paper_cases and run_case.same_case  # every parameter of the case the paper's
+asked = section.claims(sec, claims)  # the paper's checks asked for
+rows = asked if same_case else checks.not_compared(asked, sec.what)
+rows.append(checks.round_trip_check(trip))
+check_table = checks.table(rows)
+checks.save_checks(check_table, notebook, out_dir)
+display(Markdown(checks.waiting_for_data(results)))
+shown = check_table.drop(columns="expected")
+if not sec.paper_data:  # the checks, then the same claims evaluated on a table of one's own
+    display(
+        shown,
+        Markdown(f"The paper's claims evaluated on {sec.what}, not compared with the paper:"),
+    )
+    shown = section.user_claims(sec, claims)
 shown
 
 # %%
-if check_table is not None and run_case.paper:
+if run_case.paper:
     checks.assert_expected(check_table)
 else:
-    display(
-        Markdown(run_case.note or "Not the paper's runs: nothing is asserted against the paper.")
-    )
+    display(Markdown(run_case.note))
 
 # %% [markdown]
 # ## Try it
