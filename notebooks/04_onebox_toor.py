@@ -84,7 +84,7 @@ paper_case = run_case.paper
 # another case there are none to compare with ("" when they are this run's case).
 printed_case_of = onebox.printed_for(run_case.changed, params.defaults("04_onebox_toor"))
 has_printed = not printed_case_of
-no_printed = f"no printed value for this case (the paper's are for {printed_case_of})"
+no_printed = f"not the paper's case (its printed values are for {printed_case_of})"
 # presets by their canonical names ("onebox" is "OneBox"), as the titles and checks name them
 vehicle, pedestrian = run_case.resolved("vehicle", "pedestrian")
 veh, ped = data.vehicle(vehicle), data.pedestrian(pedestrian)

@@ -223,7 +223,7 @@ def test_the_rerun_compares_nothing_with_the_childs_printed_values(rerun):
     compared = checks[checks.quantity.str.contains(r"^(?:e|KE loss) at |solved|t_0")]
     assert len(compared) == 13 and (compared.status == "no data").all(), compared
     assert (compared.printed == "-").all()
-    assert (compared.why.str.contains("the paper's are for OneBox, child6, μ = 0")).all()
+    assert (compared.why.str.contains("its printed values are for OneBox, child6, μ = 0")).all()
 
 
 def test_the_rerun_draws_the_legends_below_the_axes(rerun):
