@@ -671,6 +671,13 @@ if solved_50.result is not None:
     runs[run_case.tag(f"e solved ({solved_50.restitution:.5f})", "vehicle", "pedestrian")] = (
         sheet_values(solved_50.result)
     )
+    if not has_printed:
+        display(
+            Markdown(
+                f"The e solved column is this run's case ({run_case.changes}), shown beside the "
+                f"sheet, not compared with it: {no_printed}."
+            )
+        )
 else:
     display(
         Markdown(
