@@ -143,6 +143,17 @@ def ratios(inputs):
     )
 
 
+def mu_state(mu, mu_c, mu_max):
+    """Where μ lies against μ_c and μ_max, in words (the slider's scale and the text below)."""
+    if abs(mu - mu_c) < 1e-9:
+        return "at μ_c: the sliding ends exactly at separation"
+    if mu < mu_c:
+        return "below μ_c: still sliding at separation"
+    if mu <= mu_max:
+        return "above μ_c: the sliding reverses"
+    return "above μ_max: the contact would create energy"
+
+
 def mu_scale(mu, mu_c, mu_max, low, high):
     """HTML for the marks beside the μ slider: μ_c, μ_max and the slider's μ on its range."""
 
@@ -155,14 +166,7 @@ def mu_scale(mu, mu_c, mu_max, low, high):
             f'border-left:3px solid {colour}" title="{label}"></div>'
         )
 
-    if abs(mu - mu_c) < 1e-9:
-        state = "at μ_c: the sliding ends exactly at separation"
-    elif mu < mu_c:
-        state = "below μ_c: still sliding at separation"
-    elif mu <= mu_max:
-        state = "above μ_c: the sliding reverses"
-    else:
-        state = "above μ_max: the contact would create energy"
+    state = mu_state(mu, mu_c, mu_max)
     return (
         '<div style="width:330px;font-size:12px;line-height:1.3">'
         '<div style="position:relative;height:16px;background:#eee;border-radius:2px">'
@@ -269,7 +273,8 @@ mu_c0, mu_max0 = ratios(
 display(
     Markdown(
         f"μ = {impulse_ratio:g} against μ_c = {mu_c0:.3f} and μ_max = {mu_max0:.3f} "
-        f"(braking during contact {'on' if braking_during_contact else 'off'})."
+        f"(braking during contact {'on' if braking_during_contact else 'off'}): "
+        f"{mu_state(impulse_ratio, mu_c0, mu_max0)}."
     )
 )
 energy.round(3)

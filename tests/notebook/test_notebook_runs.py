@@ -71,6 +71,7 @@ PROMPT_SHOWS = {
     ("01_single_suv_case", "pedestrian"): ["This run is the forward model", "male50-text"],
     ("02_average_vehicle", "assumed_contact_distance_m"): ["wait for data"],
     ("03_compact_car", "vehicle"): ["**1 of 2 runs fitted.**"],
+    ("06_explorer", "road_grade_deg"): ["below μ_c: still sliding at separation"],
 }
 TRY_IT = [
     (stem, prompt, "ok", ["Not the paper", *PROMPT_SHOWS.get((stem, next(iter(prompt))), [])])
