@@ -806,10 +806,14 @@ def test_figure_captions_in_full(suv):
         "median, the bounds and the Type I formulas that apply as impact speeds. The band is "
         f"input-propagated, not a confidence interval. Drawn from all {ok} accepted samples."
     )
+    from pedthrow.analysis.reconstruct import speed_at_medians
+
+    centre = speed_at_medians(suv.r)
     assert caption("fig-sensitivity") == (
         "Figure. Sensitivity: the speed with each input at its 5th and 95th percentile, the "
-        "others at their medians (the sensitivity table). Drawn from the sensitivity table (one "
-        "input at a time about the median)."
+        "others at their medians (the sensitivity table); the bars start from the speed with "
+        f"every input at its median, {centre:.1f} km/h (the line). Drawn from the sensitivity "
+        "table (one input at a time about the median)."
     )
     i = casereport.median_sample(suv.r)
     assert caption("fig-trajectory").endswith(
@@ -938,7 +942,7 @@ def test_the_speed_figure_draws_the_samples_band_median_bounds_and_formulas_as_l
     assert child.r.formulas["toor_araszewski_kmh"] is not None  # both kinds drawn above
 
 
-def test_the_sensitivity_figure_is_a_tornado_about_the_median_by_input(suv):
+def test_the_sensitivity_figure_is_a_tornado_about_the_all_medians_speed_by_input(suv):
     from matplotlib.colors import to_rgba
 
     sens = suv.analysis["sensitivity"]
@@ -947,7 +951,12 @@ def test_the_sensitivity_figure_is_a_tornado_about_the_median_by_input(suv):
     assert tuple(fig.get_size_inches()) == pytest.approx((6.7, 0.9 + 0.4 * len(sens)))
     assert ax.get_xlabel() == "impact speed, km/h (orange: input at its 5th pct, blue: at its 95th)"
     assert ax.get_ylabel() == "input"
-    mid = suv.r.percentiles[50]
+    from pedthrow.analysis.reconstruct import speed_at_medians
+
+    # the bars swing about the speed with every input at its median (each bar moves one input
+    # from there), not about the samples' median, which differs (the model is not linear)
+    mid = speed_at_medians(suv.r)
+    assert mid != pytest.approx(suv.r.percentiles[50], abs=1e-3)
     assert _vertical_lines(ax) == [(mid, "k", "-", 0.8)]
     assert ax.yaxis_inverted()
     labels = [t.get_text() for t in ax.get_yticklabels()]

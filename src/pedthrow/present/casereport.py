@@ -46,6 +46,7 @@ from pedthrow.analysis.reconstruct import (
     SPEED_LIMIT,
     XATOL,
     sensitivity,
+    speed_at_medians,
 )
 from pedthrow.files import write_all
 
@@ -879,7 +880,13 @@ def figures(analysis: dict) -> list[dict]:
         if sens is not None and len(sens):
             fig = Figure(figsize=(6.7, 0.9 + 0.4 * len(sens)))
             ax = fig.add_subplot()
-            mid = p[50]
+            # the bars swing about the speed with every input at its median, not the samples'
+            # median (the model is not linear: the two differ)
+            mid = speed_at_medians(r)
+            centre = f"the speed with every input at its median, {num(mid, 1)} km/h"
+            if not np.isfinite(mid):
+                mid = p[50]
+                centre = f"the samples' median, {num(mid, 1)} km/h (the medians are inadmissible)"
             for k, s in enumerate(sens.itertuples()):
                 for v, colour in ((s.speed_kmh_at_low, "C1"), (s.speed_kmh_at_high, "C0")):
                     if np.isfinite(v):
@@ -895,7 +902,8 @@ def figures(analysis: dict) -> list[dict]:
                 {
                     "id": "fig-sensitivity",
                     "caption": "Sensitivity: the speed with each input at its 5th and 95th "
-                    "percentile, the others at their medians (the sensitivity table).",
+                    "percentile, the others at their medians (the sensitivity table); the bars "
+                    f"start from {centre} (the line).",
                     "drawn_from": "the sensitivity table (one input at a time about the median)",
                     "sample": "sensitivity",
                     "png": _png(fig),
