@@ -107,6 +107,14 @@ for name, value, offered in (
             f"{name}={value!r}: the explorer offers {', '.join(offered)}, the presets with "
             "every value the model needs"
         )
+# as the drop-downs do, a preset sets γ and h to its own values, unless they are given too
+from_presets = []
+if "vehicle" in run_case.changed and "bonnet_angle_deg" not in run_case.changed:
+    bonnet_angle_deg = presets[vehicle].get("impact_angle_deg")
+    from_presets.append(f"γ = {bonnet_angle_deg:g}° ({vehicle})")
+if "pedestrian" in run_case.changed and "launch_height_m" not in run_case.changed:
+    launch_height_m = people[pedestrian].get("cg_height_m")
+    from_presets.append(f"h = {launch_height_m:g} m ({pedestrian})")
 
 
 def case_inputs(vehicle, pedestrian, speed_kmh, bonnet_angle_deg, restitution, braking):
@@ -257,14 +265,20 @@ defaults = dict(
 )
 if not run_case.paper:  # the default case is Table 1's fit, the paper's
     display(Markdown(f"**Not the paper's case**: {run_case.changes}. The figure is this case."))
-fig, (path_data, diagram_data, energy) = draw(**defaults)
-plotting.save_figure(
-    fig,
-    "ext_explorer_default",
-    pd.concat([path_data.assign(panel="path"), diagram_data], ignore_index=True),
-    out_dir,
-)
-plt.show()
+if from_presets:
+    display(
+        Markdown("From the presets, as the drop-downs set them: " + ", ".join(from_presets) + ".")
+    )
+drawn = draw(**defaults)  # None where the model refuses the case (draw says why)
+if drawn is not None:
+    fig, (path_data, diagram_data, energy) = drawn
+    plotting.save_figure(
+        fig,
+        "ext_explorer_default",
+        pd.concat([path_data.assign(panel="path"), diagram_data], ignore_index=True),
+        out_dir,
+    )
+    plt.show()
 mu_c0, mu_max0 = ratios(
     case_inputs(
         vehicle, pedestrian, speed_kmh, bonnet_angle_deg, restitution, braking_during_contact
@@ -277,7 +291,7 @@ display(
         f"{mu_state(impulse_ratio, mu_c0, mu_max0)}."
     )
 )
-energy.round(3)
+energy.round(3) if drawn is not None else None
 
 # %% [markdown]
 # ## The widgets

@@ -58,6 +58,17 @@ OTHER_RUNS = [
         ["Figure 8 endpoints (20 and 50 km/h", "no data", "Not the paper"],
     ),
     ("05_speed_from_throw", {"pedestrian": "male95"}, "stops", ["pedestrian 'male95' has no"]),
+    (  # presets set γ and h as the drop-downs do; Table 1's μ at a 0° front: said, not drawn
+        "06_explorer",
+        {"vehicle": "onebox", "pedestrian": "child6", "speed_kmh": 20.0},
+        "ok",
+        [
+            "From the presets, as the drop-downs set them: γ = 0° (OneBox), h = 0.666 m (child6).",
+            "The model cannot represent this case:** μ (impulse_ratio) = 1.67 is outside the "
+            "allowed range [0, 0]",
+            "μ = 1.67 against μ_c = 0.000 and μ_max = 0.000",
+        ],
+    ),
     (  # a wrap: Toor–Araszewski and Searle's impact speed do not apply, and are not drawn
         "05_speed_from_throw",
         {"vehicle": "suv", "pedestrian": "male50", "grille_angle_deg": "70:80", "samples": 20000},
