@@ -156,19 +156,19 @@ def case_kw(name):
     }
 
 
-def type_two(vehicle_name, dists):
+def type_two(vehicle_name, dists, throws=S):
     out = []
     kw = dict(case_kw(vehicle_name))
     frac = dists.get("impulse_ratio_fraction")
     rest = {k: d for k, d in dists.items() if k != "impulse_ratio_fraction"}
     rest.setdefault("impulse_ratio", 0.0)
-    for s in S:
+    for s in throws:
         with np.errstate(all="ignore"):
             r = reconstruct(
                 float(s), **kw, **rest, impulse_ratio_fraction=frac, samples=samples, seed=seed
             )
         out.append([r.percentiles[5], r.percentiles[50], r.percentiles[95], r.projection.kind])
-    return pd.DataFrame(out, columns=["p05", "p50", "p95", "projection"], index=S)
+    return pd.DataFrame(out, columns=["p05", "p50", "p95", "projection"], index=throws)
 
 
 generic = {
@@ -552,7 +552,11 @@ chk = cal.check_with_reconstruct(
     priors["calibrated-wrap"].dists, vehicle_wrap, pedestrian, done_when_m, samples=20000, seed=seed
 )
 wood_dw = wood_speed(np.asarray(done_when_m), "wrap", "mean") * KMH
-gen_dw = tt["Type II, generic priors"].loc[done_when_m]
+# the generic band at the target's throws (each S is its own seeded run: at an S of throws_m
+# it is the band of section 2)
+gen_dw = type_two(vehicle_wrap, generic, np.asarray(done_when_m, dtype=float))
+within = np.abs(chk[:, 1] / wood_dw - 1) < 0.15
+narrower = chk[:, 2] - chk[:, 0] < (gen_dw.p95 - gen_dw.p05).to_numpy()
 checks = pd.DataFrame(
     {
         "throw_m": done_when_m,
@@ -561,11 +565,23 @@ checks = pd.DataFrame(
         "rel_dev_pct": (100 * (chk[:, 1] / wood_dw - 1)).round(1),
         "band_kmh": [f"{a:.1f}–{b:.1f}" for a, b in chk[:, [0, 2]]],
         "generic_band_kmh": [f"{a:.1f}–{b:.1f}" for a, b in gen_dw[["p05", "p95"]].to_numpy()],
+        "median_within_15_pct": within,
+        "band_narrower": narrower,
     }
 )
 display(checks)
-assert np.all(np.abs(chk[:, 1] / wood_dw - 1) < 0.15), "median not within 15 % of Wood's mean"
-assert np.all(chk[:, 2] - chk[:, 0] < (gen_dw.p95 - gen_dw.p05).to_numpy()), "band not narrower"
+if params.case_of("08_real_world", globals()).changed:  # other parameters: shown, not asserted
+    display(
+        Markdown(
+            "**Not asserted**: the run's parameters are not the notebook's defaults, so issue "
+            f"18's target is shown, not asserted: the median within 15 % of Wood's mean at "
+            f"{int(within.sum())} of {len(within)} throws, the band narrower at "
+            f"{int(narrower.sum())} of {len(narrower)}."
+        )
+    )
+else:
+    assert within.all(), "median not within 15 % of Wood's mean"
+    assert narrower.all(), "band not narrower"
 
 # %% [markdown]
 # **What the point-mass model cannot say.** It has no body: the calibrated e and k are

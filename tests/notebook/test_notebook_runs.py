@@ -58,6 +58,17 @@ OTHER_RUNS = [
         ["Figure 8 endpoints (20 and 50 km/h", "no data", "Not the paper"],
     ),
     ("05_speed_from_throw", {"pedestrian": "male95"}, "stops", ["pedestrian 'male95' has no"]),
+    (  # a target throw that is not among throws_m, and one that misses it: shown, not asserted
+        "08_real_world",
+        {
+            "pedestrian": "child6",
+            "recalibrate": False,
+            "samples": 2000,
+            "done_when_m": [2.5, 12.0],
+        },
+        "ok",
+        ["**Not asserted**", "within 15 % of Wood's mean at 1 of 2 throws"],
+    ),
     (  # presets set γ and h as the drop-downs do; Table 1's μ at a 0° front: said, not drawn
         "06_explorer",
         {"vehicle": "onebox", "pedestrian": "child6", "speed_kmh": 20.0},
