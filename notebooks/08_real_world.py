@@ -545,7 +545,10 @@ with plotting.style():
 #
 # The checks assert: with the calibrated wrap prior the median lies within 15 % of Wood's mean
 # at the throws of `done_when_m` (10, 20 and 30 m by default; the table shows those used), and
-# the 5–95 % band is narrower than with the generic priors.
+# the 5–95 % band is narrower than with the generic priors (asserted with the notebook's
+# default parameters, shown otherwise). The calibrated medians here come from 20 000 samples
+# per throw (`check_with_reconstruct`), more than `samples`, so at a throw of section 5 they
+# may differ from its median in the last digit.
 
 # %%
 chk = cal.check_with_reconstruct(
