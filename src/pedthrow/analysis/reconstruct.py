@@ -84,17 +84,20 @@ from pedthrow.model.throw import (
 )
 
 __all__ = [
+    "ANGLE_INPUTS",
     "INTERVAL_MEANING",
     "SPEED_LIMIT",
     "Bounds",
     "Distribution",
     "Reconstruction",
     "fixed",
+    "input_label",
     "normal",
     "parse_distribution",
     "percentile_standard_error",
     "reconstruct",
     "sensitivity",
+    "sensitivity_in_units",
     "sensitivity_rows",
     "speed_at_medians",
     "speed_bounds",
@@ -1289,6 +1292,30 @@ def sensitivity_rows(
     command line). ``rank_correlation=False`` leaves ``spearman`` out (None), which the
     command line does not print."""
     return _by_swing(_sensitivity_table(result, low, high, rank_correlation))
+
+
+ANGLE_INPUTS = ("impact_angle", "launch_angle", "road_grade")  # radians inside, degrees shown
+
+
+def input_label(name: str) -> str:
+    """An input's name with the unit its values are shown in: ``"impact_angle, °"`` (angles
+    in degrees, see :func:`sensitivity_in_units`), ``"launch_height, m"``, ``"restitution"``
+    (no unit)."""
+    unit = "°" if name in ANGLE_INPUTS else RANGES.get(name, (0, 0, 0, 0, ""))[4]
+    return f"{name}, {unit}" if unit else name
+
+
+def sensitivity_in_units(table):
+    """:func:`sensitivity`'s table as shown to a reader: ``low_value`` and ``high_value`` of
+    the angles (:data:`ANGLE_INPUTS`, radians in the model) in degrees, and each ``input``
+    labelled with the unit of its values (:func:`input_label`); the speeds are km/h as
+    before. A new table; ``table`` is not changed."""
+    out = table.copy()
+    angle = out["input"].isin(ANGLE_INPUTS)
+    for column in ("low_value", "high_value"):
+        out[column] = out[column].where(~angle, np.degrees(out[column]))
+    out["input"] = [input_label(n) for n in out["input"]]
+    return out
 
 
 def _by_swing(rows: list[dict]) -> list[dict]:
