@@ -27,14 +27,14 @@
 # (`pedthrow.analysis.reconstruct.reconstruct`): every input may be a fixed value or a range; a
 # seeded
 # Monte Carlo draws the inputs and solves every sample at once. Samples with no admissible
-# solution are counted by reason. For a forward projection (the paper's case is one), where μ
-# is a friction, pedthrow's default includes every sample whose impulse ratio μ exceeds the
-# critical ratio μ_c (tangential sliding would reverse; the paper's own regime is μ ≤ μ_c); for
-# a wrap, where μ is an effective value, pedthrow's default does not apply that rule and
-# reports the share it would reject (pedthrow's rule, stated in
+# solution are counted by reason. For a forward projection (the paper's case is one) or an
+# unknown one, where μ is a friction, pedthrow's default rejects every sample whose impulse
+# ratio μ exceeds the critical ratio μ_c (tangential sliding would reverse; the paper's own
+# regime is μ ≤ μ_c); for a wrap, where μ is an effective value, pedthrow's default keeps
+# them and reports the share the rule would reject (pedthrow's rule, stated in
 # `pedthrow.analysis.plausibility.RULES`). This notebook chooses with its parameter
-# `allow_sliding_reversal`: `False` (the default) applies the rule whatever the projection,
-# `True` lifts it; the run says which it did.
+# `allow_sliding_reversal`: `False` (the notebook's default) rejects them whatever the
+# projection, a wrap included, `True` keeps them; the run says which it did.
 # The 5th–95th percentiles are the stated input ranges propagated through the model (inputs
 # drawn independently, model assumed exact), conditional on admissibility: once samples are
 # rejected, the accepted inputs are neither independent nor distributed as stated. They are
@@ -79,12 +79,14 @@ from pedthrow.analysis.reconstruct import (
     parse_distribution,
     reconstruct,
     sensitivity,
+    sensitivity_in_units,
     speed_at_medians,
     speed_bounds,
 )
 from pedthrow.model import formulas
 from pedthrow.notebook import params
 from pedthrow.notebook.figure import saved_figure
+from pedthrow.notebook.geometry import default_range_conflicts
 from pedthrow.paper import checks
 from pedthrow.present import plotting
 from pedthrow.present.casereport import bounds_input_rows, labels
@@ -110,6 +112,12 @@ veh, ped = data.vehicle(vehicle), data.pedestrian(pedestrian)
 params.require(veh, ("mass_kg", "decel_g", "contact_distance_m"), "vehicle", "05")
 params.require(ped, ("mass_kg",), "pedestrian", "05")
 display(Markdown(run_case.note or "The paper's case: the checks at the end are asserted."))
+# a geometry range left at its default (the paper's OneBox and child6) that the run's own
+# vehicle or pedestrian contradicts: said first, in bold (the run summary quotes it)
+conflicts = default_range_conflicts(run_case, {"vehicle": veh, "pedestrian": ped})
+range_note = "\n".join(f"Warning: {c.short()} (see notebook 05)." for c in conflicts)
+if conflicts:
+    display(Markdown("\n\n".join(c.warning() for c in conflicts)))
 out_dir = plotting.figures_dir(figures_dir)
 inputs = dict(
     vehicle_mass=veh.get("mass_kg"),
@@ -347,6 +355,8 @@ with plotting.style():
         ),
         fontsize=7,
     )
+    if conflicts:  # below the note, in red: a default range this case's presets contradict
+        fig.text(0.01, -0.06, range_note, fontsize=7, color="C3", va="top")
     hist = pd.DataFrame({"bin_low_kmh": edges[:-1], "bin_high_kmh": edges[1:], "samples": counts})
     marks = pd.DataFrame(
         {
@@ -470,13 +480,17 @@ pd.DataFrame(
 # so the two differ, the more so the wider the ranges (both are stated under the chart).
 # Spearman's rank correlation over the Monte Carlo samples gives the order over the whole
 # admissible region. A missing bar end has no admissible solution there (under the run's rule).
+# The table under the chart (and `figures/ext_speed_sensitivity.csv`) gives each input's 5th and
+# 95th percentile values (`low_value`, `high_value`) in the unit its label names: angles in
+# degrees ("impact_angle, °" is γ, which `grille_angle_deg` sets), heights and distances in m.
 
 # %%
-sens = sensitivity(result)
+by_input = sensitivity(result)  # the model's units (angles in radians)
+sens = sensitivity_in_units(by_input)  # as shown: angles in degrees, each unit in its label
 mid = speed_at_medians(result)  # the centre the bars swing about
 missing = [
     f"{r.input} at its {end}"
-    for r in sens.itertuples()
+    for r in by_input.itertuples()
     for end, v in (("5th", r.speed_kmh_at_low), ("95th", r.speed_kmh_at_high))
     if not np.isfinite(v)
 ]
@@ -491,7 +505,7 @@ with plotting.style():
         range(len(sens)),
         [
             f"{n} (ρ = {data.signed_printed(r, 2)})"
-            for n, r in zip(sens.input, sens.spearman, strict=True)
+            for n, r in zip(by_input.input, by_input.spearman, strict=True)
         ],
     )
     ax.invert_yaxis()
@@ -508,6 +522,8 @@ with plotting.style():
         f"{params.case_label(vehicle, pedestrian)}, throw distance {measured.describe('m')}.",
         fontsize=7,
     )
+    if conflicts:
+        fig.text(0.01, -0.12, range_note, fontsize=7, color="C3", va="top")
     png = plotting.save_figure(
         fig, "ext_speed_sensitivity", sens.assign(speed_kmh_at_medians=mid), out_dir
     )
@@ -523,7 +539,7 @@ display(
         )
     )
 )
-sens.round(3)
+sens.set_index("input").round(3)  # each row labelled with its values' unit
 
 # %% [markdown]
 # ## A demo, whatever the parameters: a wrap case and what the output warns

@@ -1,7 +1,8 @@
 """Notebook 05 rerun with parameters that are not the paper's (the reviewer's run B: a 7 m
-throw, a narrow f_p, sliding reversal allowed): its texts, tables, checks and the `make run`
-summary are this case's. One rerun (papermill, small samples), read by every test; the
-texts of the notebook source are read without running it."""
+throw, a narrow f_p, sliding reversal allowed; with the male50 preset, whose cg height 0.959 m
+the default launch_height_m 0.6:0.7, chosen for the paper's child6, leaves out): its texts,
+tables, checks and the `make run` summary are this case's. One rerun (papermill, small
+samples), read by every test; the texts of the notebook source are read without running it."""
 
 from __future__ import annotations
 
@@ -13,6 +14,7 @@ import nbformat
 import pandas as pd
 import pytest
 
+from pedthrow.analysis.plausibility import classify_projection, sliding_rule_applies
 from pedthrow.notebook import build
 from pedthrow.paths import NOTEBOOKS
 
@@ -24,6 +26,7 @@ PARAMS = {
     "ground_drag": "0.55:0.65",
     "allow_sliding_reversal": "True",
     "samples": "20000",
+    "pedestrian": "male50",
 }
 
 
@@ -43,7 +46,13 @@ def run(tmp_path_factory):
             shown.append(html.unescape(d.get("text/html", "")))  # tables in full
             shown.append(o.get("text", ""))
     checks = pd.read_csv(out_dir / "figures" / "checks" / f"{STEM}.csv", keep_default_na=False)
-    return {"summary": out.getvalue(), "shown": "\n".join(shown), "checks": checks}
+    sens = pd.read_csv(out_dir / "figures" / "ext_speed_sensitivity.csv")
+    return {
+        "summary": out.getvalue(),
+        "shown": "\n".join(shown),
+        "checks": checks,
+        "sensitivity": sens,
+    }
 
 
 def _markdown_source() -> str:
@@ -94,8 +103,66 @@ def test_the_paper_s_interval_is_not_compared_with_another_case(run):
     """The 50 km/h of Appendix B belongs to the paper's case only: "no data" here (P11); the
     rejection check names the run that applies the rule."""
     checks = run["checks"].set_index("quantity")
-    inside = checks.loc["Appendix B speed (50 km/h) inside the 5th–95th percentile interval"]
+    # the pedestrian is not the paper's: the label says which case it is (params.tag)
+    inside = checks.loc[
+        "Appendix B speed (50 km/h) inside the 5th–95th percentile interval "
+        "(OneBox, male50; the paper's: OneBox, child6)"
+    ]
     assert (inside.status, inside.why) == ("no data", "not the paper's case")
     reversal = checks[checks.index.str.startswith("samples above the critical impulse ratio")]
     assert len(reversal) == 1 and "comparison run" in reversal.index[0]
     assert reversal.status.iloc[0] == "reproduced"
+
+
+def test_the_model_text_states_the_default_sliding_rule_as_the_code_applies_it():
+    """pedthrow's default rejects μ > μ_c for a forward (or unknown) projection and keeps them
+    for a wrap; the notebook's own default (allow_sliding_reversal = False) rejects them
+    whatever the projection (P3)."""
+    forward = classify_projection(0.65, 1.021, 0.0)
+    wrap = classify_projection(0.959, 0.965, 1.34)
+    assert (forward.kind, wrap.kind) == ("forward", "wrap")
+    assert sliding_rule_applies(forward) and sliding_rule_applies(None)
+    assert not sliding_rule_applies(wrap)
+    assert sliding_rule_applies(wrap, choice=True)  # allow_sliding_reversal = False
+    md = " ".join(_markdown_source().replace("#", " ").split())
+    assert "default includes every sample" not in md
+    assert (
+        "For a forward projection (the paper's case is one) or an unknown one, where μ is a "
+        "friction, pedthrow's default rejects every sample whose impulse ratio μ exceeds the "
+        "critical ratio μ_c"
+    ) in md
+    assert "for a wrap, where μ is an effective value, pedthrow's default keeps them" in md
+    assert (
+        "`False` (the notebook's default) rejects them whatever the projection, a wrap "
+        "included, `True` keeps them"
+    ) in md
+
+
+def test_a_default_range_the_pedestrian_contradicts_is_warned_first_in_the_summary(run):
+    """male50's cg height lies outside the default launch_height_m: the run says so in bold,
+    before its results, and the summary quotes it whole; the vehicle is the paper's, so its
+    grille_angle_deg is not warned (P2)."""
+    summary = run["summary"]
+    results = summary.split("results:\n", 1)[1].splitlines()
+    assert results[0].strip() == (
+        "Warning: launch_height_m is at its default 0.6:0.7, chosen for the paper's child6, "
+        "and the male50 preset's cg height 0.959 m lies outside it: give a range for this "
+        "case, -p launch_height_m LOW:HIGH around 0.959."
+    )
+    assert "Impact speed: median" in results[1]
+    assert "grille_angle_deg is at its default" not in summary
+    shown = run["shown"]
+    assert shown.index("**Warning: launch_height_m") < shown.index("**Impact speed")
+
+
+def test_the_sensitivity_table_and_its_csv_give_angles_in_degrees(run):
+    """grille_angle_deg 0:10 is 0 to 10°: the table and the figure's CSV show it so, the unit
+    in the row's label, never the model's radians (0.036 to 0.169) unlabelled (P5)."""
+    sens = run["sensitivity"].set_index("input")
+    assert "impact_angle" not in sens.index
+    angle = sens.loc["impact_angle, °"]
+    assert 0.3 < angle.low_value < angle.high_value < 10  # degrees: radians would be < 0.175
+    assert "launch_height, m" in sens.index
+    shown = run["shown"]
+    assert "impact_angle, °" in shown
+    assert re.search(r"<th>impact_angle, °</th>\s*<td>\d\.\d+</td>", shown)  # row label
