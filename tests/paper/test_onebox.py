@@ -164,3 +164,119 @@ def test_a_trend_leaves_out_the_speeds_without_a_physical_e_and_says_so():
     )
     assert onebox.trend({"10°": frame.iloc[:1]}, "restitution", -1)[0] is None
     assert onebox.trend_label("e falls", {}) == "e falls"
+
+
+# --- the texts in full: what a reader of notebook 04 reads ------------------------------------
+
+
+def _exponents(values: dict, speeds=(20.0, 50.0)):
+    return pd.DataFrame(values, index=list(speeds))
+
+
+def test_the_exponent_text_in_full_below_at_and_above_eq_8():
+    below = _exponents({"e = 0": [0.55, 0.58], "e = 0.2": [0.50, 0.6146]})
+    assert onebox.exponent_text(below, [], 0.0, b=0.6147) == (
+        "Model exponent at constant e over 20–50 km/h: **0.500 to 0.615**, all below Eq 8's "
+        "**0.6147**: at every e computed the model's throw distance grows faster with speed than "
+        "Eq 8's, so a match to Eq 8 at every speed needs e to fall as the speed rises."
+    )
+    # a value equal to b is not below it, and the columns at or above it are named, in order
+    at = _exponents({"e = 0": [0.55, 0.6147], "e = 0.1": [0.5, 0.6], "e = 0.2": [0.7, 0.5]})
+    assert onebox.exponent_text(at, [], 0.0, b=0.6147) == (
+        "Model exponent at constant e over 20–50 km/h: **0.500 to 0.700**, **not** all below "
+        "Eq 8's **0.6147** (at or above it for e = 0, e = 0.2): where it is not below, the "
+        "model's throw grows no faster than Eq 8's, and a falling e does not follow from the "
+        "exponents alone."
+    )
+
+
+def test_the_exponent_text_at_one_speed_and_with_pairs_not_computed():
+    one = _exponents({"e = 0": [0.55]}, speeds=(30.0,))
+    skipped = [(0.0, 1.0, "creates energy"), (10.0, 0.9, "creates energy"), (0.0, 0.5, "no e")]
+    assert onebox.exponent_text(one, skipped, 0.1, b=0.6147) == (
+        "Model exponent at constant e at 30 km/h: **0.550 to 0.550**, all below Eq 8's "
+        "**0.6147**: at every e computed the model's throw distance grows faster with speed than "
+        "Eq 8's, so a match to Eq 8 at every speed needs e to fall as the speed rises. Not "
+        "computed (μ = 0.1): e = 1 at 0°, e = 0.9 at 10° (creates energy); e = 0.5 at 0° (no e); "
+        "every other pair was."
+    )
+    assert onebox.exponent_text(_exponents({}), skipped[:1], 0.1) == (
+        "No exponent computed. Not computed (μ = 0.1): e = 1 at 0° (creates energy); every other "
+        "pair was."
+    )
+    assert onebox.exponent_text(_exponents({}), [], 0.0) == "No exponent computed."
+
+
+def _losses(rows):
+    cols = ["series", "e", "cap at e = 0, %", "loss / ½ m̄ v_n²"]
+    return pd.DataFrame(rows, columns=cols)
+
+
+def test_the_loss_text_in_full_for_mu_zero_asserted_or_not():
+    angles = {"0°": 0.0, "10°": 10.0}
+    loss = _losses([("0°", 0.2, 49.0, 0.96), ("0°", -0.1, 49.0, 0.99), ("10°", 0.3, 47.5, 0.91)])
+    assert onebox.loss_text(loss, angles, 0.0, asserted=True) == (
+        "The closed form equals the model's Eq 5 percentage to 1e-12 (asserted at the rows "
+        "with e ≥ 0); the loss over ½ m̄ v_n² equals 1 − e² (asserted). The cap at e = 0 is "
+        "10°: **47.500 %**, 0°: **49.000 %**."
+    )
+    physical = loss[loss.e >= 0]
+    assert onebox.loss_text(physical, angles, 0.0, asserted=True) == (
+        "The closed form equals the model's Eq 5 percentage to 1e-12 (asserted); the loss over "
+        "½ m̄ v_n² equals 1 − e² (asserted). The cap at e = 0 is 10°: **47.500 %**, "
+        "0°: **49.000 %**."
+    )
+    # e = 0 itself is physical: the closed form holds there, nothing is left out
+    at_zero = _losses([("0°", 0.0, 49.0, 1.0)])
+    assert "(asserted)" in onebox.loss_text(at_zero, {"0°": 0.0}, 0.0, asserted=True)
+    assert onebox.loss_text(loss, angles, 0.0, asserted=False) == (
+        "The closed form is shown beside the model's Eq 5 percentage (not asserted). The cap at "
+        "e = 0 is 10°: **47.500 %**, 0°: **49.000 %**."
+    )
+
+
+def test_the_loss_text_in_full_with_friction():
+    loss = _losses([("5°", 0.2, None, 1.0236), ("5°", 0.4, None, 0.9429)])
+    assert onebox.loss_text(loss, {"5°": 5.0}, 0.1, asserted=False) == (
+        "With μ = 0.1 the closed form (μ = 0 only) does not apply and is not shown: Eq 5's "
+        "bracket gains 2μ tan γ − (1 + e)μ², so the loss is no longer (1 − e²) of ½ m̄ v_n². "
+        "Here it is **0.9429 to 1.0236** of ½ m̄ v_n² (the model's Eq 5)."
+    )
+
+
+def test_the_exponent_table_names_its_speeds_in_km_h_and_why_a_pair_was_skipped():
+    table, skipped = onebox.exponent_table(
+        np.array([50.0, 20.0, 33.333]) / 3.6,
+        [0.0, 1.0],
+        [0.0],
+        contact_distance=0.0,
+        impulse_ratio=0.1,
+        **CHILD,
+    )
+    assert table.index.name == "speed, km/h" and list(table.index) == [20.0, 33.3, 50.0]
+    assert skipped == [
+        (0.0, 1.0, "a larger impulse ratio makes Eq 5 negative: the contact would create energy")
+    ]
+
+
+def test_the_loss_table_is_numbered_row_by_row_over_every_series():
+    angles = {"0°": 0.0, "10°": 10.0}
+    series = {name: _series(a, 0.0) for name, a in angles.items()}
+    loss = onebox.loss_table(series, angles, CHILD["vehicle_mass"], CHILD["pedestrian_mass"], 0.0)
+    assert list(loss.index) == [0, 1, 2, 3] and list(loss.series) == ["0°", "0°", "10°", "10°"]
+
+
+def test_a_vehicle_alone_changed_names_the_papers_vehicle_and_pedestrian():
+    assert onebox.printed_for(_changed(vehicle="SUV"), PAPER) == "OneBox, child6"
+
+
+def test_a_flat_series_neither_rises_nor_falls_and_every_gap_is_named():
+    flat = pd.DataFrame(
+        {"restitution": [0.1, 0.1, 0.05], "physical": [True, True, True]}, index=[20.0, 30.0, 40.0]
+    )
+    assert onebox.trend({"0°": flat}, "restitution", -1)[0] is False
+    assert onebox.trend({"0°": flat}, "restitution", 1)[0] is False
+    gaps = {"0°": [20.0, 30.0], "10°": [40.0]}
+    assert onebox.trend_label("e falls", gaps) == (
+        "e falls, physical e only (left out: 0°: 20, 30 km/h; 10°: 40 km/h)"
+    )
