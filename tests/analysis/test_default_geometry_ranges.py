@@ -11,7 +11,7 @@ import pytest
 
 from pedthrow import data
 from pedthrow.notebook import build, params
-from pedthrow.notebook.geometry import GEOMETRY_RANGES, default_range_conflicts
+from pedthrow.notebook.geometry import GEOMETRY_RANGES, RangeConflict, default_range_conflicts
 
 STEM = "05_speed_from_throw"
 
@@ -96,3 +96,68 @@ def test_every_geometry_range_is_a_parameter_of_notebook_05_with_its_preset():
         assert parameter in defaults and geometry.preset in defaults
         kind = {"vehicle": data.vehicles, "pedestrian": data.pedestrians}[geometry.preset]
         assert all(geometry.column in p.values for p in kind().values())
+
+
+def test_the_suv_male50_conflicts_in_full_with_their_texts():
+    """Every field of both conflicts, and the warning and figure note a reader sees."""
+    assert _conflicts("SUV", "male50") == [
+        RangeConflict(
+            parameter="grille_angle_deg",
+            range_text="0:10",
+            low=0.0,
+            high=10.0,
+            preset_parameter="vehicle",
+            preset="SUV",
+            paper_preset="OneBox",
+            column="impact_angle_deg",
+            what="impact angle",
+            value=76.6,
+            unit="°",
+        ),
+        RangeConflict(
+            parameter="launch_height_m",
+            range_text="0.6:0.7",
+            low=0.6,
+            high=0.7,
+            preset_parameter="pedestrian",
+            preset="male50",
+            paper_preset="child6",
+            column="cg_height_m",
+            what="cg height",
+            value=0.959,
+            unit=" m",
+        ),
+    ]
+    grille, height = _conflicts("SUV", "male50")
+    assert height.warning() == (
+        "**Warning: launch_height_m is at its default 0.6:0.7, chosen for the paper's child6, "
+        "and the male50 preset's cg height 0.959 m lies outside it: give a range for this "
+        "case, `-p launch_height_m LOW:HIGH` around 0.959**."
+    )
+    assert grille.short() == "default grille_angle_deg 0:10 leaves out the SUV's 76.6°"
+    assert height.short() == "default launch_height_m 0.6:0.7 leaves out the male50's 0.959 m"
+
+
+@pytest.mark.parametrize(
+    "vehicle",
+    [
+        data.Preset("front5", "", {"impact_angle_deg": 5.0}, ""),  # inside 0:10
+        data.Preset("nothing", "", {"impact_angle_deg": None}, ""),  # prints no angle
+    ],
+)
+def test_a_vehicle_without_conflict_still_leaves_the_pedestrian_s_warning(vehicle):
+    """Each range is judged on its own: the vehicle's range being fine does not hide the
+    pedestrian's conflict that follows it."""
+    case = params.notebook_case(STEM, vehicle="SUV", pedestrian="male50")
+    presets = {"vehicle": vehicle, "pedestrian": data.pedestrian("male50")}
+    assert [c.parameter for c in default_range_conflicts(case, presets)] == ["launch_height_m"]
+
+
+@pytest.mark.parametrize(("angle", "height"), [(0.0, 0.6), (10.0, 0.7)])
+def test_a_preset_value_at_either_end_of_the_default_range_is_inside_it(angle, height):
+    case = params.notebook_case(STEM, vehicle="SUV", pedestrian="male50")
+    presets = {
+        "vehicle": data.Preset("edge", "", {"impact_angle_deg": angle}, ""),
+        "pedestrian": data.Preset("edge", "", {"cg_height_m": height}, ""),
+    }
+    assert default_range_conflicts(case, presets) == []

@@ -79,3 +79,31 @@ def test_the_centre_follows_the_run_s_admissibility_rule():
     rejected = reconstruct(18.76, allow_sliding_reversal=False, **common)
     assert not rejected.valid.any()  # every μ here is above μ_c = tan γ / (1 + e) <= 0.035
     assert np.isnan(speed_at_medians(rejected))
+
+
+def test_a_launch_angle_equal_to_the_impact_angle_is_admissible_at_the_centre_and_the_bars():
+    """θ = γ gives μ = tan 0 = 0, a wrap the run accepts: the centre is the speed there (every
+    other input fixed, it is the Monte Carlo median) and the throw distance's bar is two speeds
+    about it, not inadmissible."""
+    one = data.vehicle("OneBox")
+    result = reconstruct(
+        parse_distribution("17:19"),
+        vehicle_mass=one.get("mass_kg"),
+        pedestrian_mass=23.0,
+        impact_angle=np.radians(10.0),
+        launch_angle=np.radians(10.0),
+        restitution=0.2,
+        impulse_ratio=0.1,
+        ground_drag=0.6,
+        launch_height=0.666,
+        vehicle_decel=one.get("decel_g"),
+        bonnet_edge_height=one.get("ble_height_m"),
+        samples=2001,
+        seed=0,
+        progress=False,
+    )
+    assert result.valid.all()
+    centre = speed_at_medians(result)
+    assert centre == pytest.approx(result.percentiles[50], rel=1e-9)
+    row = sensitivity(result).set_index("input").loc["throw_distance"]
+    assert row.speed_kmh_at_low < centre < row.speed_kmh_at_high

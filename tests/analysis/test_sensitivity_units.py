@@ -68,6 +68,7 @@ def test_other_inputs_keep_their_values_with_their_unit_in_the_label(table):
         ("throw_distance", "throw_distance, m"),
         ("vehicle_decel", "vehicle_decel, g"),
         ("ground_drag", "ground_drag"),
+        ("my_input", "my_input"),  # a name the model does not know: shown as given
     ],
 )
 def test_input_labels(name, label):

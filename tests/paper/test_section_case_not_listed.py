@@ -66,3 +66,40 @@ def test_the_claims_on_runs_not_the_papers_case_are_those_asked_for():
     none = section.user_claims(sec, ["no such claim"])
     assert none.empty and list(none.columns) == ["claim", "on these runs", "note"]
     assert isinstance(none, pd.DataFrame)
+
+
+def _runs(impulse_ratio, critical, restitution, ke_loss, exact=True):
+    """A results file's fitted runs of one pedestrian group at 20, 30, 40 km/h."""
+    return pd.DataFrame(
+        {
+            "status": "fitted",
+            "pedestrian": "child6",
+            "speed_kmh": [20.0, 30.0, 40.0],
+            "restitution": restitution,
+            "impulse_ratio": impulse_ratio,
+            "critical_impulse_ratio": critical,
+            "ke_loss_percent": ke_loss,
+            "exact": exact,
+            "ground_drag": [0.40, 0.45, 0.50],
+        }
+    )
+
+
+def _verdicts(results):
+    sec = section.Section(results, "runs.csv", "runs.csv", False, False, "the runs of runs.csv")
+    table = section.user_claims(sec)
+    assert table.note.iloc[0].startswith(f"on 3 fitted of {len(results)} runs from runs.csv;")
+    return table["on these runs"].tolist()
+
+
+def test_the_claims_on_fitted_runs_read_as_the_paper_states_them_or_not():
+    critical = [0.035, 0.030, 0.025]
+    # e rises, f_pc falls, the loss falls; μ at μ_c, one within rounding of it
+    at_critical = [0.035, 0.030, 0.025 + 1e-12]
+    holds = _runs(at_critical, critical, [0.1, 0.2, 0.3], [60.0, 55.0, 50.0])
+    assert _verdicts(holds) == ["holds", "holds", "holds", "holds", "holds", "0.450"]
+    # e falls, f_pc rises, the loss rises; one μ half a unit above μ_c; one match not exact
+    against = _runs(
+        [0.01, 0.02, 0.525], critical, [0.3, 0.2, 0.1], [50.0, 55.0, 60.0], [True, False, True]
+    )
+    assert _verdicts(against) == ["does not hold"] * 5 + ["0.450"]
