@@ -181,6 +181,9 @@ def test_the_exponent_text_in_full_below_at_and_above_eq_8():
         "Eq 8's, so a match to Eq 8 at every speed needs e to fall as the speed rises."
     )
     # a value equal to b is not below it, and the columns at or above it are named, in order
+    assert "**not** all below" in onebox.exponent_text(
+        _exponents({"e = 0": [0.55, 0.6147]}), [], 0.0, b=0.6147
+    )
     at = _exponents({"e = 0": [0.55, 0.6147], "e = 0.1": [0.5, 0.6], "e = 0.2": [0.7, 0.5]})
     assert onebox.exponent_text(at, [], 0.0, b=0.6147) == (
         "Model exponent at constant e over 20–50 km/h: **0.500 to 0.700**, **not** all below "
@@ -228,7 +231,10 @@ def test_the_loss_text_in_full_for_mu_zero_asserted_or_not():
     )
     # e = 0 itself is physical: the closed form holds there, nothing is left out
     at_zero = _losses([("0°", 0.0, 49.0, 1.0)])
-    assert "(asserted)" in onebox.loss_text(at_zero, {"0°": 0.0}, 0.0, asserted=True)
+    assert onebox.loss_text(at_zero, {"0°": 0.0}, 0.0, asserted=True) == (
+        "The closed form equals the model's Eq 5 percentage to 1e-12 (asserted); the loss over "
+        "½ m̄ v_n² equals 1 − e² (asserted). The cap at e = 0 is 0°: **49.000 %**."
+    )
     assert onebox.loss_text(loss, angles, 0.0, asserted=False) == (
         "The closed form is shown beside the model's Eq 5 percentage (not asserted). The cap at "
         "e = 0 is 10°: **47.500 %**, 0°: **49.000 %**."
@@ -276,6 +282,8 @@ def test_a_flat_series_neither_rises_nor_falls_and_every_gap_is_named():
     )
     assert onebox.trend({"0°": flat}, "restitution", -1)[0] is False
     assert onebox.trend({"0°": flat}, "restitution", 1)[0] is False
+    flat_then_rising = flat.assign(restitution=[0.1, 0.1, 0.2])
+    assert onebox.trend({"0°": flat_then_rising}, "restitution", 1)[0] is False
     gaps = {"0°": [20.0, 30.0], "10°": [40.0]}
     assert onebox.trend_label("e falls", gaps) == (
         "e falls, physical e only (left out: 0°: 20, 30 km/h; 10°: 40 km/h)"
