@@ -82,6 +82,8 @@ __all__ = [
 PRIORS_FILE = DATA / "priors" / "calibrated_priors.csv"
 FIT_FILE = DATA / "priors" / "calibration_fit.csv"
 PRIOR_NAMES = ("calibrated-wrap", "calibrated-forward")
+FIT_RANGE = (5.0, 25.0)  # m, the throws of Wood's curves the priors are fitted to
+HOLDOUT_RANGE = (27.5, 40.0)  # m, the throws held out (same source, not fitted)
 FP_MEAN, FP_SD = 0.561, 0.101  # Wood, Simms & Walsh (2005): ground retardation, mean ± sd
 # The quantile of the model matched to each Wood curve: Wood's mean by the model's median.
 MATCH = {"0.1": 0.001, "mean": 0.5, "99.9": 0.999}
@@ -324,8 +326,8 @@ class CalibrationResult:
 def calibrate(
     name: str,
     *,
-    fit_range=(5.0, 25.0),
-    holdout_range=(27.5, 40.0),
+    fit_range=FIT_RANGE,
+    holdout_range=HOLDOUT_RANGE,
     step=2.5,
     samples=20_000,
     seed=0,
@@ -540,7 +542,8 @@ def calibrated_on(name: str, vehicle: str, pedestrian: str) -> str:
     pedestrian it was calibrated on (:data:`CALIBRATIONS`); on any other case, transferred."""
     case = CALIBRATIONS[name]
     if (case.vehicle, case.pedestrian) == (vehicle, pedestrian):
-        return "yes for S ≤ 25 m; S > 25 m held out (same source)"
+        top = f"{FIT_RANGE[1]:g} m"
+        return f"yes for S ≤ {top}; S > {top} held out (same source)"
     return (
         f"no: calibrated on {case.vehicle}, {case.pedestrian}; transferred to {vehicle}, "
         f"{pedestrian}"
